@@ -1,0 +1,69 @@
+cmake_minimum_required(VERSION 3.22)
+project(repose VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+add_compile_options(-Wall -Wextra)
+
+find_package(OpenMP REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+
+# The engine and toolkit library: usable without the command line.
+add_library(repose_lib
+  src/dem/material.cpp
+  src/dem/contact/contact_law.cpp
+  src/dem/neighbours.cpp
+  src/dem/timestep.cpp
+  src/dem/world.cpp
+  src/dem/contact_forces.cpp
+  src/dem/wall_candidates.cpp
+  src/dem/walls/triangle_mesh.cpp
+  src/scenes/demo_drop.cpp
+  src/scenes/settled_bed.cpp
+  src/bench/bench_runner.cpp
+  src/io/atomic_file.cpp
+)
+target_include_directories(repose_lib PUBLIC src)
+target_link_libraries(repose_lib PUBLIC OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
+set_target_properties(repose_lib PROPERTIES OUTPUT_NAME repose)
+
+add_executable(repose
+  src/cli/main.cpp
+  src/cli/cmd_demo.cpp
+  src/cli/cmd_bench.cpp
+)
+target_link_libraries(repose PRIVATE repose_lib CLI11::CLI11)
+
+include(CTest)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  file(GLOB UNIT_TESTS CONFIGURE_DEPENDS tests/unit/*.cpp)
+  add_executable(unit_tests ${UNIT_TESTS})
+  target_link_libraries(unit_tests PRIVATE repose_lib GTest::gtest_main)
+  target_include_directories(unit_tests PRIVATE tests)
+  gtest_discover_tests(unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+  file(GLOB VERIFICATION_TESTS CONFIGURE_DEPENDS tests/verification/*.cpp)
+  add_executable(verification_tests ${VERIFICATION_TESTS})
+  target_link_libraries(verification_tests PRIVATE repose_lib GTest::gtest_main)
+  target_include_directories(verification_tests PRIVATE tests)
+  gtest_discover_tests(verification_tests PROPERTIES LABELS verification DISCOVERY_TIMEOUT 60)
+
+  # The command line itself: help on every subcommand, bad input exits non-zero.
+  add_test(NAME cli_help COMMAND repose --help)
+  add_test(NAME cli_demo_help COMMAND repose demo --help)
+  add_test(NAME cli_bench_help COMMAND repose bench --help)
+  add_test(NAME cli_demo_small COMMAND repose demo --count 60 --time 0.05)
+  add_test(NAME cli_demo_bad_restitution COMMAND repose demo --restitution 1.5)
+  set_tests_properties(cli_demo_bad_restitution PROPERTIES WILL_FAIL TRUE)
+  add_test(NAME cli_demo_bad_time_step COMMAND repose demo --time-step 1e-2)
+  set_tests_properties(cli_demo_bad_time_step PROPERTIES WILL_FAIL TRUE)
+  set_tests_properties(cli_help cli_demo_help cli_bench_help cli_demo_small
+    cli_demo_bad_restitution cli_demo_bad_time_step PROPERTIES LABELS cli)
+endif()

@@ -1,0 +1,90 @@
+// Settled-bed benchmark: settle once with the most threads, then time each thread count
+// from that same state.
+#include "bench/bench_runner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <thread>
+
+#include "scenes/scenes.hpp"
+
+namespace repose {
+
+std::vector<BenchRun> run_bed_benchmark(const BenchOptions& o) {
+  using clock = std::chrono::steady_clock;
+  std::vector<BenchRun> runs;
+  const int max_threads = *std::max_element(o.threads.begin(), o.threads.end());
+  for (int n : o.sizes) {
+    SettledBedOptions so;
+    so.count = n;
+    so.time_step = o.time_step;
+    so.threads = max_threads;
+    World settled = make_settled_bed(so);
+    const auto s0 = clock::now();
+    settled.run(static_cast<long>(o.settle_time / o.time_step));
+    const double settle_s = std::chrono::duration<double>(clock::now() - s0).count();
+    if (o.verbose)
+      std::printf("bed of %d pellets settled in %.1f s wall (max speed %.3g m/s)\n", n, settle_s,
+                  settled.max_speed());
+    for (int t : o.threads) {
+      World w = settled;
+      w.set_threads(t);
+      long contacts = 0;
+      const long builds0 = w.neighbours().builds();
+      const auto t0 = clock::now();
+      for (long s = 0; s < o.steps; ++s) {
+        w.step();
+        contacts += w.last_stats().contacts + w.last_stats().wall_contacts;
+      }
+      const double wall = std::chrono::duration<double>(clock::now() - t0).count();
+      BenchRun r;
+      r.particles = n;
+      r.threads = t;
+      r.steps = o.steps;
+      r.wall_seconds = wall;
+      r.particle_steps_per_second = static_cast<double>(n) * o.steps / wall;
+      r.ns_per_particle_step = 1e9 / r.particle_steps_per_second;
+      r.ns_per_contact = contacts > 0 ? wall * 1e9 / contacts : 0.0;
+      r.contacts_per_particle = static_cast<double>(contacts) / o.steps / n;
+      r.neighbour_builds = w.neighbours().builds() - builds0;
+      r.settle_wall_seconds = settle_s;
+      if (o.verbose)
+        std::printf(
+            "  %6d particles, %d thread(s): %.3e particle-steps/s, %.1f ns/contact, "
+            "%.2f contacts/particle, %ld rebuilds\n",
+            n, t, r.particle_steps_per_second, r.ns_per_contact, r.contacts_per_particle,
+            r.neighbour_builds);
+      runs.push_back(r);
+    }
+  }
+  return runs;
+}
+
+nlohmann::json bench_to_json(const BenchOptions& o, const std::vector<BenchRun>& runs) {
+  nlohmann::json j;
+  char date[32];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  j["date"] = date;
+  j["hardware_threads"] = std::thread::hardware_concurrency();
+  j["workload"] = "settled bed of pellets (d 10 mm, 2284 kg/m3, E 2.5e7, nu 0.25), steel box";
+  j["time_step"] = o.time_step;
+  j["steps"] = o.steps;
+  for (const auto& r : runs) {
+    j["runs"].push_back({{"particles", r.particles},
+                         {"threads", r.threads},
+                         {"steps", r.steps},
+                         {"wall_seconds", r.wall_seconds},
+                         {"particle_steps_per_second", r.particle_steps_per_second},
+                         {"ns_per_particle_step", r.ns_per_particle_step},
+                         {"ns_per_contact", r.ns_per_contact},
+                         {"contacts_per_particle", r.contacts_per_particle},
+                         {"neighbour_builds", r.neighbour_builds},
+                         {"settle_wall_seconds", r.settle_wall_seconds}});
+  }
+  return j;
+}
+
+}  // namespace repose

@@ -1,0 +1,35 @@
+// Throughput benchmark of the engine on a dense settled bed: particle-steps per second and
+// nanoseconds per contact, for given sizes and thread counts. Not a test: timing only.
+#pragma once
+
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace repose {
+
+struct BenchOptions {
+  std::vector<int> sizes{2000, 20000};
+  std::vector<int> threads{1, 2};
+  long steps = 2000;          // timed steps per run
+  double settle_time = 0.15;  // s of settling before timing (not timed)
+  double time_step = 1.5e-5;  // s
+  bool verbose = true;
+};
+
+struct BenchRun {
+  int particles = 0, threads = 0;
+  long steps = 0;
+  double wall_seconds = 0;
+  double particle_steps_per_second = 0;
+  double ns_per_particle_step = 0;
+  double ns_per_contact = 0;
+  double contacts_per_particle = 0;
+  long neighbour_builds = 0;
+  double settle_wall_seconds = 0;
+};
+
+std::vector<BenchRun> run_bed_benchmark(const BenchOptions& o);
+nlohmann::json bench_to_json(const BenchOptions& o, const std::vector<BenchRun>& runs);
+
+}  // namespace repose

@@ -1,0 +1,30 @@
+// `repose bench`: throughput on dense settled beds; prints and writes JSON.
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "bench/bench_runner.hpp"
+#include "cli/commands.hpp"
+#include "io/atomic_file.hpp"
+
+namespace repose::cli {
+
+void register_bench(CLI::App& app) {
+  auto o = std::make_shared<BenchOptions>();
+  auto out = std::make_shared<std::string>("bench.json");
+  CLI::App* c = app.add_subcommand(
+      "bench", "Time the engine on dense settled beds of pellets (particle-steps/s)");
+  c->add_option("--sizes", o->sizes, "bed sizes (particles)")->capture_default_str();
+  c->add_option("--threads", o->threads, "thread counts to time")->capture_default_str();
+  c->add_option("--steps", o->steps, "timed steps per run")->capture_default_str();
+  c->add_option("--settle-time", o->settle_time, "settling before timing (s)")
+      ->capture_default_str();
+  c->add_option("--out", *out, "JSON result file")->capture_default_str();
+  c->callback([o, out]() {
+    const auto runs = run_bed_benchmark(*o);
+    write_file_atomically(*out, bench_to_json(*o, runs).dump(2) + "\n");
+    std::printf("wrote %s\n", out->c_str());
+  });
+}
+
+}  // namespace repose::cli

@@ -1,0 +1,11 @@
+// Registration of the command-line subcommands; one file per subcommand, each thin.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace repose::cli {
+
+void register_demo(CLI::App& app);
+void register_bench(CLI::App& app);
+
+}  // namespace repose::cli

@@ -1,0 +1,30 @@
+// The `repose` command line: parses the subcommand and turns library errors into clear
+// messages and non-zero exit codes (2 for bad input, 3 for a failed simulation).
+#include <cstdio>
+#include <exception>
+
+#include "cli/commands.hpp"
+#include "dem/errors.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"repose: angle-of-repose DEM simulation and friction calibration"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", "repose 0.1.0");
+  repose::cli::register_demo(app);
+  repose::cli::register_bench(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const repose::InputError& e) {
+    std::fprintf(stderr, "repose: input error: %s\n", e.what());
+    return 2;
+  } catch (const repose::SimulationError& e) {
+    std::fprintf(stderr, "repose: simulation stopped: %s\n", e.what());
+    return 3;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "repose: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

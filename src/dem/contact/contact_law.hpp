@@ -1,0 +1,76 @@
+// The contact law: Hertz normal + viscous damping + Mindlin tangential + a rolling model,
+// composed at compile time so the force loop is one fused kernel per rolling model.
+// A new model is one new piece (a struct with a static apply) plus one line in dispatch.
+#pragma once
+
+#include <string>
+
+#include "dem/contact/contact_state.hpp"
+#include "dem/contact/damping_viscous.hpp"
+#include "dem/contact/effective_properties.hpp"
+#include "dem/contact/normal_hertz.hpp"
+#include "dem/contact/rolling.hpp"
+#include "dem/contact/tangential_mindlin.hpp"
+
+namespace repose {
+
+enum class RollingModel { none, cdt, epsd, epsd2 };
+
+// Parses the scenario name of a rolling model; throws InputError naming contact.rolling.
+RollingModel parse_rolling_model(const std::string& name);
+const char* rolling_model_name(RollingModel m);
+
+struct ContactOptions {
+  RollingModel rolling = RollingModel::epsd;
+  bool limit_normal_force = false;  // clip Fn at 0 (LIGGGHTS limitForce); off as in physics.md
+  TangentialOptions tangential;
+  RollingOptions rolling_options;
+};
+
+struct ContactResult {
+  Vec3 force_i;   // on i; j gets -force_i
+  Vec3 torque_i;  // tangential + rolling torque on i
+  Vec3 torque_j;  // on j (ignored for walls)
+  double fn = 0;  // total normal force (E9)
+};
+
+template <class Rolling>
+struct ContactLaw {
+  // arm_i, arm_j: distances from the centres to the contact point along n and -n.
+  static ContactResult evaluate(const ContactFrame& c, double arm_i, double arm_j,
+                                const PairParams& p, const ContactOptions& o, double dt,
+                                ContactHistory& h) {
+    NormalForce fn;
+    HertzNormal::apply(c, p, fn);
+    ViscousDamping::apply(c, p, o.limit_normal_force, fn);
+    const Vec3 ft = MindlinTangential::apply(c, p, fn, o.tangential, dt, h);
+    const Vec3 tr = Rolling::apply(c, p, fn, o.rolling_options, dt, h);
+    // tau_i = r_i x F_t with r_i = arm_i n; tau_j = r_j x (-F_t) with r_j = -arm_j n.
+    const Vec3 nxf = cross(c.n, ft);
+    ContactResult r;
+    r.force_i = ft - fn.total * c.n;
+    r.torque_i = nxf * arm_i + tr;
+    r.torque_j = nxf * arm_j - tr;
+    r.fn = fn.total;
+    return r;
+  }
+};
+
+// Calls f.template operator()<Rolling>() with the Rolling type chosen at run time, so the
+// caller's loop is instantiated once per model and the choice costs nothing per contact.
+template <class F>
+decltype(auto) dispatch_rolling(RollingModel m, F&& f) {
+  switch (m) {
+    case RollingModel::none:
+      return f.template operator()<RollingNone>();
+    case RollingModel::cdt:
+      return f.template operator()<RollingCdt>();
+    case RollingModel::epsd2:
+      return f.template operator()<RollingEpsd2>();
+    case RollingModel::epsd:
+    default:
+      return f.template operator()<RollingEpsd>();
+  }
+}
+
+}  // namespace repose

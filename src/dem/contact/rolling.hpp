@@ -1,0 +1,82 @@
+// Rolling resistance models, physics.md section 3. Each adds a torque pair and no force.
+//   RollingNone  - no resistance
+//   RollingCdt   - constant directional torque (E20), LIGGGHTS cdt
+//   RollingEpsd  - elastic-plastic spring-dashpot (E21), Ai et al. Type C; the default
+//   RollingEpsd2 - epsd with k_r = St R*^2 and no dashpot (LIGGGHTS epsd2)
+// All cap the torque at mu_r R* Fn. Each returns the rolling torque on i; on j it is the
+// negative (the models conserve angular momentum).
+#pragma once
+
+#include <cmath>
+
+#include "dem/contact/contact_state.hpp"
+#include "dem/contact/effective_properties.hpp"
+
+namespace repose {
+
+struct RollingOptions {
+  bool use_total_fn = false;         // torque cap from |Fn| instead of Fn_el (section 3)
+  double epsd_viscosity = 0.3;       // eta_r of (E21d)
+  bool epsd_project_history = true;  // keep M_k in the tangent plane (LAMMPS does; LIGGGHTS not)
+};
+
+inline double rolling_fn(const NormalForce& fn, const RollingOptions& o) {
+  return o.use_total_fn ? std::fabs(fn.total) : fn.elastic;
+}
+
+struct RollingNone {
+  static constexpr const char* name = "none";
+  static Vec3 apply(const ContactFrame&, const PairParams&, const NormalForce&,
+                    const RollingOptions&, double, ContactHistory&) {
+    return {};
+  }
+};
+
+struct RollingCdt {
+  static constexpr const char* name = "cdt";
+  static constexpr double kEpsilon = 1e-12;  // rad/s, guards the unit vector
+  static Vec3 apply(const ContactFrame& c, const PairParams& p, const NormalForce& fn,
+                    const RollingOptions& o, double, ContactHistory&) {
+    const Vec3 w = tangential_part(c.omega_rel, c.n);  // (E20) torsion removed
+    const double wn = norm(w);
+    if (wn < kEpsilon) return {};
+    return w * (-p.mu_r * rolling_fn(fn, o) * c.R_eff / wn);
+  }
+};
+
+// Shared spring-dashpot core of epsd and epsd2; only the stiffness and the dashpot differ.
+template <bool kEpsd2>
+struct RollingSpringDashpot {
+  static constexpr const char* name = kEpsd2 ? "epsd2" : "epsd";
+  static Vec3 apply(const ContactFrame& c, const PairParams& p, const NormalForce& fn,
+                    const RollingOptions& o, double dt, ContactHistory& h) {
+    const Vec3 w = tangential_part(c.omega_rel, c.n);  // (E21)
+    const double R2 = c.R_eff * c.R_eff;
+    double kr;
+    if constexpr (kEpsd2) {
+      kr = 8.0 * p.G_eff * fn.sqrt_Rd * R2;  // St R*^2
+    } else {
+      const double kn = fn.elastic / c.overlap;  // secant stiffness (E21a)
+      kr = 2.25 * kn * p.mu_r * p.mu_r * R2;
+    }
+    Vec3& M = h.rolling;
+    if (o.epsd_project_history) M = tangential_part(M, c.n);
+    M += w * (kr * dt);                                        // (E21b)
+    const double Mmax = p.mu_r * c.R_eff * rolling_fn(fn, o);  // (E21c)
+    const double M2 = norm2(M);
+    if (M2 > Mmax * Mmax) {
+      M *= Mmax / std::sqrt(M2);
+      return -M;
+    }
+    if constexpr (kEpsd2) {
+      return -M;
+    } else {
+      const double Cr = 2.0 * o.epsd_viscosity * std::sqrt(c.I_roll * kr);  // (E21d)
+      return -(M + w * Cr);                                                 // (E21e)
+    }
+  }
+};
+using RollingEpsd = RollingSpringDashpot<false>;
+using RollingEpsd2 = RollingSpringDashpot<true>;
+
+}  // namespace repose

@@ -1,0 +1,205 @@
+// Force computation: particle-particle contacts over the half neighbour list into
+// per-thread buffers (summed in thread order, so results are identical for a given thread
+// count), then particle-wall contacts, then gravity.
+#include <algorithm>
+#include <cmath>
+
+#include "dem/world.hpp"
+
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace repose {
+namespace {
+
+int thread_id() {
+#ifdef _OPENMP
+  return omp_get_thread_num();
+#else
+  return 0;
+#endif
+}
+
+}  // namespace
+
+template <class Rolling>
+void World::compute_pair_forces() {
+  const Particles& p = particles_;
+  const int n = p.size();
+  const ContactOptions& opt = settings_.contact;
+  long contacts = 0;
+  double max_ratio = 0.0;
+#pragma omp parallel num_threads(threads_) reduction(+ : contacts) reduction(max : max_ratio)
+  {
+    const int t = thread_id();
+    Vec3* F = force_buffers_[t].data();
+    Vec3* T = torque_buffers_[t].data();
+    std::fill(F, F + n, Vec3{});
+    std::fill(T, T + n, Vec3{});
+#pragma omp for schedule(static)
+    for (int i = 0; i < n; ++i) {
+      const Vec3 xi = p.position[i], vi = p.velocity[i], wi = p.omega[i];
+      const double Ri = p.radius[i];
+      const int mi = p.material[i];
+      for (int k = neighbours_.row_begin(i); k < neighbours_.row_end(i); ++k) {
+        const int j = neighbours_.partner(k);
+        ContactHistory& hist = neighbours_.history(k);
+        const Vec3 d = p.position[j] - xi;
+        const double Rj = p.radius[j];
+        const double rsum = Ri + Rj;
+        const double dist2 = norm2(d);
+        if (dist2 >= rsum * rsum) {
+          hist = ContactHistory{};  // an open contact forgets its history
+          continue;
+        }
+        const double dist = std::sqrt(dist2);
+        ContactFrame c;
+        c.n = dist > 0.0 ? d * (1.0 / dist) : Vec3{0.0, 0.0, 1.0};
+        c.overlap = rsum - dist;
+        c.R_eff = Ri * Rj / rsum;
+        c.m_eff = 1.0 / (p.inv_mass[i] + p.inv_mass[j]);
+        c.I_roll = 1.0 / (p.inv_roll_inertia[i] + p.inv_roll_inertia[j]);
+        const double arm_i = Ri - 0.5 * c.overlap, arm_j = Rj - 0.5 * c.overlap;
+        const Vec3 wj = p.omega[j];
+        // (E0) with r_i = arm_i n, r_j = -arm_j n.
+        c.v_rel = vi - p.velocity[j] + cross(wi * arm_i + wj * arm_j, c.n);
+        c.omega_rel = wi - wj;
+        c.omega_sum = wi + wj;
+        const ContactResult r = ContactLaw<Rolling>::evaluate(
+            c, arm_i, arm_j, params(mi, p.material[j]), opt, dt_, hist);
+        F[i] += r.force_i;
+        F[j] -= r.force_i;
+        T[i] += r.torque_i;
+        T[j] += r.torque_j;
+        ++contacts;
+        max_ratio = std::max(max_ratio, c.overlap / std::min(Ri, Rj));
+      }
+    }
+  }
+  stats_.contacts = contacts;
+  stats_.max_overlap_ratio = std::max(stats_.max_overlap_ratio, max_ratio);
+}
+
+template <class Rolling>
+void World::compute_wall_forces(int w) {
+  Particles& p = particles_;
+  Wall& wall = walls_[w];
+  WallCandidates& wl = wall_lists_[w];
+  const ContactOptions& opt = settings_.contact;
+  const int ncand = static_cast<int>(wl.particle.size());
+  const Vec3 disp = wall.displacement, vw = wall.velocity;
+  const TriangleMesh* mesh = nullptr;
+  if (auto* m = std::get_if<std::shared_ptr<const TriangleMesh>>(&wall.geometry)) mesh = m->get();
+
+  std::vector<Vec3> partial(threads_);
+  std::vector<long> partial_contacts(threads_, 0);
+  double max_ratio = 0.0;
+#pragma omp parallel num_threads(threads_) reduction(max : max_ratio)
+  {
+    const int t = thread_id();
+    Vec3 wall_force;
+    long contacts = 0;
+    std::vector<MeshHit> hits;
+    // One contact of particle i with the wall: unit normal n towards the wall, overlap.
+    auto apply = [&](int i, const Vec3& n, double overlap, ContactHistory& hist) {
+      const int mi = p.material[i];
+      ContactFrame c;
+      c.n = n;
+      c.overlap = overlap;
+      c.R_eff = p.radius[i];
+      c.m_eff = p.mass[i];
+      c.I_roll = 1.0 / p.inv_roll_inertia[i];
+      const double arm = p.radius[i] - overlap;  // contact point on the wall surface
+      c.v_rel = p.velocity[i] + cross(p.omega[i], n * arm) - vw;
+      c.omega_rel = c.omega_sum = p.omega[i];
+      const ContactResult r =
+          ContactLaw<Rolling>::evaluate(c, arm, 0.0, params(mi, wall.material), opt, dt_, hist);
+      p.force[i] += r.force_i;
+      p.torque[i] += r.torque_i;
+      wall_force -= r.force_i;
+      ++contacts;
+      max_ratio = std::max(max_ratio, overlap / p.radius[i]);
+    };
+#pragma omp for schedule(static)
+    for (int k = 0; k < ncand; ++k) {
+      const int i = wl.particle[k];
+      const double R = p.radius[i];
+      const Vec3 x = p.position[i] - disp;  // in the wall's own frame
+      const int f0 = wl.offset[k], f1 = wl.offset[k + 1];
+      if (const auto* plane = std::get_if<PlaneGeometry>(&wall.geometry)) {
+        const double d = plane->signed_distance(x);
+        if (d < R)
+          apply(i, -plane->normal, R - d, wl.history[f0]);
+        else
+          wl.history[f0] = ContactHistory{};
+      } else if (const auto* shell = std::get_if<ShellGeometry>(&wall.geometry)) {
+        const ShellGeometry::Closest cp = shell->closest(x);
+        if (cp.distance < R)
+          apply(i, cp.normal, R - cp.distance, wl.history[f0]);
+        else
+          wl.history[f0] = ContactHistory{};
+      } else {
+        hits.clear();
+        for (int f = f0; f < f1; ++f) {
+          MeshHit h;
+          h.triangle = wl.feature[f];
+          h.closest = mesh->closest_point(h.triangle, x);
+          h.distance = norm(x - h.closest.point);
+          hits.push_back(h);
+        }
+        resolve_mesh_contacts(*mesh, hits, R);
+        for (int f = f0; f < f1; ++f) {
+          const MeshHit& h = hits[f - f0];
+          if (!h.active) {
+            wl.history[f] = ContactHistory{};
+            continue;
+          }
+          Vec3 n;
+          if (h.distance > 0.0) {
+            n = (h.closest.point - x) * (1.0 / h.distance);
+          } else {  // centre on the surface: push along the facet normal
+            const auto& tv = mesh->triangle(h.triangle);
+            n = cross(mesh->vertex(tv[1]) - mesh->vertex(tv[0]),
+                      mesh->vertex(tv[2]) - mesh->vertex(tv[0]));
+            n *= 1.0 / norm(n);
+          }
+          apply(i, n, R - h.distance, wl.history[f]);
+        }
+      }
+    }
+    partial[t] = wall_force;
+    partial_contacts[t] = contacts;
+  }
+  wall.contact_force = {};
+  for (int t = 0; t < threads_; ++t) {
+    wall.contact_force += partial[t];
+    stats_.wall_contacts += partial_contacts[t];
+  }
+  stats_.max_overlap_ratio = std::max(stats_.max_overlap_ratio, max_ratio);
+}
+
+void World::compute_forces() {
+  stats_ = StepStats{};
+  dispatch_rolling(settings_.contact.rolling,
+                   [&]<class Rolling>() { compute_pair_forces<Rolling>(); });
+  Particles& p = particles_;
+  const int n = p.size();
+  const Vec3 g = settings_.gravity;
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (int i = 0; i < n; ++i) {
+    Vec3 f = p.frozen[i] ? Vec3{} : g * p.mass[i];
+    Vec3 tq;
+    for (int t = 0; t < threads_; ++t) {
+      f += force_buffers_[t][i];
+      tq += torque_buffers_[t][i];
+    }
+    p.force[i] = f;
+    p.torque[i] = tq;
+  }
+  for (int w = 0; w < wall_count(); ++w)
+    dispatch_rolling(settings_.contact.rolling,
+                     [&]<class Rolling>() { compute_wall_forces<Rolling>(w); });
+}
+
+}  // namespace repose

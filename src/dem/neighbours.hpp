@@ -1,0 +1,47 @@
+// Particle-particle neighbour list: uniform cell grid plus a Verlet skin. The list holds
+// every pair (i < j) closer than Ri + Rj + skin, as compressed rows by i, with the contact
+// history stored contiguously beside it and carried over when the list is rebuilt.
+// Rebuild only when some particle has moved more than half the skin since the last build.
+#pragma once
+
+#include <vector>
+
+#include "dem/contact/contact_state.hpp"
+#include "dem/particles.hpp"
+
+namespace repose {
+
+class NeighbourList {
+ public:
+  explicit NeighbourList(double skin = 0.0) : skin_(skin) {}
+
+  double skin() const { return skin_; }
+  void set_skin(double s) { skin_ = s; }
+
+  // Largest squared displacement of any particle since the last build.
+  double max_displacement2(const Particles& p) const;
+  bool needs_rebuild(const Particles& p) const;
+
+  // Rebuilds the list from the current positions; history of pairs still listed is kept.
+  void build(const Particles& p, int threads);
+
+  // Row of particle i: partners j > i in [row_begin(i), row_end(i)), ascending.
+  int row_begin(int i) const { return offset_[i]; }
+  int row_end(int i) const { return offset_[i + 1]; }
+  int partner(int k) const { return partner_[k]; }
+  ContactHistory& history(int k) { return history_[k]; }
+  const ContactHistory& history(int k) const { return history_[k]; }
+  int pair_count() const { return static_cast<int>(partner_.size()); }
+  long builds() const { return builds_; }
+
+ private:
+  double skin_;
+  std::vector<int> offset_{0}, partner_;
+  std::vector<ContactHistory> history_;
+  std::vector<Vec3> reference_;  // positions at the last build
+  long builds_ = 0;
+  // Cell grid scratch, kept to avoid reallocations.
+  std::vector<int> cell_start_, cell_items_, particle_cell_;
+};
+
+}  // namespace repose

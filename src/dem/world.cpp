@@ -1,0 +1,190 @@
+// World set-up, the velocity Verlet step, blow-up guards and diagnostics.
+#include "dem/world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <sstream>
+
+#include "dem/errors.hpp"
+
+namespace repose {
+
+World::World(MaterialTable materials, WorldSettings settings)
+    : materials_(std::move(materials)), settings_(std::move(settings)) {
+  set_threads(settings_.threads);
+}
+
+void World::set_threads(int threads) {
+  if (threads < 1 || threads > 1024)
+    throw InputError("key 'threads' = " + std::to_string(threads) +
+                     " is out of range; allowed [1, 1024]");
+  threads_ = settings_.threads = threads;
+  if (prepared_) {
+    force_buffers_.assign(threads_, std::vector<Vec3>(particles_.size()));
+    torque_buffers_.assign(threads_, std::vector<Vec3>(particles_.size()));
+  }
+}
+
+int World::add_wall(Wall w) {
+  if (w.material < 0 || w.material >= materials_.size())
+    throw InputError("wall '" + w.name + "' has no valid material");
+  walls_.push_back(std::move(w));
+  wall_lists_.emplace_back();
+  prepared_ = false;
+  return wall_count() - 1;
+}
+
+void World::build_pair_params() {
+  const int nm = materials_.size();
+  pair_params_.assign(nm * nm, PairParams{});
+  // Only the pairs that can meet must be defined: particle-particle and particle-wall.
+  std::set<int> particle_mats(particles_.material.begin(), particles_.material.end());
+  std::set<int> needed_walls;
+  for (const auto& w : walls_) needed_walls.insert(w.material);
+  auto fill = [&](int a, int b) {
+    const PairParams p =
+        make_pair_params(materials_.material(a), materials_.material(b), materials_.pair(a, b));
+    pair_params_[a * nm + b] = pair_params_[b * nm + a] = p;
+  };
+  for (int a : particle_mats) {
+    for (int b : particle_mats) fill(a, b);
+    for (int w : needed_walls) fill(a, w);
+  }
+}
+
+void World::prepare() {
+  const int n = particles_.size();
+  for (int i = 0; i < n; ++i)
+    if (!(particles_.radius[i] > 0.0) || !std::isfinite(particles_.radius[i]))
+      throw InputError("particle " + std::to_string(i) + ": radius " +
+                       std::to_string(particles_.radius[i]) +
+                       " is out of range; allowed (0, inf) m");
+  build_pair_params();
+
+  // Time step: the smallest particle of each material sets its bounds.
+  TimeStepInputs in;
+  in.impact_speed = settings_.impact_speed;
+  in.max_rayleigh_fraction = settings_.max_rayleigh_fraction;
+  for (int m = 0; m < materials_.size(); ++m) {
+    double rmin = INFINITY, mass = 0;
+    for (int i = 0; i < n; ++i)
+      if (particles_.material[i] == m && particles_.radius[i] < rmin)
+        rmin = particles_.radius[i], mass = particles_.mass[i];
+    if (std::isfinite(rmin)) in.particles.push_back({m, rmin, mass});
+  }
+  for (const auto& w : walls_) in.wall_materials.push_back(w.material);
+  warnings_.clear();
+  if (!in.particles.empty()) {
+    limits_ = repose::time_step_limits(materials_, in);
+    dt_ = settings_.time_step > 0.0 ? settings_.time_step : limits_.recommended;
+    warnings_ = check_time_step(dt_, limits_);
+  } else {
+    dt_ = settings_.time_step > 0.0 ? settings_.time_step : 1e-5;
+  }
+
+  double rmax = 0;
+  for (double r : particles_.radius) rmax = std::max(rmax, r);
+  neighbours_.set_skin(settings_.skin > 0.0 ? settings_.skin : 0.2 * rmax);
+  force_buffers_.assign(threads_, std::vector<Vec3>(n));
+  torque_buffers_.assign(threads_, std::vector<Vec3>(n));
+  for (auto& wl : wall_lists_) wl = WallCandidates{};
+  prepared_ = true;
+  update_lists(true);
+  compute_forces();
+}
+
+void World::update_lists(bool force_rebuild) {
+  const double half_skin2 = 0.25 * neighbours_.skin() * neighbours_.skin();
+  const bool particles_moved = force_rebuild || neighbours_.needs_rebuild(particles_);
+  if (particles_moved) neighbours_.build(particles_, threads_);
+  for (int w = 0; w < wall_count(); ++w) {
+    const WallCandidates& wl = wall_lists_[w];
+    if (particles_moved || !wl.built ||
+        norm2(walls_[w].displacement - wl.displacement_at_build) > half_skin2)
+      rebuild_wall_candidates(w);
+  }
+}
+
+void World::check_particles_after_drift() const {
+  const int n = particles_.size();
+  const Vec3 lo = settings_.domain_min, hi = settings_.domain_max;
+  int bad = std::numeric_limits<int>::max();
+#pragma omp parallel for schedule(static) num_threads(threads_) reduction(min : bad)
+  for (int i = 0; i < n; ++i) {
+    const Vec3& x = particles_.position[i];
+    const bool inside = x.x >= lo.x && x.x <= hi.x && x.y >= lo.y && x.y <= hi.y && x.z >= lo.z &&
+                        x.z <= hi.z;  // false for NaN too
+    if (!inside || !is_finite(particles_.velocity[i]) || !is_finite(particles_.omega[i]))
+      bad = std::min(bad, i);
+  }
+  if (bad == std::numeric_limits<int>::max()) return;
+  const Vec3& x = particles_.position[bad];
+  const Vec3& v = particles_.velocity[bad];
+  std::ostringstream m;
+  m << "particle " << bad << " at step " << steps_ << " (t = " << time_ << " s): ";
+  if (!is_finite(x) || !is_finite(v) || !is_finite(particles_.omega[bad]))
+    m << "position or velocity is no longer finite";
+  else
+    m << "left the domain [" << lo.x << ", " << hi.x << "] x [" << lo.y << ", " << hi.y << "] x ["
+      << lo.z << ", " << hi.z << "] m";
+  m << "; position (" << x.x << ", " << x.y << ", " << x.z << ") m, velocity (" << v.x << ", "
+    << v.y << ", " << v.z
+    << ") m/s. Largest overlap in the last step: " << stats_.max_overlap_ratio * 100
+    << " % of a radius. Likely cause: ";
+  if (steps_ < 100 || stats_.max_overlap_ratio > 0.05)
+    m << "particles overlapping at insertion (insert them without overlap) or a time step too "
+         "large for the contact stiffness";
+  else
+    m << "the time step " << dt_ << " s is too large for the contact stiffness (Rayleigh time "
+      << limits_.rayleigh << " s, recommended " << limits_.recommended
+      << " s), or a wall moving through the particles";
+  throw SimulationError(m.str());
+}
+
+void World::step() {
+  if (!prepared_ ||
+      static_cast<int>(force_buffers_.empty() ? 0 : force_buffers_[0].size()) != particles_.size())
+    prepare();
+  const int n = particles_.size();
+  const double h = 0.5 * dt_;
+  Particles& p = particles_;
+  // Half kick and drift (E24). Frozen particles have zero inverse mass and stay put.
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (int i = 0; i < n; ++i) {
+    p.velocity[i] += p.force[i] * (h * p.inv_mass[i]);
+    p.omega[i] += p.torque[i] * (h * p.inv_inertia[i]);
+    p.position[i] += p.velocity[i] * dt_;
+  }
+  for (auto& w : walls_) w.displacement += w.velocity * dt_;
+  time_ += dt_;
+  ++steps_;
+  check_particles_after_drift();
+  update_lists(false);
+  compute_forces();
+#pragma omp parallel for schedule(static) num_threads(threads_)
+  for (int i = 0; i < n; ++i) {
+    p.velocity[i] += p.force[i] * (h * p.inv_mass[i]);
+    p.omega[i] += p.torque[i] * (h * p.inv_inertia[i]);
+  }
+}
+
+double World::kinetic_energy() const {
+  double e = 0;
+  for (int i = 0; i < particles_.size(); ++i) {
+    if (particles_.frozen[i]) continue;
+    e += 0.5 * particles_.mass[i] * norm2(particles_.velocity[i]) +
+         0.5 / particles_.inv_inertia[i] * norm2(particles_.omega[i]);
+  }
+  return e;
+}
+
+double World::max_speed() const {
+  double v2 = 0;
+  for (int i = 0; i < particles_.size(); ++i)
+    if (!particles_.frozen[i]) v2 = std::max(v2, norm2(particles_.velocity[i]));
+  return std::sqrt(v2);
+}
+
+}  // namespace repose

@@ -1,0 +1,119 @@
+// The simulated world: particles, walls, materials and settings, advanced by step().
+// One step is velocity Verlet (physics.md E24): half kick, drift, move walls, update
+// neighbour lists when needed, compute contact forces and gravity, half kick.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "dem/contact/contact_law.hpp"
+#include "dem/material.hpp"
+#include "dem/neighbours.hpp"
+#include "dem/particles.hpp"
+#include "dem/timestep.hpp"
+#include "dem/walls/wall.hpp"
+
+namespace repose {
+
+struct WorldSettings {
+  double time_step = 0.0;  // s; 0 = automatic (TimeStepLimits::recommended)
+  Vec3 gravity{0.0, 0.0, -9.81};
+  double skin = 0.0;  // Verlet skin (m); 0 = 0.2 x the largest particle radius
+  int threads = 1;
+  // A particle leaving this box stops the run (a blow-up guard); default: no limit.
+  Vec3 domain_min{-1e3, -1e3, -1e3}, domain_max{1e3, 1e3, 1e3};
+  ContactOptions contact;
+  double impact_speed = 2.0;           // design impact speed for the Hertz time-step bound
+  double max_rayleigh_fraction = 1.0;  // a fixed step above this fraction of T_R is refused
+};
+
+// Particle-wall candidate list of one wall: for each candidate particle, a run of
+// features (triangles of a mesh; a single feature -1 for analytic walls) with history.
+struct WallCandidates {
+  std::vector<int> particle;  // ascending
+  std::vector<int> offset{0};
+  std::vector<int> feature;
+  std::vector<ContactHistory> history;
+  Vec3 displacement_at_build;
+  bool built = false;
+};
+
+struct StepStats {
+  long contacts = 0;  // particle-particle contacts with overlap > 0
+  long wall_contacts = 0;
+  double max_overlap_ratio = 0;  // max delta / R_min over all contacts
+};
+
+class World {
+ public:
+  World(MaterialTable materials, WorldSettings settings);
+
+  Particles& particles() { return particles_; }
+  const Particles& particles() const { return particles_; }
+  const MaterialTable& materials() const { return materials_; }
+  const WorldSettings& settings() const { return settings_; }
+
+  int add_wall(Wall w);
+  Wall& wall(int i) { return walls_[i]; }
+  const Wall& wall(int i) const { return walls_[i]; }
+  int wall_count() const { return static_cast<int>(walls_.size()); }
+
+  // Changes the number of OpenMP threads; the state is kept. Results are bit-identical for
+  // a given thread count, not across counts (sums are taken in a different order).
+  void set_threads(int threads);
+  int threads() const { return threads_; }
+
+  // Checks the inputs (pairs defined, time step safe), builds the lists and computes the
+  // first forces. Called by the first step(); call it early to see errors and warnings.
+  void prepare();
+  void step();
+  void run(long steps) {
+    for (long s = 0; s < steps; ++s) step();
+  }
+
+  double time() const { return time_; }
+  long step_count() const { return steps_; }
+  double dt() const { return dt_; }
+  const TimeStepLimits& time_step_limits() const { return limits_; }
+  const std::vector<std::string>& warnings() const { return warnings_; }
+  const StepStats& last_stats() const { return stats_; }
+  const NeighbourList& neighbours() const { return neighbours_; }
+  const WallCandidates& wall_candidates(int w) const { return wall_lists_[w]; }
+
+  // Diagnostics over moving (non-frozen) particles.
+  double kinetic_energy() const;  // translational + rotational (J)
+  double max_speed() const;       // largest |v| (m/s)
+
+ private:
+  MaterialTable materials_;
+  WorldSettings settings_;
+  Particles particles_;
+  std::vector<Wall> walls_;
+  std::vector<WallCandidates> wall_lists_;
+  NeighbourList neighbours_;
+  std::vector<PairParams> pair_params_;  // [mi * nmat + mj]
+  int threads_ = 1;
+  double dt_ = 0, time_ = 0;
+  long steps_ = 0;
+  bool prepared_ = false;
+  TimeStepLimits limits_;
+  std::vector<std::string> warnings_;
+  StepStats stats_;
+  // Per-thread force and torque buffers, summed in thread order (deterministic).
+  std::vector<std::vector<Vec3>> force_buffers_, torque_buffers_;
+
+  const PairParams& params(int mi, int mj) const {
+    return pair_params_[mi * materials_.size() + mj];
+  }
+  void build_pair_params();
+  void update_lists(bool force_rebuild);
+  void rebuild_wall_candidates(int w);
+  void compute_forces();
+  template <class Rolling>
+  void compute_pair_forces();
+  template <class Rolling>
+  void compute_wall_forces(int w);
+  void check_particles_after_drift() const;
+};
+
+}  // namespace repose

@@ -1,0 +1,37 @@
+// Ready-made scenes built from the study's materials: the demo drop into a steel cylinder,
+// and the dense settled bed used by the benchmark. Each returns a ready World.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "dem/world.hpp"
+
+namespace repose {
+
+struct DemoDropOptions {
+  int count = 400;            // pellets (d = 10 mm)
+  double restitution = 0.42;  // pellet-pellet pair of the study
+  double mu_s = 0.65, mu_r = 0.24;
+  std::string rolling = "epsd";
+  double time_step = 1.5e-5;  // s (the study's step)
+  int threads = 1;
+  std::uint64_t seed = 1;
+};
+
+// A few hundred pellets on a jittered lattice inside a steel cylinder (inner diameter
+// 0.10 m, height 0.30 m) standing on a steel plate at z = 0, dropped under gravity.
+World make_demo_drop(const DemoDropOptions& o);
+
+struct SettledBedOptions {
+  int count = 2000;           // pellets (d = 10 mm, study values)
+  double time_step = 1.5e-5;  // s
+  int threads = 1;
+  std::uint64_t seed = 1;
+};
+
+// Pellets on a jittered cubic lattice (spacing 1.02 d) in a square steel box whose height
+// is about half its width. Settle it (run it) before measuring a dense bed.
+World make_settled_bed(const SettledBedOptions& o);
+
+}  // namespace repose

@@ -1,0 +1,45 @@
+// A dense bed of pellets in a square steel box, the benchmark's workload.
+#include <cmath>
+#include <random>
+
+#include "dem/errors.hpp"
+#include "scenes/scenes.hpp"
+
+namespace repose {
+
+World make_settled_bed(const SettledBedOptions& o) {
+  if (o.count < 1 || o.count > 10000000)
+    throw InputError("key 'count' = " + std::to_string(o.count) +
+                     " is out of range; allowed [1, 10000000]");
+  const double d = 0.010, r = 0.5 * d, spacing = 1.02 * d;
+  // Width L and height L/2 hold the bed at the lattice's packing.
+  const int per_side = std::max(2, static_cast<int>(std::ceil(std::cbrt(2.0 * o.count))));
+  const double width = per_side * spacing;
+  WorldSettings s;
+  s.time_step = o.time_step;
+  s.threads = o.threads;
+  s.domain_min = {-width, -width, -0.1};
+  s.domain_max = {2 * width, 2 * width, 4 * width + 1.0};
+  World world(study::table(), s);
+  const int pellet = world.materials().id("pellet");
+  const int steel = world.materials().id("steel");
+  world.add_wall(make_plane_wall("floor", steel, {0, 0, 0}, {0, 0, 1}));
+  world.add_wall(make_plane_wall("x-", steel, {0, 0, 0}, {1, 0, 0}));
+  world.add_wall(make_plane_wall("x+", steel, {width, 0, 0}, {-1, 0, 0}));
+  world.add_wall(make_plane_wall("y-", steel, {0, 0, 0}, {0, 1, 0}));
+  world.add_wall(make_plane_wall("y+", steel, {0, width, 0}, {0, -1, 0}));
+  std::mt19937_64 rng(o.seed);
+  std::uniform_real_distribution<double> jitter(-0.008 * d, 0.008 * d);
+  int placed = 0;
+  for (int iz = 0; placed < o.count; ++iz)
+    for (int iy = 0; iy < per_side && placed < o.count; ++iy)
+      for (int ix = 0; ix < per_side && placed < o.count; ++ix) {
+        const Vec3 x{(ix + 0.5) * spacing + jitter(rng), (iy + 0.5) * spacing + jitter(rng),
+                     r + 0.01 * d + iz * spacing};
+        world.particles().add(x, r, 2284.0, pellet);
+        ++placed;
+      }
+  return world;
+}
+
+}  // namespace repose

@@ -1,0 +1,38 @@
+// Records a verification figure (test, quantity, expected, measured) so that the table in
+// docs/verification.md is written from what the tests really measured. Active only when
+// REPOSE_VERIFICATION_TABLE names a file; lines are appended as tab-separated values.
+#pragma once
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+namespace repose::testing {
+
+inline void record(const std::string& test, const std::string& quantity, double expected,
+                   double measured) {
+  const char* path = std::getenv("REPOSE_VERIFICATION_TABLE");
+  if (path == nullptr || *path == '\0') return;
+  if (FILE* f = std::fopen(path, "a")) {
+    const double err = expected != 0.0 ? (measured - expected) / std::fabs(expected) : measured;
+    std::fprintf(f, "%s\t%s\t%.6g\t%.6g\t%.3g\n", test.c_str(), quantity.c_str(), expected,
+                 measured, err);
+    std::fclose(f);
+  }
+}
+
+}  // namespace repose::testing
+
+#include <gtest/gtest.h>
+
+namespace repose::testing {
+
+// EXPECT_NEAR that also records the figure for the verification table.
+inline void expect_near_recorded(const std::string& test, const std::string& quantity,
+                                 double expected, double measured, double tolerance) {
+  record(test, quantity, expected, measured);
+  EXPECT_NEAR(measured, expected, tolerance) << test << ": " << quantity;
+}
+
+}  // namespace repose::testing
