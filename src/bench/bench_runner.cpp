@@ -28,6 +28,7 @@ std::vector<BenchRun> run_bed_benchmark(const BenchOptions& o) {
     if (o.verbose)
       std::printf("bed of %d pellets settled in %.1f s wall (max speed %.3g m/s)\n", n, settle_s,
                   settled.max_speed());
+    std::fflush(stdout);
     for (int t : o.threads) {
       World w = settled;
       w.set_threads(t);

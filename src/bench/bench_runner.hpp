@@ -12,7 +12,7 @@ struct BenchOptions {
   std::vector<int> sizes{2000, 20000};
   std::vector<int> threads{1, 2};
   long steps = 2000;          // timed steps per run
-  double settle_time = 0.15;  // s of settling before timing (not timed)
+  double settle_time = 0.4;  // s of settling before timing (not timed)
   double time_step = 1.5e-5;  // s
   bool verbose = true;
 };

@@ -30,8 +30,9 @@ struct SettledBedOptions {
   std::uint64_t seed = 1;
 };
 
-// Pellets on a jittered cubic lattice (spacing 1.02 d) in a square steel box whose height
-// is about half its width. Settle it (run it) before measuring a dense bed.
+// Pellets on a jittered cubic lattice (spacing 1.2 d) with random velocities in a square
+// steel box about twice as wide as the settled bed is high. Run it for ~0.4 s to get a
+// dense random bed.
 World make_settled_bed(const SettledBedOptions& o);
 
 }  // namespace repose

@@ -11,7 +11,7 @@ World make_settled_bed(const SettledBedOptions& o) {
   if (o.count < 1 || o.count > 10000000)
     throw InputError("key 'count' = " + std::to_string(o.count) +
                      " is out of range; allowed [1, 10000000]");
-  const double d = 0.010, r = 0.5 * d, spacing = 1.02 * d;
+  const double d = 0.010, r = 0.5 * d, spacing = 1.2 * d;
   // Width L and height L/2 hold the bed at the lattice's packing.
   const int per_side = std::max(2, static_cast<int>(std::ceil(std::cbrt(2.0 * o.count))));
   const double width = per_side * spacing;
@@ -29,14 +29,16 @@ World make_settled_bed(const SettledBedOptions& o) {
   world.add_wall(make_plane_wall("y-", steel, {0, 0, 0}, {0, 1, 0}));
   world.add_wall(make_plane_wall("y+", steel, {0, width, 0}, {0, -1, 0}));
   std::mt19937_64 rng(o.seed);
-  std::uniform_real_distribution<double> jitter(-0.008 * d, 0.008 * d);
+  // Jitter (at most 0.087 d per particle, so no overlaps) and random velocities make the
+  // lattice collapse into a random packing instead of standing as columns.
+  std::uniform_real_distribution<double> jitter(-0.05 * d, 0.05 * d), speed(-0.2, 0.2);
   int placed = 0;
   for (int iz = 0; placed < o.count; ++iz)
     for (int iy = 0; iy < per_side && placed < o.count; ++iy)
       for (int ix = 0; ix < per_side && placed < o.count; ++ix) {
         const Vec3 x{(ix + 0.5) * spacing + jitter(rng), (iy + 0.5) * spacing + jitter(rng),
-                     r + 0.01 * d + iz * spacing};
-        world.particles().add(x, r, 2284.0, pellet);
+                     r + 0.1 * d + iz * spacing + jitter(rng)};
+        world.particles().add(x, r, 2284.0, pellet, false, {speed(rng), speed(rng), speed(rng)});
         ++placed;
       }
   return world;

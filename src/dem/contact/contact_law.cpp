@@ -5,6 +5,25 @@
 
 namespace repose {
 
+NormalModel parse_normal_model(const std::string& name) {
+  if (name == "hertz") return NormalModel::hertz;
+  throw InputError("key 'contact.normal' = \"" + name + "\" is not a normal model; allowed: hertz");
+}
+
+DampingModel parse_damping_model(const std::string& name) {
+  if (name == "viscous") return DampingModel::viscous;
+  if (name == "none") return DampingModel::none;
+  throw InputError("key 'contact.damping' = \"" + name +
+                   "\" is not a damping model; allowed: viscous, none");
+}
+
+TangentialModel parse_tangential_model(const std::string& name) {
+  if (name == "mindlin") return TangentialModel::mindlin;
+  if (name == "none") return TangentialModel::none;
+  throw InputError("key 'contact.tangential' = \"" + name +
+                   "\" is not a tangential model; allowed: mindlin, none");
+}
+
 RollingModel parse_rolling_model(const std::string& name) {
   if (name == "none") return RollingModel::none;
   if (name == "cdt") return RollingModel::cdt;

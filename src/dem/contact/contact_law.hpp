@@ -14,13 +14,26 @@
 
 namespace repose {
 
+// Sub-model names as a scenario gives them (contact.normal, contact.damping,
+// contact.tangential, contact.rolling). Normal: "hertz". Damping: "viscous" (Hertz-Mindlin
+// from e) or "none". Tangential: "mindlin" (no-slip spring, Coulomb cap) or "none"
+// (frictionless). Rolling: "epsd", "epsd2", "cdt", "none".
+enum class NormalModel { hertz };
+enum class DampingModel { viscous, none };
+enum class TangentialModel { mindlin, none };
 enum class RollingModel { none, cdt, epsd, epsd2 };
 
-// Parses the scenario name of a rolling model; throws InputError naming contact.rolling.
+// Each parser throws InputError naming the key and the allowed names.
+NormalModel parse_normal_model(const std::string& name);
+DampingModel parse_damping_model(const std::string& name);
+TangentialModel parse_tangential_model(const std::string& name);
 RollingModel parse_rolling_model(const std::string& name);
 const char* rolling_model_name(RollingModel m);
 
 struct ContactOptions {
+  NormalModel normal = NormalModel::hertz;
+  DampingModel damping = DampingModel::viscous;
+  TangentialModel tangential_model = TangentialModel::mindlin;
   RollingModel rolling = RollingModel::epsd;
   bool limit_normal_force = false;  // clip Fn at 0 (LIGGGHTS limitForce); off as in physics.md
   TangentialOptions tangential;
@@ -42,8 +55,12 @@ struct ContactLaw {
                                 ContactHistory& h) {
     NormalForce fn;
     HertzNormal::apply(c, p, fn);
-    ViscousDamping::apply(c, p, o.limit_normal_force, fn);
-    const Vec3 ft = MindlinTangential::apply(c, p, fn, o.tangential, dt, h);
+    // The "none" variants are cheap, perfectly predicted branches; the rolling model is the
+    // only axis compiled per variant, because it is the one that differs in cost.
+    ViscousDamping::apply(c, p, o.damping == DampingModel::viscous, o.limit_normal_force, fn);
+    const Vec3 ft = o.tangential_model == TangentialModel::mindlin
+                        ? MindlinTangential::apply(c, p, fn, o.tangential, dt, h)
+                        : Vec3{};
     const Vec3 tr = Rolling::apply(c, p, fn, o.rolling_options, dt, h);
     // tau_i = r_i x F_t with r_i = arm_i n; tau_j = r_j x (-F_t) with r_j = -arm_j n.
     const Vec3 nxf = cross(c.n, ft);
