@@ -148,7 +148,7 @@ void World::compute_wall_forces(int w) {
           h.distance = norm(x - h.closest.point);
           hits.push_back(h);
         }
-        resolve_mesh_contacts(*mesh, hits, R);
+        resolve_mesh_contacts(*mesh, hits, x, R);
         for (int f = f0; f < f1; ++f) {
           const MeshHit& h = hits[f - f0];
           if (!h.active) {
@@ -156,13 +156,17 @@ void World::compute_wall_forces(int w) {
             continue;
           }
           Vec3 n;
-          if (h.distance > 0.0) {
+          if (h.distance > 1e-9 * R) {
             n = (h.closest.point - x) * (1.0 / h.distance);
-          } else {  // centre on the surface: push along the facet normal
+          } else {
+            // Centre (almost) on the surface: the direction is rounding noise. Push the
+            // particle back to the side it came from, judged by its velocity relative to
+            // the wall along the facet normal (a mesh is two-sided).
             const auto& tv = mesh->triangle(h.triangle);
             n = cross(mesh->vertex(tv[1]) - mesh->vertex(tv[0]),
                       mesh->vertex(tv[2]) - mesh->vertex(tv[0]));
             n *= 1.0 / norm(n);
+            if (dot(p.velocity[i] - vw, n) < 0.0) n = -n;
           }
           apply(i, n, R - h.distance, wl.history[f]);
         }

@@ -1,6 +1,6 @@
 // Unit tests for triangle-mesh walls: STL reading and its error messages, welding, the
-// closest point in each Voronoi region of a triangle, and the rule that keeps one contact per
-// touched feature (flat patches, concave corners, convex ridges and corners).
+// closest point in each Voronoi region of a triangle, and the tangent-plane rule that picks a
+// sphere's contacts (flat patches, concave corners and creases, convex ridges and corners).
 #include "dem/walls/triangle_mesh.hpp"
 
 #include <gtest/gtest.h>
@@ -403,11 +403,16 @@ std::vector<MeshHit> hits_for(const TriangleMesh& mesh, const Vec3& centre, doub
 
 std::vector<MeshHit> active_hits(const TriangleMesh& mesh, const Vec3& centre, double radius) {
   std::vector<MeshHit> hits = hits_for(mesh, centre, radius);
-  resolve_mesh_contacts(mesh, hits, radius);
+  resolve_mesh_contacts(mesh, hits, centre, radius);
   std::vector<MeshHit> active;
   std::copy_if(hits.begin(), hits.end(), std::back_inserter(active),
                [](const MeshHit& h) { return h.active; });
   return active;
+}
+
+int in_contact_count(const std::vector<MeshHit>& hits, double radius) {
+  return int(std::count_if(hits.begin(), hits.end(),
+                           [radius](const MeshHit& h) { return h.distance < radius; }));
 }
 
 TriangleList triangles_of(const TriangleMesh& mesh) {
@@ -427,6 +432,13 @@ TriangleList mapped(const TriangleMesh& flat, Map map) {
     for (Vec3& v : triangle) v = map(v.x, v.y);
   }
   return triangles;
+}
+
+Vec3 unit_normal(const TriangleMesh& mesh, int t) {
+  const auto& ids = mesh.triangle(t);
+  const Vec3 n =
+      cross(mesh.vertex(ids[1]) - mesh.vertex(ids[0]), mesh.vertex(ids[2]) - mesh.vertex(ids[0]));
+  return n * (1.0 / norm(n));
 }
 
 // Floor [0,1]^2 at z = 0 in 2 x 2 cells of two triangles each.
@@ -472,17 +484,64 @@ TEST(ResolveMeshContacts, SphereOverFaceNearEdgeGivesOneFaceContact) {
   expect_near(active[0].closest.point, {0.49, 0.25, 0});
 }
 
+// The case that broke the former rule (a face hit suppressed only the edges of its own
+// triangle): near a vertex of a flat fan, a triangle that touches the sphere only through an
+// edge it does not share with the touched face gave a second contact.
+TEST(ResolveMeshContacts, FlatFanNearVertexGivesOneFaceContact) {
+  for (const Vec3& centre : {Vec3{0.52, 0.51, 0.09}, Vec3{0.51, 0.52, 0.09}}) {
+    const auto hits = hits_for(floor_mesh(), centre, kRadius);
+    EXPECT_GE(std::count_if(hits.begin(), hits.end(),
+                            [](const MeshHit& h) {
+                              return h.closest.feature != MeshFeature::face && h.distance < kRadius;
+                            }),
+              3)
+        << "the fan's edges and vertex are within reach";
+    const auto active = active_hits(floor_mesh(), centre, kRadius);
+    ASSERT_EQ(active.size(), 1u) << centre.x << ", " << centre.y;
+    EXPECT_EQ(active[0].closest.feature, MeshFeature::face);
+    expect_near(active[0].closest.point, {centre.x, centre.y, 0});
+    EXPECT_NEAR(active[0].distance, 0.09, 1e-12);
+  }
+}
+
+// Anywhere above a flat patch, including exactly over edges and vertices, there is one
+// contact, straight below the centre: the sum of pushes never depends on the triangulation.
+TEST(ResolveMeshContacts, FlatPatchSweepAlwaysGivesOneContactStraightBelow) {
+  // Inexact coordinates (multiples of 0.1) so that rounding differs between triangles.
+  const TriangleMesh mesh = make_rectangle_mesh(0.1, 0.7, 0.3, 0.9, 0.1, 3, 3);
+  const double r = 0.15;
+  int checked = 0;
+  for (int i = 0; i <= 60; ++i) {
+    for (int j = 0; j <= 60; ++j) {
+      const double x = 0.1 + 0.01 * i, y = 0.3 + 0.01 * j;  // steps of 0.01 hit every vertex
+      for (double h : {0.0, 0.03, 0.149}) {
+        const Vec3 centre{x, y, 0.1 + h};
+        const auto active = active_hits(mesh, centre, r);
+        ASSERT_EQ(active.size(), 1u) << x << ", " << y << ", h = " << h;
+        expect_near(active[0].closest.point, {x, y, 0.1}, 1e-12);
+        EXPECT_NEAR(active[0].distance, h, 1e-12);
+        ++checked;
+      }
+    }
+  }
+  EXPECT_EQ(checked, 61 * 61 * 3);
+}
+
 TEST(ResolveMeshContacts, SphereOutOfReachHasNoContact) {
   EXPECT_TRUE(active_hits(floor_mesh(), {0.3, 0.2, 0.1}, kRadius).empty());  // exactly touching
   EXPECT_TRUE(active_hits(floor_mesh(), {1.2, 0.5, 0.0}, kRadius).empty());
 }
 
-TEST(ResolveMeshContacts, SphereInConcaveCornerTouchesBothFaces) {
-  // Floor z = 0 and wall x = 0 meeting along the y axis, sharing welded vertices there.
+// Floor z = 0 and wall x = 0 meeting along the y axis, sharing welded vertices there.
+TriangleMesh concave_corner_mesh() {
   TriangleList corner = triangles_of(floor_mesh());
   const TriangleList wall = mapped(floor_mesh(), [](double u, double v) { return Vec3{0, u, v}; });
   corner.insert(corner.end(), wall.begin(), wall.end());
-  const TriangleMesh mesh = TriangleMesh::from_triangles(corner);
+  return TriangleMesh::from_triangles(corner);
+}
+
+TEST(ResolveMeshContacts, SphereInConcaveCornerTouchesBothFaces) {
+  const TriangleMesh mesh = concave_corner_mesh();
   ASSERT_EQ(mesh.vertex_count(), 9 + 6);
 
   // Close enough that the corner line itself (0.085 away) is also within the radius.
@@ -493,6 +552,70 @@ TEST(ResolveMeshContacts, SphereInConcaveCornerTouchesBothFaces) {
     EXPECT_NEAR(hit.distance, 0.06, 1e-12);
   }
   expect_near(active[0].closest.point + active[1].closest.point, {0.06, 0.6, 0.06});
+
+  // Over a shared grid line of both faces: still one contact per face.
+  const auto on_lines = active_hits(mesh, {0.05, 0.5, 0.07}, kRadius);
+  ASSERT_EQ(on_lines.size(), 2u);
+  expect_near(on_lines[0].closest.point + on_lines[1].closest.point, {0.05, 1.0, 0.07});
+
+  // Touching the floor only (the wall is 0.12 away): one contact.
+  const auto floor_only = active_hits(mesh, {0.12, 0.3, 0.06}, kRadius);
+  ASSERT_EQ(floor_only.size(), 1u);
+  expect_near(floor_only[0].closest.point, {0.12, 0.3, 0});
+}
+
+TEST(ResolveMeshContacts, SphereInsideBoxCornerTouchesThreeFacesAndAtEdgeTwo) {
+  // The cube's triangles face outwards; the rule does not depend on orientation.
+  const TriangleMesh cube = TriangleMesh::from_triangles(unit_cube_triangles());
+  const auto corner = active_hits(cube, {0.05, 0.06, 0.07}, kRadius);
+  ASSERT_EQ(corner.size(), 3u);
+  double sum = 0;
+  for (const MeshHit& hit : corner) {
+    EXPECT_EQ(hit.closest.feature, MeshFeature::face);
+    sum += hit.distance;
+  }
+  EXPECT_NEAR(sum, 0.05 + 0.06 + 0.07, 1e-12);
+
+  const auto edge = active_hits(cube, {0.5, 0.06, 0.07}, kRadius);
+  ASSERT_EQ(edge.size(), 2u);
+  EXPECT_NEAR(edge[0].distance + edge[1].distance, 0.06 + 0.07, 1e-12);
+}
+
+// Two strips meeting along x = 1: z = 0 for x < 1 and rising at angle theta for x > 1.
+TriangleMesh crease_mesh(double theta) {
+  TriangleList strips = triangles_of(make_rectangle_mesh(0, 1, 0, 1, 0, 1, 1));
+  const TriangleList up = mapped(make_rectangle_mesh(1, 2, 0, 1, 0, 1, 1), [&](double x, double y) {
+    return Vec3{1 + (x - 1) * std::cos(theta), y, (x - 1) * std::sin(theta)};
+  });
+  strips.insert(strips.end(), up.begin(), up.end());
+  return TriangleMesh::from_triangles(strips);
+}
+
+TEST(ResolveMeshContacts, ConcaveCreaseCountsTwiceUnlessFlatterThanTolerance) {
+  // The centre sits 0.5 h theta before the crease, where both faces' closest points are
+  // inside the faces, so each face really is touched.
+  for (const double theta : {0.3, 0.1, 0.01}) {
+    const double h = 0.09;
+    const Vec3 centre{1 - 0.5 * h * theta, 0.5, h};
+    const auto active = active_hits(crease_mesh(theta), centre, kRadius);
+    ASSERT_EQ(active.size(), 2u) << "theta " << theta;
+    for (const MeshHit& hit : active) EXPECT_EQ(hit.closest.feature, MeshFeature::face);
+  }
+  // A crease of 1 mrad puts the second point only ~ h theta^2 / 2 = 4.5e-8 in front of the
+  // first plane, below 1e-5 R: it counts as flat (...but only the nearer one counts).
+  const double theta = 1e-3, h = 0.09;
+  const TriangleMesh mesh = crease_mesh(theta);
+  const Vec3 centre{1 - 0.5 * h * theta, 0.5, h};
+  const auto hits = hits_for(mesh, centre, kRadius);
+  ASSERT_EQ(in_contact_count(hits, kRadius), 2);  // both faces are touched...
+  for (const MeshHit& hit : hits) {
+    if (hit.distance < kRadius) {
+      EXPECT_EQ(hit.closest.feature, MeshFeature::face);
+    }
+  }
+  const auto active = active_hits(mesh, centre, kRadius);
+  ASSERT_EQ(active.size(), 1u);
+  EXPECT_EQ(active[0].closest.feature, MeshFeature::face);
 }
 
 // Roof with a ridge along y at x = 0.5, z = 0.5: slopes z = x and z = 1 - x.
@@ -513,15 +636,28 @@ TEST(ResolveMeshContacts, SphereOnConvexRidgeGivesOneEdgeContact) {
   for (const Vec3& centre : {Vec3{0.5, 0.3, 0.59}, Vec3{0.52, 0.3, 0.58}}) {
     const auto hits = hits_for(mesh, centre, kRadius);
     const auto active = active_hits(mesh, centre, kRadius);
-    EXPECT_GE(std::count_if(hits.begin(), hits.end(),
-                            [](const MeshHit& h) { return h.distance < kRadius; }),
-              2);
+    EXPECT_GE(in_contact_count(hits, kRadius), 2);
     ASSERT_EQ(active.size(), 1u);
     EXPECT_EQ(active[0].closest.feature, MeshFeature::edge);
     expect_near(mesh.vertex(active[0].closest.a) + mesh.vertex(active[0].closest.b),
                 {1.0, 0.5, 1.0});  // the ridge edge from y = 0 to y = 0.5
     expect_near(active[0].closest.point, {0.5, 0.3, 0.5});
   }
+}
+
+TEST(ResolveMeshContacts, SphereOverSlopeNearRidgeGivesOneFaceContact) {
+  // Over the left slope (normal (-1, 0, 1)/sqrt 2), 0.01 from the ridge along the slope.
+  const TriangleMesh mesh = roof_mesh();
+  const double s = 1 / std::sqrt(2.0), h = 0.08;
+  const Vec3 foot{0.5 - 0.01 * s, 0.3, 0.5 - 0.01 * s};
+  const Vec3 centre = foot + Vec3{-s, 0, s} * h;
+  const auto hits = hits_for(mesh, centre, kRadius);
+  EXPECT_GE(in_contact_count(hits, kRadius), 2);  // the right slope, through the ridge
+  const auto active = active_hits(mesh, centre, kRadius);
+  ASSERT_EQ(active.size(), 1u);
+  EXPECT_EQ(active[0].closest.feature, MeshFeature::face);
+  expect_near(active[0].closest.point, foot);
+  EXPECT_NEAR(active[0].distance, h, 1e-12);
 }
 
 TEST(ResolveMeshContacts, SphereOnConvexCubeEdgeAndCornerGivesOneContact) {
@@ -538,35 +674,136 @@ TEST(ResolveMeshContacts, SphereOnConvexCubeEdgeAndCornerGivesOneContact) {
   expect_near(on_corner[0].closest.point, {1, 1, 1});
 }
 
-TEST(ResolveMeshContacts, VertexIsDroppedWhenAKeptEdgeHasIt) {
-  // Hand-made hit list: an edge hit (0,1) and vertex hits of 1 from two triangles.
-  const TriangleMesh mesh =
-      TriangleMesh::from_triangles({{Vec3{0, 0, 0}, Vec3{1, 0, 0}, Vec3{0, 1, 0}},
-                                    {Vec3{1, 0, 0}, Vec3{2, 0, 1}, Vec3{2, 1, 0}}});
-  std::vector<MeshHit> hits(3);
-  hits[0].triangle = 0;
-  hits[0].closest = {Vec3{1, 0, 0}, MeshFeature::edge, 0, 1};
-  hits[1].triangle = 1;
-  hits[1].closest = {Vec3{1, 0, 0}, MeshFeature::vertex, 1, -1};
-  hits[2].triangle = 1;
-  hits[2].closest = {Vec3{1, 0, 0}, MeshFeature::vertex, 1, -1};
-  for (MeshHit& hit : hits) hit.distance = 0.05;
-  resolve_mesh_contacts(mesh, hits, kRadius);
-  EXPECT_TRUE(hits[0].active);
-  EXPECT_FALSE(hits[1].active);
-  EXPECT_FALSE(hits[2].active);
-
-  hits.erase(hits.begin());  // without the edge, the vertex counts once
-  resolve_mesh_contacts(mesh, hits, kRadius);
-  EXPECT_TRUE(hits[0].active);
-  EXPECT_FALSE(hits[1].active);
+// Around a convex body every position in reach gives exactly one contact, at the true
+// nearest point: random centres outside the unit cube, within 0.1 of it.
+TEST(ResolveMeshContacts, RandomCentresOutsideCubeGiveOneContactAtNearestPoint) {
+  const TriangleMesh cube = TriangleMesh::from_triangles(unit_cube_triangles());
+  std::mt19937 random(12345);
+  std::uniform_real_distribution<double> coordinate(-0.1, 1.1);
+  int checked = 0;
+  while (checked < 3000) {
+    const Vec3 centre{coordinate(random), coordinate(random), coordinate(random)};
+    const Vec3 nearest{std::clamp(centre.x, 0.0, 1.0), std::clamp(centre.y, 0.0, 1.0),
+                       std::clamp(centre.z, 0.0, 1.0)};
+    const double distance = norm(centre - nearest);
+    if (!(distance > 1e-6 && distance < 0.099)) continue;  // outside and in reach
+    const auto active = active_hits(cube, centre, kRadius);
+    ASSERT_EQ(active.size(), 1u) << centre.x << ", " << centre.y << ", " << centre.z;
+    expect_near(active[0].closest.point, nearest, 1e-12);
+    ++checked;
+  }
 }
 
-Vec3 unit_normal(const TriangleMesh& mesh, int t) {
-  const auto& ids = mesh.triangle(t);
-  const Vec3 n =
-      cross(mesh.vertex(ids[1]) - mesh.vertex(ids[0]), mesh.vertex(ids[2]) - mesh.vertex(ids[0]));
-  return n * (1.0 / norm(n));
+TEST(ResolveMeshContacts, TubeInsideGivesOneContactOnFacetAndTwoAtConcaveSeam) {
+  const int segments = 16;
+  const double r = 0.05, R = 0.01;
+  const TriangleMesh tube = make_tube_mesh(r, 0, 0.2, segments);
+  const double half = std::numbers::pi / segments;
+  // Against the middle of facet 0 (between angles 0 and 2 half), 0.5 mm of overlap.
+  const double apothem = r * std::cos(half);
+  const Vec3 mid{(apothem - R + 5e-4) * std::cos(half), (apothem - R + 5e-4) * std::sin(half), 0.1};
+  const auto facet = active_hits(tube, mid, R);
+  ASSERT_EQ(facet.size(), 1u);
+  EXPECT_NEAR(facet[0].distance, R - 5e-4, 1e-12);
+  // Against the seam at angle 0, close enough to touch both facets meeting there.
+  const Vec3 seam{r - 0.9 * R, 0, 0.1};
+  const auto both = active_hits(tube, seam, R);
+  ASSERT_EQ(both.size(), 2u);
+  for (const MeshHit& hit : both) EXPECT_EQ(hit.closest.feature, MeshFeature::face);
+  EXPECT_NEAR(both[0].distance, both[1].distance, 1e-12);  // symmetric about the seam
+}
+
+TEST(ResolveMeshContacts, CentreOnTheSurfaceUsesTheFacetNormal) {
+  const auto active = active_hits(floor_mesh(), {0.3, 0.2, 0.0}, kRadius);
+  ASSERT_EQ(active.size(), 1u);
+  EXPECT_NEAR(active[0].distance, 0.0, 1e-15);
+  const auto on_vertex = active_hits(floor_mesh(), {0.5, 0.5, 0.0}, kRadius);
+  ASSERT_EQ(on_vertex.size(), 1u);
+  EXPECT_EQ(on_vertex[0].closest.feature, MeshFeature::vertex);
+}
+
+// Hand-made hits on a flat mesh, all at the same distance with the same closest point.
+class HandMadeHits : public ::testing::Test {
+ protected:
+  const TriangleMesh mesh = floor_mesh();
+  const Vec3 centre{0.5, 0.5, 0.05};
+  MeshHit hit(int triangle, MeshFeature feature, int a, int b = -1, double distance = 0.05) {
+    MeshHit h;
+    h.triangle = triangle;
+    h.closest = {Vec3{0.5, 0.5, 0}, feature, a, b};
+    h.distance = distance;
+    h.active = true;  // stale flags must be cleared
+    return h;
+  }
+  std::vector<bool> resolve(std::vector<MeshHit> hits) {
+    resolve_mesh_contacts(mesh, hits, centre, kRadius);
+    std::vector<bool> active;
+    for (const MeshHit& h : hits) active.push_back(h.active);
+    return active;
+  }
+};
+
+TEST_F(HandMadeHits, IdenticalFeaturesCountOnceAndTiesGoToTheLowestTriangle) {
+  EXPECT_EQ(resolve({hit(5, MeshFeature::vertex, 4), hit(2, MeshFeature::vertex, 4),
+                     hit(3, MeshFeature::vertex, 4)}),
+            (std::vector<bool>{false, true, false}));
+  EXPECT_EQ(resolve({hit(6, MeshFeature::edge, 1, 4), hit(1, MeshFeature::edge, 1, 4)}),
+            (std::vector<bool>{false, true}));
+}
+
+TEST_F(HandMadeHits, TiesGoFaceBeforeEdgeBeforeVertex) {
+  EXPECT_EQ(resolve({hit(0, MeshFeature::vertex, 4), hit(7, MeshFeature::edge, 1, 4),
+                     hit(7, MeshFeature::face, 7)}),
+            (std::vector<bool>{false, false, true}));
+  EXPECT_EQ(resolve({hit(0, MeshFeature::vertex, 4), hit(7, MeshFeature::edge, 1, 4)}),
+            (std::vector<bool>{false, true}));
+}
+
+TEST_F(HandMadeHits, NearestWinsAndOnlyDistancesBelowTheRadiusCount) {
+  // A farther hit at the same point is on the nearer one's tangent plane.
+  EXPECT_EQ(resolve({hit(0, MeshFeature::face, 0, -1, 0.06), hit(3, MeshFeature::face, 3)}),
+            (std::vector<bool>{false, true}));
+  EXPECT_EQ(resolve({hit(0, MeshFeature::face, 0, -1, kRadius),
+                     hit(1, MeshFeature::face, 1, -1, std::nan(""))}),
+            (std::vector<bool>{false, false}));
+  EXPECT_TRUE(resolve({}).empty());
+}
+
+// The outcome depends on the hits, not on the order the caller lists them in, and the
+// caller's order is kept (it pairs hits with contact histories).
+TEST(ResolveMeshContacts, ResultDoesNotDependOnHitOrderAndOrderIsKept) {
+  const TriangleMesh cube = TriangleMesh::from_triangles(unit_cube_triangles());
+  const TriangleMesh corner = concave_corner_mesh();
+  struct Scene {
+    const TriangleMesh* mesh;
+    Vec3 centre;
+  };
+  std::mt19937 random(7);
+  for (const Scene& scene :
+       {Scene{&floor_mesh(), {0.52, 0.51, 0.09}}, Scene{&floor_mesh(), {0.5, 0.5, 0.05}},
+        Scene{&corner, {0.06, 0.5, 0.06}}, Scene{&cube, {0.05, 0.06, 0.07}},
+        Scene{&cube, {1.05, 1.05, 0.5}}}) {
+    std::vector<MeshHit> hits = hits_for(*scene.mesh, scene.centre, kRadius);
+    resolve_mesh_contacts(*scene.mesh, hits, scene.centre, kRadius);
+    std::vector<int> expected;
+    for (const MeshHit& h : hits)
+      if (h.active) expected.push_back(h.triangle);
+    ASSERT_FALSE(expected.empty());
+    for (int trial = 0; trial < 20; ++trial) {
+      std::shuffle(hits.begin(), hits.end(), random);
+      std::vector<int> order;
+      for (const MeshHit& h : hits) order.push_back(h.triangle);
+      resolve_mesh_contacts(*scene.mesh, hits, scene.centre, kRadius);
+      std::vector<int> kept, order_after;
+      for (const MeshHit& h : hits) {
+        order_after.push_back(h.triangle);
+        if (h.active) kept.push_back(h.triangle);
+      }
+      EXPECT_EQ(order_after, order);
+      std::sort(kept.begin(), kept.end());
+      EXPECT_EQ(kept, expected);
+    }
+  }
 }
 
 TEST(GeneratedMeshes, TubeHasVerticesOnRadiusAndInwardNormals) {

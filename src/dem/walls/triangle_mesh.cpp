@@ -1,5 +1,6 @@
 // Triangle-mesh walls: STL reading (ASCII and binary), vertex welding with a hash grid,
-// closest point on a triangle with the feature it lies on, the one-contact-per-feature rule,
+// closest point on a triangle with the feature it lies on, the tangent-plane rule that picks a
+// sphere's contacts,
 // and generated tube and rectangle meshes. The contract is in triangle_mesh.hpp.
 #include "dem/walls/triangle_mesh.hpp"
 
@@ -7,6 +8,7 @@
 #include <bit>
 #include <charconv>
 #include <cmath>
+#include <compare>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -33,6 +35,20 @@ constexpr double kCollinearTolerance = 1e-12;
 // it, a sphere exactly above a shared edge could be a "face" hit of both triangles and be
 // pushed twice. 1e-9 is far above rounding error and far below any physical length scale.
 constexpr double kFeatureSnap = 1e-9;
+
+// A hit counts only if its closest point is in front of the tangent plane of every nearer
+// kept hit by more than this fraction of the radius. A concave crease of angle theta puts the
+// second face's point d (1 - cos theta) ~ d theta^2 / 2 in front, so creases below about
+// 4.5 mrad (0.26 degrees) count as flat: harmless, since the nearest face then carries the
+// whole overlap. It is large enough to absorb the float32 rounding of the vertices of a
+// tilted flat STL surface (half a float32 ulp, up to 6e-8 |x|: 3e-8 m at 0.5 m from the
+// origin, against 5e-8 m for R = 5 mm), which would otherwise let a neighbour's shared
+// edge count as a second, nearly equal push.
+constexpr double kTangentPlaneTolerance = 1e-5;
+
+// A closest point nearer the centre than this fraction of the radius is rounding away from
+// the centre itself: its direction means nothing, and the facet normal is used instead.
+constexpr double kOnSurfaceFraction = 1e-9;
 
 // STL stores float32 coordinates, so vertices meant to coincide but written from separate
 // computations can differ at the 1e-7 relative level; weld at that fraction of the model size.
@@ -307,10 +323,6 @@ bool is_degenerate(const Vec3& a, const Vec3& b, const Vec3& c) {
   return norm(cross(b - a, c - a)) <= kCollinearTolerance * longest2;
 }
 
-bool has_vertex(const std::array<int, 3>& triangle, int v) {
-  return triangle[0] == v || triangle[1] == v || triangle[2] == v;
-}
-
 double gap_to_interval(double x, double lo, double hi) {
   return x < lo ? lo - x : (x > hi ? x - hi : 0.0);
 }
@@ -512,53 +524,70 @@ double TriangleMesh::box_distance2(int t, const Vec3& p) const {
   return dx * dx + dy * dy + dz * dz;
 }
 
-void resolve_mesh_contacts(const TriangleMesh& mesh, std::vector<MeshHit>& hits, double radius) {
-  const auto in_contact = [radius](const MeshHit& hit) { return hit.distance < radius; };
-  const auto is = [](const MeshHit& hit, MeshFeature feature) {
-    return hit.closest.feature == feature;
+void resolve_mesh_contacts(const TriangleMesh& mesh, std::vector<MeshHit>& hits, const Vec3& centre,
+                           double radius) {
+  const double front_tolerance = kTangentPlaneTolerance * radius;
+  for (MeshHit& hit : hits) hit.active = false;
+
+  // Hits are visited in the order of OrderKey without sorting (the caller's order must be
+  // kept and a scratch index would allocate): each round picks the smallest key above the
+  // previous one. The key is unique because it ends with the position, and the rounds are
+  // O(contacts x candidates), a few dozen operations in practice.
+  struct OrderKey {
+    double distance;
+    int feature_rank;  // face 0, edge 1, vertex 2
+    int triangle;
+    std::size_t index;
+    auto operator<=>(const OrderKey&) const = default;
   };
-  // A face hit that owns an edge or vertex suppresses it whether or not the face itself is in
-  // contact: the face is at least as close as any of its edges, so this only matters at
-  // rounding level, where suppressing is the safe side.
-  const auto face_owns = [&](int v0, int v1) {
-    for (const MeshHit& other : hits) {
-      if (!is(other, MeshFeature::face)) continue;
-      const std::array<int, 3>& triangle = mesh.triangle(other.triangle);
-      if (has_vertex(triangle, v0) && (v1 < 0 || has_vertex(triangle, v1))) return true;
-    }
-    return false;
+  const auto key_of = [&](std::size_t k) {
+    const MeshHit& hit = hits[k];
+    return OrderKey{hit.distance, static_cast<int>(hit.closest.feature), hit.triangle, k};
+  };
+  const auto same_feature = [](const MeshHit& u, const MeshHit& v) {
+    return u.closest.feature == v.closest.feature && u.closest.a == v.closest.a &&
+           u.closest.b == v.closest.b;
+  };
+  // Unit normal of the tangent plane of a kept hit, towards the sphere centre.
+  const auto plane_normal = [&](const MeshHit& hit) {
+    const Vec3 outward = centre - hit.closest.point;
+    const double length = norm(outward);
+    if (length > kOnSurfaceFraction * radius) return outward * (1.0 / length);
+    // Centre on the surface, where the direction is rounding noise: the facet normal, which
+    // points to the particle side.
+    const std::array<int, 3>& ids = mesh.triangle(hit.triangle);
+    const Vec3 n =
+        cross(mesh.vertex(ids[1]) - mesh.vertex(ids[0]), mesh.vertex(ids[2]) - mesh.vertex(ids[0]));
+    return n * (1.0 / norm(n));
   };
 
-  for (MeshHit& hit : hits) hit.active = is(hit, MeshFeature::face) && in_contact(hit);
-
-  for (std::size_t i = 0; i < hits.size(); ++i) {
-    MeshHit& hit = hits[i];
-    if (!is(hit, MeshFeature::edge) || !in_contact(hit)) continue;
-    if (face_owns(hit.closest.a, hit.closest.b)) continue;
-    bool already_kept = false;
-    for (std::size_t j = 0; j < i && !already_kept; ++j) {
-      already_kept = hits[j].active && is(hits[j], MeshFeature::edge) &&
-                     hits[j].closest.a == hit.closest.a && hits[j].closest.b == hit.closest.b;
+  bool first_round = true;
+  OrderKey previous{};
+  for (;;) {
+    std::size_t next = hits.size();
+    OrderKey next_key{};
+    for (std::size_t k = 0; k < hits.size(); ++k) {
+      if (!(hits[k].distance < radius)) continue;  // also skips a NaN distance
+      const OrderKey key = key_of(k);
+      if (!first_round && !(previous < key)) continue;
+      if (next == hits.size() || key < next_key) {
+        next = k;
+        next_key = key;
+      }
     }
-    hit.active = !already_kept;
-  }
+    if (next == hits.size()) break;
+    first_round = false;
+    previous = next_key;
 
-  for (std::size_t i = 0; i < hits.size(); ++i) {
-    MeshHit& hit = hits[i];
-    if (!is(hit, MeshFeature::vertex) || !in_contact(hit)) continue;
-    const int v = hit.closest.a;
-    if (face_owns(v, -1)) continue;
-    bool suppressed = false;
-    for (std::size_t j = 0; j < hits.size() && !suppressed; ++j) {
-      const MeshHit& other = hits[j];
-      if (!other.active) continue;
-      const bool kept_edge_has_it =
-          is(other, MeshFeature::edge) && (other.closest.a == v || other.closest.b == v);
-      const bool kept_earlier_vertex =
-          j < i && is(other, MeshFeature::vertex) && other.closest.a == v;
-      suppressed = kept_edge_has_it || kept_earlier_vertex;
+    MeshHit& candidate = hits[next];
+    bool keep = true;
+    for (std::size_t j = 0; j < hits.size() && keep; ++j) {
+      const MeshHit& kept = hits[j];
+      if (!kept.active) continue;
+      keep = !same_feature(kept, candidate) && dot(candidate.closest.point - kept.closest.point,
+                                                   plane_normal(kept)) > front_tolerance;
     }
-    hit.active = !suppressed;
+    candidate.active = keep;
   }
 }
 

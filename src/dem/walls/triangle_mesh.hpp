@@ -1,6 +1,6 @@
 // Triangle-mesh wall geometry: STL reading (ASCII and binary), vertex welding, closest
 // point on a triangle with the feature it lies on (face, edge, vertex), and the rule that
-// keeps one contact per touched feature so that a sphere on the shared edge of two
+// decides which of a sphere's hits count, so that a sphere on the shared edge of two
 // triangles, or on a flat patch of many, is not pushed twice.
 #pragma once
 
@@ -64,11 +64,25 @@ class TriangleMesh {
   Vec3 bbox_min_, bbox_max_;
 };
 
-// Given all hits of one sphere of radius `radius` with one mesh (closest point and distance
-// filled in), sets `active` on those that count: every face hit closer than radius; an edge
-// hit only if no triangle having a face hit owns that edge, and each edge once; a vertex hit
-// only if no face or kept edge hit touches that vertex, and each vertex once.
-void resolve_mesh_contacts(const TriangleMesh& mesh, std::vector<MeshHit>& hits, double radius);
+// Given all hits of one sphere (centre `centre`, radius `radius`, in mesh coordinates) with
+// one mesh, closest point and distance filled in, sets `active` on those that count:
+//  - only hits with distance < radius are considered, nearest first (ties: face before edge
+//    before vertex, then lower triangle index, then earlier in `hits`);
+//  - a hit is dropped if it names the same feature as a hit already kept (an edge or vertex
+//    seen by each triangle sharing it);
+//  - otherwise it is kept only if its closest point lies in front of the tangent plane of
+//    every hit already kept, by more than 1e-5 * radius. The tangent plane of a kept hit
+//    passes through its closest point with normal (centre - closest point) / distance (the
+//    facet normal if the centre is on the surface); "in front" is the sphere-centre side.
+// The nearest point of a flat patch, a convex ridge or a convex corner puts every other
+// closest point of the patch on or behind its tangent plane, so they give one contact, while
+// each face of a concave corner lies in front of the other's plane and gives its own. The
+// tolerance treats creases flatter than about 0.26 degrees as flat, and absorbs the float32
+// rounding of an STL surface's vertices as long as the radius exceeds about 0.6 % of their
+// distance from the origin. `hits` is not reordered (the caller pairs each hit with its
+// contact history) and nothing is allocated.
+void resolve_mesh_contacts(const TriangleMesh& mesh, std::vector<MeshHit>& hits, const Vec3& centre,
+                           double radius);
 
 // Meshed shapes for tests and examples: an open cylinder tube (inner radius r) from z0 to z1
 // with `segments` facets around, and a flat rectangle [x0,x1]x[y0,y1] at height z split in
