@@ -23,22 +23,23 @@ int thread_id() {
 
 }  // namespace
 
+// Runs inside the parallel region of compute_forces, on every thread (orphaned omp for).
 template <class Rolling>
-void World::compute_pair_forces() {
+void World::compute_pair_forces(int t, ThreadTotals& acc) {
   const Particles& p = particles_;
   const int n = p.size();
   const ContactOptions& opt = settings_.contact;
   long contacts = 0;
   double max_ratio = 0.0;
-#pragma omp parallel num_threads(threads_) reduction(+ : contacts) reduction(max : max_ratio)
   {
-    const int t = thread_id();
     Vec3* F = force_buffers_[t].data();
     Vec3* T = torque_buffers_[t].data();
     std::fill(F, F + n, Vec3{});
     std::fill(T, T + n, Vec3{});
-#pragma omp for schedule(static)
-    for (int i = 0; i < n; ++i) {
+    // Rows split so that each thread gets the same number of listed pairs (a settled pile
+    // has its contacts at the bottom, where the low indices often are).
+    const int row_lo = pair_row_split_[t], row_hi = pair_row_split_[t + 1];
+    for (int i = row_lo; i < row_hi; ++i) {
       const Vec3 xi = p.position[i], vi = p.velocity[i], wi = p.omega[i];
       const double Ri = p.radius[i];
       const int mi = p.material[i];
@@ -77,12 +78,13 @@ void World::compute_pair_forces() {
       }
     }
   }
-  stats_.contacts = contacts;
-  stats_.max_overlap_ratio = std::max(stats_.max_overlap_ratio, max_ratio);
+  acc.contacts += contacts;
+  acc.max_overlap_ratio = std::max(acc.max_overlap_ratio, max_ratio);
 }
 
+// Runs inside the parallel region of compute_forces, on every thread (orphaned omp for).
 template <class Rolling>
-void World::compute_wall_forces(int w) {
+void World::compute_wall_forces(int w, ThreadTotals& acc) {
   Particles& p = particles_;
   Wall& wall = walls_[w];
   WallCandidates& wl = wall_lists_[w];
@@ -92,12 +94,8 @@ void World::compute_wall_forces(int w) {
   const TriangleMesh* mesh = nullptr;
   if (auto* m = std::get_if<std::shared_ptr<const TriangleMesh>>(&wall.geometry)) mesh = m->get();
 
-  std::vector<Vec3> partial(threads_);
-  std::vector<long> partial_contacts(threads_, 0);
   double max_ratio = 0.0;
-#pragma omp parallel num_threads(threads_) reduction(max : max_ratio)
   {
-    const int t = thread_id();
     Vec3 wall_force;
     long contacts = 0;
     std::vector<MeshHit> hits;
@@ -172,38 +170,54 @@ void World::compute_wall_forces(int w) {
         }
       }
     }
-    partial[t] = wall_force;
-    partial_contacts[t] = contacts;
+    acc.wall_force[w] += wall_force;
+    acc.wall_contacts += contacts;
   }
-  wall.contact_force = {};
-  for (int t = 0; t < threads_; ++t) {
-    wall.contact_force += partial[t];
-    stats_.wall_contacts += partial_contacts[t];
-  }
-  stats_.max_overlap_ratio = std::max(stats_.max_overlap_ratio, max_ratio);
+  acc.max_overlap_ratio = std::max(acc.max_overlap_ratio, max_ratio);
 }
 
-void World::compute_forces() {
-  stats_ = StepStats{};
-  dispatch_rolling(settings_.contact.rolling,
-                   [&]<class Rolling>() { compute_pair_forces<Rolling>(); });
+// One parallel region per step for all contact work: pairs into per-thread buffers, the
+// ordered sum of the buffers plus gravity, then each wall (barriers between the stages,
+// since walls add to the summed forces).
+template <class Rolling>
+void World::compute_forces_with() {
   Particles& p = particles_;
   const int n = p.size();
   const Vec3 g = settings_.gravity;
-#pragma omp parallel for schedule(static) num_threads(threads_)
-  for (int i = 0; i < n; ++i) {
-    Vec3 f = p.frozen[i] ? Vec3{} : g * p.mass[i];
-    Vec3 tq;
-    for (int t = 0; t < threads_; ++t) {
-      f += force_buffers_[t][i];
-      tq += torque_buffers_[t][i];
+  for (auto& acc : thread_totals_) acc.reset(wall_count());
+#pragma omp parallel num_threads(threads_)
+  {
+    const int t = thread_id();
+    ThreadTotals& acc = thread_totals_[t];
+    compute_pair_forces<Rolling>(t, acc);
+#pragma omp barrier
+#pragma omp for schedule(static)
+    for (int i = 0; i < n; ++i) {
+      Vec3 f = p.frozen[i] ? Vec3{} : g * p.mass[i];
+      Vec3 tq;
+      for (int b = 0; b < threads_; ++b) {
+        f += force_buffers_[b][i];
+        tq += torque_buffers_[b][i];
+      }
+      p.force[i] = f;
+      p.torque[i] = tq;
     }
-    p.force[i] = f;
-    p.torque[i] = tq;
+    for (int w = 0; w < wall_count(); ++w) compute_wall_forces<Rolling>(w, acc);
   }
-  for (int w = 0; w < wall_count(); ++w)
-    dispatch_rolling(settings_.contact.rolling,
-                     [&]<class Rolling>() { compute_wall_forces<Rolling>(w); });
+  stats_ = StepStats{};
+  for (auto& w : walls_) w.contact_force = {};
+  for (const auto& acc : thread_totals_) {  // thread order: deterministic
+    stats_.contacts += acc.contacts;
+    stats_.wall_contacts += acc.wall_contacts;
+    stats_.max_overlap_ratio = std::max(stats_.max_overlap_ratio, acc.max_overlap_ratio);
+    for (int w = 0; w < wall_count(); ++w) walls_[w].contact_force += acc.wall_force[w];
+  }
+}
+
+void World::compute_forces() {
+  if (static_cast<int>(thread_totals_.size()) != threads_) thread_totals_.resize(threads_);
+  dispatch_rolling(settings_.contact.rolling,
+                   [&]<class Rolling>() { compute_forces_with<Rolling>(); });
 }
 
 }  // namespace repose

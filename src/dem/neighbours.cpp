@@ -19,7 +19,7 @@ double NeighbourList::max_displacement2(const Particles& p) const {
 }
 
 bool NeighbourList::needs_rebuild(const Particles& p) const {
-  return max_displacement2(p) > 0.25 * skin_ * skin_;
+  return exceeds_half_skin(max_displacement2(p));
 }
 
 void NeighbourList::build(const Particles& p, int threads) {

@@ -21,6 +21,11 @@ class NeighbourList {
   // Largest squared displacement of any particle since the last build.
   double max_displacement2(const Particles& p) const;
   bool needs_rebuild(const Particles& p) const;
+  bool exceeds_half_skin(double max_displacement2) const {
+    return max_displacement2 > 0.25 * skin_ * skin_;
+  }
+  // Positions at the last build (empty before the first).
+  const std::vector<Vec3>& reference_positions() const { return reference_; }
 
   // Rebuilds the list from the current positions; history of pairs still listed is kept.
   void build(const Particles& p, int threads);

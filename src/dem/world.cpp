@@ -22,6 +22,7 @@ void World::set_threads(int threads) {
                      " is out of range; allowed [1, 1024]");
   threads_ = settings_.threads = threads;
   if (prepared_) {
+    split_pair_rows();
     force_buffers_.assign(threads_, std::vector<Vec3>(particles_.size()));
     torque_buffers_.assign(threads_, std::vector<Vec3>(particles_.size()));
   }
@@ -95,10 +96,14 @@ void World::prepare() {
   compute_forces();
 }
 
-void World::update_lists(bool force_rebuild) {
+void World::update_lists(bool force_rebuild, double max_displacement2) {
   const double half_skin2 = 0.25 * neighbours_.skin() * neighbours_.skin();
-  const bool particles_moved = force_rebuild || neighbours_.needs_rebuild(particles_);
-  if (particles_moved) neighbours_.build(particles_, threads_);
+  if (max_displacement2 < 0.0) max_displacement2 = neighbours_.max_displacement2(particles_);
+  const bool particles_moved = force_rebuild || neighbours_.exceeds_half_skin(max_displacement2);
+  if (particles_moved) {
+    neighbours_.build(particles_, threads_);
+    split_pair_rows();
+  }
   for (int w = 0; w < wall_count(); ++w) {
     const WallCandidates& wl = wall_lists_[w];
     if (particles_moved || !wl.built ||
@@ -107,19 +112,21 @@ void World::update_lists(bool force_rebuild) {
   }
 }
 
-void World::check_particles_after_drift() const {
+void World::split_pair_rows() {
   const int n = particles_.size();
-  const Vec3 lo = settings_.domain_min, hi = settings_.domain_max;
-  int bad = std::numeric_limits<int>::max();
-#pragma omp parallel for schedule(static) num_threads(threads_) reduction(min : bad)
-  for (int i = 0; i < n; ++i) {
-    const Vec3& x = particles_.position[i];
-    const bool inside = x.x >= lo.x && x.x <= hi.x && x.y >= lo.y && x.y <= hi.y && x.z >= lo.z &&
-                        x.z <= hi.z;  // false for NaN too
-    if (!inside || !is_finite(particles_.velocity[i]) || !is_finite(particles_.omega[i]))
-      bad = std::min(bad, i);
+  const long pairs = neighbours_.pair_count();
+  pair_row_split_.assign(threads_ + 1, n);
+  pair_row_split_[0] = 0;
+  int i = 0;
+  for (int t = 1; t < threads_; ++t) {
+    const long target = pairs * t / threads_;
+    while (i < n && neighbours_.row_begin(i) < target) ++i;
+    pair_row_split_[t] = i;
   }
-  if (bad == std::numeric_limits<int>::max()) return;
+}
+
+void World::report_bad_particle(int bad) const {
+  const Vec3 lo = settings_.domain_min, hi = settings_.domain_max;
   const Vec3& x = particles_.position[bad];
   const Vec3& v = particles_.velocity[bad];
   std::ostringstream m;
@@ -150,18 +157,32 @@ void World::step() {
   const int n = particles_.size();
   const double h = 0.5 * dt_;
   Particles& p = particles_;
-  // Half kick and drift (E24). Frozen particles have zero inverse mass and stay put.
-#pragma omp parallel for schedule(static) num_threads(threads_)
+  // Half kick and drift (E24), fused with the blow-up guard and the largest displacement
+  // since the last neighbour build. Frozen particles have zero inverse mass and stay put.
+  const Vec3 lo = settings_.domain_min, hi = settings_.domain_max;
+  const std::vector<Vec3>& ref = neighbours_.reference_positions();
+  const bool have_ref = static_cast<int>(ref.size()) == n;
+  int bad = std::numeric_limits<int>::max();
+  double max_d2 = have_ref ? 0.0 : INFINITY;
+#pragma omp parallel for schedule(static) num_threads(threads_) reduction(min    \
+                                                                          : bad) \
+    reduction(max                                                                \
+              : max_d2)
   for (int i = 0; i < n; ++i) {
     p.velocity[i] += p.force[i] * (h * p.inv_mass[i]);
     p.omega[i] += p.torque[i] * (h * p.inv_inertia[i]);
     p.position[i] += p.velocity[i] * dt_;
+    const Vec3& x = p.position[i];
+    const bool inside = x.x >= lo.x && x.x <= hi.x && x.y >= lo.y && x.y <= hi.y && x.z >= lo.z &&
+                        x.z <= hi.z;  // false for NaN too
+    if (!inside || !is_finite(p.velocity[i]) || !is_finite(p.omega[i])) bad = std::min(bad, i);
+    if (have_ref) max_d2 = std::max(max_d2, norm2(x - ref[i]));
   }
   for (auto& w : walls_) w.displacement += w.velocity * dt_;
   time_ += dt_;
   ++steps_;
-  check_particles_after_drift();
-  update_lists(false);
+  if (bad != std::numeric_limits<int>::max()) report_bad_particle(bad);
+  update_lists(false, max_d2);
   compute_forces();
 #pragma omp parallel for schedule(static) num_threads(threads_)
   for (int i = 0; i < n; ++i) {

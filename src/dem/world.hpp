@@ -101,19 +101,36 @@ class World {
   StepStats stats_;
   // Per-thread force and torque buffers, summed in thread order (deterministic).
   std::vector<std::vector<Vec3>> force_buffers_, torque_buffers_;
+  // Per-thread tallies of one force computation, summed in thread order.
+  struct ThreadTotals {
+    long contacts = 0, wall_contacts = 0;
+    double max_overlap_ratio = 0;
+    std::vector<Vec3> wall_force;
+    void reset(int walls) {
+      contacts = wall_contacts = 0;
+      max_overlap_ratio = 0;
+      wall_force.assign(walls, Vec3{});
+    }
+  };
+  std::vector<ThreadTotals> thread_totals_;
+  std::vector<int> pair_row_split_;  // rows [split[t], split[t+1]) go to thread t
+  void split_pair_rows();
 
   const PairParams& params(int mi, int mj) const {
     return pair_params_[mi * materials_.size() + mj];
   }
   void build_pair_params();
-  void update_lists(bool force_rebuild);
+  // Rebuilds the neighbour and wall lists when needed; max_displacement2 < 0: compute it.
+  void update_lists(bool force_rebuild, double max_displacement2 = -1.0);
   void rebuild_wall_candidates(int w);
   void compute_forces();
   template <class Rolling>
-  void compute_pair_forces();
+  void compute_forces_with();
   template <class Rolling>
-  void compute_wall_forces(int w);
-  void check_particles_after_drift() const;
+  void compute_pair_forces(int thread, ThreadTotals& acc);
+  template <class Rolling>
+  void compute_wall_forces(int w, ThreadTotals& acc);
+  void report_bad_particle(int i) const;
 };
 
 }  // namespace repose
