@@ -28,55 +28,70 @@ template <class Rolling>
 void World::compute_pair_forces(int t, ThreadTotals& acc) {
   const Particles& p = particles_;
   const int n = p.size();
-  const ContactOptions& opt = settings_.contact;
+  const ContactOptions opt = settings_.contact;
+  const double dt = dt_;
+  // Local restrict pointers: the force stores below cannot alias the inputs, which lets the
+  // compiler keep the particle arrays' addresses in registers.
+  const Vec3* __restrict x = p.position.data();
+  const Vec3* __restrict v = p.velocity.data();
+  const Vec3* __restrict w = p.omega.data();
+  const double* __restrict radius = p.radius.data();
+  const double* __restrict inv_mass = p.inv_mass.data();
+  const double* __restrict inv_roll = p.inv_roll_inertia.data();
+  const int* __restrict material = p.material.data();
+  const int* __restrict offset = neighbours_.offsets();
+  const int* __restrict partner = neighbours_.partners();
+  ContactHistory* __restrict history = neighbours_.histories();
+  const PairParams* __restrict pair = pair_params_.data();
+  const int nmat = materials_.size();
+  Vec3* __restrict F = force_buffers_[t].data();
+  Vec3* __restrict T = torque_buffers_[t].data();
+  std::fill(F, F + n, Vec3{});
+  std::fill(T, T + n, Vec3{});
   long contacts = 0;
   double max_ratio = 0.0;
-  {
-    Vec3* F = force_buffers_[t].data();
-    Vec3* T = torque_buffers_[t].data();
-    std::fill(F, F + n, Vec3{});
-    std::fill(T, T + n, Vec3{});
-    // Rows split so that each thread gets the same number of listed pairs (a settled pile
-    // has its contacts at the bottom, where the low indices often are).
-    const int row_lo = pair_row_split_[t], row_hi = pair_row_split_[t + 1];
-    for (int i = row_lo; i < row_hi; ++i) {
-      const Vec3 xi = p.position[i], vi = p.velocity[i], wi = p.omega[i];
-      const double Ri = p.radius[i];
-      const int mi = p.material[i];
-      for (int k = neighbours_.row_begin(i); k < neighbours_.row_end(i); ++k) {
-        const int j = neighbours_.partner(k);
-        ContactHistory& hist = neighbours_.history(k);
-        const Vec3 d = p.position[j] - xi;
-        const double Rj = p.radius[j];
-        const double rsum = Ri + Rj;
-        const double dist2 = norm2(d);
-        if (dist2 >= rsum * rsum) {
-          hist = ContactHistory{};  // an open contact forgets its history
-          continue;
-        }
-        const double dist = std::sqrt(dist2);
-        ContactFrame c;
-        c.n = dist > 0.0 ? d * (1.0 / dist) : Vec3{0.0, 0.0, 1.0};
-        c.overlap = rsum - dist;
-        c.R_eff = Ri * Rj / rsum;
-        c.m_eff = 1.0 / (p.inv_mass[i] + p.inv_mass[j]);
-        c.I_roll = 1.0 / (p.inv_roll_inertia[i] + p.inv_roll_inertia[j]);
-        const double arm_i = Ri - 0.5 * c.overlap, arm_j = Rj - 0.5 * c.overlap;
-        const Vec3 wj = p.omega[j];
-        // (E0) with r_i = arm_i n, r_j = -arm_j n.
-        c.v_rel = vi - p.velocity[j] + cross(wi * arm_i + wj * arm_j, c.n);
-        c.omega_rel = wi - wj;
-        c.omega_sum = wi + wj;
-        const ContactResult r = ContactLaw<Rolling>::evaluate(
-            c, arm_i, arm_j, params(mi, p.material[j]), opt, dt_, hist);
-        F[i] += r.force_i;
-        F[j] -= r.force_i;
-        T[i] += r.torque_i;
-        T[j] += r.torque_j;
-        ++contacts;
-        max_ratio = std::max(max_ratio, c.overlap / std::min(Ri, Rj));
+  // Rows split so that each thread gets the same number of listed pairs (a settled pile
+  // has its contacts at the bottom, where the low indices often are).
+  const int row_lo = pair_row_split_[t], row_hi = pair_row_split_[t + 1];
+  for (int i = row_lo; i < row_hi; ++i) {
+    const Vec3 xi = x[i], vi = v[i], wi = w[i];
+    const double Ri = radius[i];
+    const PairParams* pair_row = pair + material[i] * nmat;
+    Vec3 Fi, Ti;  // accumulated here, stored once per row
+    for (int k = offset[i]; k < offset[i + 1]; ++k) {
+      const int j = partner[k];
+      const Vec3 d = x[j] - xi;
+      const double Rj = radius[j];
+      const double rsum = Ri + Rj;
+      const double dist2 = norm2(d);
+      if (dist2 >= rsum * rsum) {
+        history[k] = ContactHistory{};  // an open contact forgets its history
+        continue;
       }
+      const double dist = std::sqrt(dist2);
+      ContactFrame c;
+      c.n = dist > 0.0 ? d * (1.0 / dist) : Vec3{0.0, 0.0, 1.0};
+      c.overlap = rsum - dist;
+      c.R_eff = Ri * Rj / rsum;
+      c.m_eff = 1.0 / (inv_mass[i] + inv_mass[j]);
+      c.I_roll = 1.0 / (inv_roll[i] + inv_roll[j]);
+      const double arm_i = Ri - 0.5 * c.overlap, arm_j = Rj - 0.5 * c.overlap;
+      const Vec3 wj = w[j];
+      // (E0) with r_i = arm_i n, r_j = -arm_j n.
+      c.v_rel = vi - v[j] + cross(wi * arm_i + wj * arm_j, c.n);
+      c.omega_rel = wi - wj;
+      c.omega_sum = wi + wj;
+      const ContactResult r = ContactLaw<Rolling>::evaluate(c, arm_i, arm_j, pair_row[material[j]],
+                                                            opt, dt, history[k]);
+      Fi += r.force_i;
+      F[j] -= r.force_i;
+      Ti += r.torque_i;
+      T[j] += r.torque_j;
+      ++contacts;
+      max_ratio = std::max(max_ratio, c.overlap / std::min(Ri, Rj));
     }
+    F[i] += Fi;
+    T[i] += Ti;
   }
   acc.contacts += contacts;
   acc.max_overlap_ratio = std::max(acc.max_overlap_ratio, max_ratio);

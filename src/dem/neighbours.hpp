@@ -36,6 +36,10 @@ class NeighbourList {
   int partner(int k) const { return partner_[k]; }
   ContactHistory& history(int k) { return history_[k]; }
   const ContactHistory& history(int k) const { return history_[k]; }
+  // Raw arrays for the hot loop (rows as offsets into partners and histories).
+  const int* offsets() const { return offset_.data(); }
+  const int* partners() const { return partner_.data(); }
+  ContactHistory* histories() { return history_.data(); }
   int pair_count() const { return static_cast<int>(partner_.size()); }
   long builds() const { return builds_; }
 
