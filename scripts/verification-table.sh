@@ -15,7 +15,9 @@ REPOSE_VERIFICATION_TABLE="$table" "./$BUILD_DIR/verification_tests" > /dev/null
   echo
   echo "| test | quantity | expected | measured | rel. error |"
   echo "|---|---|---|---|---|"
-  awk -F'\t' '{ printf "| %s | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5 }' "$table"
+  # A "|" inside a name would split the markdown cell: escape it.
+  awk -F'\t' '{ for (k = 1; k <= NF; ++k) gsub(/\|/, "\\|", $k);
+                printf "| %s | %s | %s | %s | %s |\n", $1, $2, $3, $4, $5 }' "$table"
 } > docs/verification.md.tmp
 mv docs/verification.md.tmp docs/verification.md
 echo "wrote docs/verification.md ($(wc -l < "$table") figures)"
