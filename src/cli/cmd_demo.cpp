@@ -11,7 +11,7 @@ namespace repose::cli {
 
 void register_demo(CLI::App& app) {
   auto o = std::make_shared<DemoDropOptions>();
-  auto sim_time = std::make_shared<double>(1.0);
+  auto sim_time = std::make_shared<double>(2.0);
   CLI::App* c = app.add_subcommand(
       "demo", "Drop pellets into a steel cylinder and let them settle (engine demo)");
   c->add_option("--count", o->count, "number of pellets (d 10 mm)")->capture_default_str();
@@ -37,7 +37,7 @@ void register_demo(CLI::App& app) {
     const auto t0 = std::chrono::steady_clock::now();
     for (long s = 1; s <= steps; ++s) {
       world.step();
-      if (s % report == 0 || s == steps) {
+      if (s % report == 0) {
         const double wall =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         std::printf(
