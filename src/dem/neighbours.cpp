@@ -80,7 +80,8 @@ void NeighbourList::build(const Particles& p, int threads) {
   std::vector<int> old_offset = std::move(offset_);
   std::vector<int> old_partner = std::move(partner_);
   std::vector<ContactHistory> old_history = std::move(history_);
-  const bool have_old = static_cast<int>(old_offset.size()) == n + 1;
+  // Particles appended since the last build have no old rows; the others keep their index.
+  const int old_rows = std::min(n, static_cast<int>(old_offset.size()) - 1);
 
   int nthreads = 1;
 #ifdef _OPENMP
@@ -144,9 +145,9 @@ void NeighbourList::build(const Particles& p, int threads) {
 
   // Carry history: rows of the old and new lists are both sorted, so merge them.
   history_.assign(partner_.size(), ContactHistory{});
-  if (have_old) {
+  if (old_rows > 0) {
 #pragma omp parallel for schedule(static) num_threads(nthreads)
-    for (int i = 0; i < n; ++i) {
+    for (int i = 0; i < old_rows; ++i) {
       int k_old = old_offset[i];
       const int end_old = old_offset[i + 1];
       for (int k = offset_[i]; k < offset_[i + 1] && k_old < end_old; ++k) {

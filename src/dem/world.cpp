@@ -90,7 +90,8 @@ void World::prepare() {
   neighbours_.set_skin(settings_.skin > 0.0 ? settings_.skin : 0.2 * rmax);
   force_buffers_.assign(threads_, std::vector<Vec3>(n));
   torque_buffers_.assign(threads_, std::vector<Vec3>(n));
-  for (auto& wl : wall_lists_) wl = WallCandidates{};
+  // Lists are rebuilt, not reset: contacts of particles that were already there (appended
+  // particles keep the indices of the old ones) keep their history.
   prepared_ = true;
   update_lists(true);
   compute_forces();

@@ -142,6 +142,14 @@ TEST(Neighbours, HistorySurvivesRebuilds) {
     last = h;
   }
   EXPECT_GT(w.neighbours().builds() - builds0, 50);
+  // Appending a particle re-prepares the world; the existing contact keeps its spring.
+  w.particles().add({0.5, 0.5, 0.5}, 0.005, 2284.0, pellet);
+  w.particles().velocity[1] = {0, 1e-4, 0};
+  w.particles().omega[1] = {};
+  w.step();
+  const double after_append = norm(w.neighbours().history(w.neighbours().row_begin(0)).tangential);
+  EXPECT_GT(after_append, last);
+  last = after_append;
   // The spring carries most of the imposed shear 1e-6 m (the torque half-kick spins the
   // sphere a little each step, so not all of it).
   EXPECT_GT(last, 0.5e-6);
