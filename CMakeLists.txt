@@ -14,29 +14,17 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 
 # The engine and toolkit library: usable without the command line.
-add_library(repose_lib
-  src/dem/material.cpp
-  src/dem/contact/contact_law.cpp
-  src/dem/neighbours.cpp
-  src/dem/timestep.cpp
-  src/dem/world.cpp
-  src/dem/contact_forces.cpp
-  src/dem/wall_candidates.cpp
-  src/dem/walls/triangle_mesh.cpp
-  src/scenes/demo_drop.cpp
-  src/scenes/settled_bed.cpp
-  src/bench/bench_runner.cpp
-  src/io/atomic_file.cpp
-)
+# Every .cpp under src/ except the command line belongs to the library (globbed so that a
+# new small file needs no edit here).
+file(GLOB_RECURSE REPOSE_LIB_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+list(FILTER REPOSE_LIB_SOURCES EXCLUDE REGEX "/src/cli/")
+add_library(repose_lib ${REPOSE_LIB_SOURCES})
 target_include_directories(repose_lib PUBLIC src)
 target_link_libraries(repose_lib PUBLIC OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
 set_target_properties(repose_lib PROPERTIES OUTPUT_NAME repose)
 
-add_executable(repose
-  src/cli/main.cpp
-  src/cli/cmd_demo.cpp
-  src/cli/cmd_bench.cpp
-)
+file(GLOB REPOSE_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
+add_executable(repose ${REPOSE_CLI_SOURCES})
 target_link_libraries(repose PRIVATE repose_lib CLI11::CLI11)
 
 include(CTest)
