@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dem/walls/mesh_contacts.hpp"
 #include "dem/world.hpp"
 
 #ifdef _OPENMP

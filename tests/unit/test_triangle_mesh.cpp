@@ -19,6 +19,8 @@
 #include <vector>
 
 #include "dem/errors.hpp"
+#include "dem/walls/mesh_contacts.hpp"
+#include "dem/walls/mesh_shapes.hpp"
 
 namespace repose {
 namespace {

@@ -8,6 +8,7 @@
 #include <set>
 #include <utility>
 
+#include "dem/walls/mesh_shapes.hpp"
 #include "support/record.hpp"
 #include "support/rigs.hpp"
 

@@ -20,6 +20,7 @@
 
 #include "dem/contact/effective_properties.hpp"
 #include "dem/timestep.hpp"
+#include "dem/walls/mesh_shapes.hpp"
 #include "support/record.hpp"
 #include "support/rigs.hpp"
 

@@ -1,29 +1,19 @@
-// Triangle-mesh walls: STL reading (ASCII and binary), vertex welding with a hash grid,
-// closest point on a triangle with the feature it lies on, the tangent-plane rule that picks a
-// sphere's contacts,
-// and generated tube and rectangle meshes. The contract is in triangle_mesh.hpp.
+// Triangle-mesh geometry: vertex welding with a hash grid, building a mesh from triangles or
+// an STL file, closest point on a triangle with the feature it lies on, and the triangle
+// bounding-box distance. The contract is in triangle_mesh.hpp.
 #include "dem/walls/triangle_mesh.hpp"
 
 #include <algorithm>
-#include <bit>
-#include <charconv>
 #include <cmath>
-#include <compare>
+#include <cstddef>
 #include <cstdint>
-#include <filesystem>
-#include <fstream>
-#include <limits>
-#include <numbers>
-#include <string_view>
-#include <system_error>
 #include <unordered_map>
 
 #include "dem/errors.hpp"
+#include "dem/walls/stl_reader.hpp"
 
 namespace repose {
 namespace {
-
-using TriangleList = std::vector<std::array<Vec3, 3>>;
 
 // A triangle whose area is this small relative to its longest edge squared has a height of
 // less than 1e-12 of its length: rounding noise, not geometry. Dropping it keeps the
@@ -36,219 +26,9 @@ constexpr double kCollinearTolerance = 1e-12;
 // pushed twice. 1e-9 is far above rounding error and far below any physical length scale.
 constexpr double kFeatureSnap = 1e-9;
 
-// A hit counts only if its closest point is in front of the tangent plane of every nearer
-// kept hit by more than this fraction of the radius. A concave crease of angle theta puts the
-// second face's point d (1 - cos theta) ~ d theta^2 / 2 in front, so creases below about
-// 4.5 mrad (0.26 degrees) count as flat: harmless, since the nearest face then carries the
-// whole overlap. It is large enough to absorb the float32 rounding of the vertices of a
-// tilted flat STL surface (half a float32 ulp, up to 6e-8 |x|: 3e-8 m at 0.5 m from the
-// origin, against 5e-8 m for R = 5 mm), which would otherwise let a neighbour's shared
-// edge count as a second, nearly equal push.
-constexpr double kTangentPlaneTolerance = 1e-5;
-
-// A closest point nearer the centre than this fraction of the radius is rounding away from
-// the centre itself: its direction means nothing, and the facet normal is used instead.
-constexpr double kOnSurfaceFraction = 1e-9;
-
 // STL stores float32 coordinates, so vertices meant to coincide but written from separate
 // computations can differ at the 1e-7 relative level; weld at that fraction of the model size.
 constexpr double kStlRelativeWeld = 1e-7;
-
-constexpr std::size_t kBinaryHeaderBytes = 84;    // 80-byte header + uint32 triangle count
-constexpr std::size_t kBinaryTriangleBytes = 50;  // normal, 3 vertices (12 float32), uint16
-
-[[noreturn]] void throw_stl_error(const std::string& path, const std::string& what) {
-  throw InputError("STL file '" + path + "': " + what);
-}
-
-std::string read_whole_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw_stl_error(path, "is a directory");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw_stl_error(path, "cannot open file for reading");
-  in.seekg(0, std::ios::end);
-  const std::streamoff size = in.tellg();
-  if (size < 0) throw_stl_error(path, "cannot determine file size");
-  in.seekg(0, std::ios::beg);
-  std::string bytes(static_cast<std::size_t>(size), '\0');
-  in.read(bytes.data(), size);
-  if (in.gcount() != size) throw_stl_error(path, "read error");
-  return bytes;
-}
-
-bool equals_ignoring_case(std::string_view a, std::string_view b) {
-  return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](char x, char y) {
-    const auto lower = [](char ch) { return (ch >= 'A' && ch <= 'Z') ? char(ch - 'A' + 'a') : ch; };
-    return lower(x) == lower(y);
-  });
-}
-
-bool is_space(char ch) {
-  return ch == ' ' || ch == '\t' || ch == '\n' || ch == '\r' || ch == '\f' || ch == '\v';
-}
-
-bool starts_with_solid_keyword(const std::string& bytes) {
-  std::size_t i = 0;
-  while (i < bytes.size() && is_space(bytes[i])) ++i;
-  return bytes.size() - i >= 5 &&
-         equals_ignoring_case(std::string_view(bytes).substr(i, 5), "solid");
-}
-
-// Text STL never holds control characters other than whitespace; a binary STL almost always
-// holds zero bytes. Used to give a "binary, wrong size" message instead of a confusing ASCII
-// parse error for a binary file whose header happens to begin with "solid".
-bool contains_binary_bytes(const std::string& bytes) {
-  return std::any_of(bytes.begin(), bytes.end(), [](char ch) {
-    const auto byte = static_cast<unsigned char>(ch);
-    return (byte < 0x20 && !is_space(ch)) || byte == 0x7f;
-  });
-}
-
-std::uint32_t read_u32_le(const unsigned char* p) {
-  return std::uint32_t(p[0]) | (std::uint32_t(p[1]) << 8) | (std::uint32_t(p[2]) << 16) |
-         (std::uint32_t(p[3]) << 24);
-}
-
-// Assembled byte by byte so the reader does not depend on the host's endianness.
-float read_f32_le(const unsigned char* p) {
-  return std::bit_cast<float>(read_u32_le(p));
-}
-
-std::uint64_t declared_binary_size(const std::string& bytes) {
-  const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
-  return kBinaryHeaderBytes + std::uint64_t(kBinaryTriangleBytes) * read_u32_le(data + 80);
-}
-
-TriangleList parse_binary_stl(const std::string& bytes, const std::string& path, double scale) {
-  const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());
-  const std::uint32_t count = read_u32_le(data + 80);
-  TriangleList triangles(count);
-  for (std::uint32_t t = 0; t < count; ++t) {
-    // Skip the stored normal (first 12 bytes): it is often wrong or zero, and the geometry
-    // is defined by the vertices alone.
-    const unsigned char* record = data + kBinaryHeaderBytes + std::size_t(t) * kBinaryTriangleBytes;
-    for (int v = 0; v < 3; ++v) {
-      const unsigned char* xyz = record + 12 + 12 * v;
-      const Vec3 vertex{double(read_f32_le(xyz)) * scale, double(read_f32_le(xyz + 4)) * scale,
-                        double(read_f32_le(xyz + 8)) * scale};
-      if (!is_finite(vertex)) {
-        throw_stl_error(path, "non-finite vertex coordinate in triangle " + std::to_string(t + 1));
-      }
-      triangles[t][v] = vertex;
-    }
-  }
-  return triangles;
-}
-
-// Recursive-descent reader for "solid name / facet normal nx ny nz / outer loop /
-// vertex x y z (x3) / endloop / endfacet / ... / endsolid name". Keywords are matched without
-// regard to case because some exporters write them in capitals; several solids may follow
-// one another in one file.
-class AsciiStlParser {
- public:
-  AsciiStlParser(const std::string& text, const std::string& path, double scale)
-      : text_(text), path_(path), scale_(scale) {}
-
-  TriangleList parse() {
-    TriangleList triangles;
-    expect("solid");
-    skip_rest_of_line();  // the solid's name, which may contain spaces
-    for (;;) {
-      const Token token = next();
-      if (equals_ignoring_case(token.text, "facet")) {
-        triangles.push_back(parse_facet_body());
-      } else if (equals_ignoring_case(token.text, "endsolid")) {
-        skip_rest_of_line();
-        const Token after = next();
-        if (after.text.empty()) break;
-        if (!equals_ignoring_case(after.text, "solid")) {
-          fail(after, "expected 'solid' or end of file after 'endsolid'");
-        }
-        skip_rest_of_line();
-      } else {
-        fail(token, "expected 'facet' or 'endsolid'");
-      }
-    }
-    return triangles;
-  }
-
- private:
-  struct Token {
-    std::string_view text;  // empty at end of file
-    int line = 0;
-  };
-
-  std::array<Vec3, 3> parse_facet_body() {
-    expect("normal");
-    for (int i = 0; i < 3; ++i) read_number(/*must_be_finite=*/false);  // stored normal: ignored
-    expect("outer");
-    expect("loop");
-    std::array<Vec3, 3> triangle;
-    for (Vec3& vertex : triangle) {
-      const Token keyword = expect("vertex");
-      vertex.x = read_number(true) * scale_;
-      vertex.y = read_number(true) * scale_;
-      vertex.z = read_number(true) * scale_;
-      // The scaled value can overflow even when the text was finite.
-      if (!is_finite(vertex)) fail(keyword, "non-finite vertex coordinate");
-    }
-    expect("endloop");
-    expect("endfacet");
-    return triangle;
-  }
-
-  Token next() {
-    while (pos_ < text_.size() && is_space(text_[pos_])) {
-      if (text_[pos_] == '\n') ++line_;
-      ++pos_;
-    }
-    const std::size_t start = pos_;
-    while (pos_ < text_.size() && !is_space(text_[pos_])) ++pos_;
-    return {std::string_view(text_).substr(start, pos_ - start), line_};
-  }
-
-  void skip_rest_of_line() {
-    while (pos_ < text_.size() && text_[pos_] != '\n') ++pos_;
-  }
-
-  Token expect(std::string_view keyword) {
-    const Token token = next();
-    if (!equals_ignoring_case(token.text, keyword)) {
-      fail(token, "expected '" + std::string(keyword) + "'");
-    }
-    return token;
-  }
-
-  double read_number(bool must_be_finite) {
-    const Token token = next();
-    std::string_view digits = token.text;
-    // from_chars rejects a leading '+', which some exporters write.
-    if (digits.size() > 1 && digits[0] == '+' && digits[1] != '-') digits.remove_prefix(1);
-    double value = 0;
-    const auto [end, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), value);
-    if (digits.empty() || end != digits.data() + digits.size() ||
-        (ec != std::errc() && ec != std::errc::result_out_of_range)) {
-      fail(token, "expected a number");
-    }
-    if (must_be_finite && (ec == std::errc::result_out_of_range || !std::isfinite(value))) {
-      fail(token, "non-finite vertex coordinate");
-    }
-    return value;
-  }
-
-  [[noreturn]] void fail(const Token& token, const std::string& what) const {
-    const std::string found =
-        token.text.empty() ? "end of file" : "'" + std::string(token.text.substr(0, 40)) + "'";
-    throw_stl_error(path_, "malformed ASCII STL at line " + std::to_string(token.line) + ": " +
-                               what + ", found " + found);
-  }
-
-  const std::string& text_;
-  const std::string& path_;
-  double scale_;
-  std::size_t pos_ = 0;
-  int line_ = 1;
-};
 
 // Merges vertices closer than a tolerance. Points are bucketed in cubic cells of side
 // `tolerance`, so any point within tolerance of a vertex lies in that vertex's cell or one of
@@ -330,39 +110,7 @@ double gap_to_interval(double x, double lo, double hi) {
 }  // namespace
 
 TriangleMesh TriangleMesh::from_stl(const std::string& path, double scale) {
-  if (!(scale > 0) || !std::isfinite(scale)) {
-    throw_stl_error(path, "scale must be positive and finite, got " + std::to_string(scale));
-  }
-  const std::string bytes = read_whole_file(path);
-  if (bytes.empty()) throw_stl_error(path, "file is empty");
-
-  // The size test comes first because binary headers are free text and many exporters start
-  // them with "solid" too; a text file matching the size exactly by chance is not plausible.
-  TriangleList triangles;
-  const bool binary_size_matches =
-      bytes.size() >= kBinaryHeaderBytes && declared_binary_size(bytes) == bytes.size();
-  if (binary_size_matches) {
-    triangles = parse_binary_stl(bytes, path, scale);
-  } else if (starts_with_solid_keyword(bytes) && !contains_binary_bytes(bytes)) {
-    triangles = AsciiStlParser(bytes, path, scale).parse();
-  } else if (bytes.size() < kBinaryHeaderBytes) {
-    throw_stl_error(path,
-                    "not an STL file: no 'solid' keyword for ASCII, and truncated as "
-                    "binary STL (" +
-                        std::to_string(bytes.size()) + " bytes, the binary header alone is " +
-                        std::to_string(kBinaryHeaderBytes) + ")");
-  } else {
-    // Either a damaged binary file or not an STL file at all; the size arithmetic says which
-    // is likelier to the reader.
-    const std::uint64_t expected = declared_binary_size(bytes);
-    throw_stl_error(path,
-                    std::string(expected > bytes.size() ? "truncated" : "oversized") +
-                        " binary STL (or not an STL file): header declares " +
-                        std::to_string((expected - kBinaryHeaderBytes) / kBinaryTriangleBytes) +
-                        " triangles, which needs " + std::to_string(expected) +
-                        " bytes, but the file has " + std::to_string(bytes.size()));
-  }
-  if (triangles.empty()) throw_stl_error(path, "contains no triangles");
+  const auto triangles = read_stl_triangles(path, scale);  // never empty
 
   Vec3 lo = triangles[0][0], hi = triangles[0][0];
   for (const auto& triangle : triangles) {
@@ -373,8 +121,8 @@ TriangleMesh TriangleMesh::from_stl(const std::string& path, double scale) {
   }
   TriangleMesh mesh = from_triangles(triangles, kStlRelativeWeld * norm(hi - lo));
   if (mesh.triangle_count() == 0) {
-    throw_stl_error(path, "contains no non-degenerate triangles (" +
-                              std::to_string(triangles.size()) + " read, all of zero area)");
+    throw InputError("STL file '" + path + "': contains no non-degenerate triangles (" +
+                     std::to_string(triangles.size()) + " read, all of zero area)");
   }
   return mesh;
 }
@@ -522,136 +270,6 @@ double TriangleMesh::box_distance2(int t, const Vec3& p) const {
   const double dy = gap_to_interval(p.y, lo.y, hi.y);
   const double dz = gap_to_interval(p.z, lo.z, hi.z);
   return dx * dx + dy * dy + dz * dz;
-}
-
-void resolve_mesh_contacts(const TriangleMesh& mesh, std::vector<MeshHit>& hits, const Vec3& centre,
-                           double radius) {
-  const double front_tolerance = kTangentPlaneTolerance * radius;
-  for (MeshHit& hit : hits) hit.active = false;
-
-  // Hits are visited in the order of OrderKey without sorting (the caller's order must be
-  // kept and a scratch index would allocate): each round picks the smallest key above the
-  // previous one. The key is unique because it ends with the position, and the rounds are
-  // O(contacts x candidates), a few dozen operations in practice.
-  struct OrderKey {
-    double distance;
-    int feature_rank;  // face 0, edge 1, vertex 2
-    int triangle;
-    std::size_t index;
-    auto operator<=>(const OrderKey&) const = default;
-  };
-  const auto key_of = [&](std::size_t k) {
-    const MeshHit& hit = hits[k];
-    return OrderKey{hit.distance, static_cast<int>(hit.closest.feature), hit.triangle, k};
-  };
-  const auto same_feature = [](const MeshHit& u, const MeshHit& v) {
-    return u.closest.feature == v.closest.feature && u.closest.a == v.closest.a &&
-           u.closest.b == v.closest.b;
-  };
-  // Unit normal of the tangent plane of a kept hit, towards the sphere centre.
-  const auto plane_normal = [&](const MeshHit& hit) {
-    const Vec3 outward = centre - hit.closest.point;
-    const double length = norm(outward);
-    if (length > kOnSurfaceFraction * radius) return outward * (1.0 / length);
-    // Centre on the surface, where the direction is rounding noise: the facet normal, which
-    // points to the particle side.
-    const std::array<int, 3>& ids = mesh.triangle(hit.triangle);
-    const Vec3 n =
-        cross(mesh.vertex(ids[1]) - mesh.vertex(ids[0]), mesh.vertex(ids[2]) - mesh.vertex(ids[0]));
-    return n * (1.0 / norm(n));
-  };
-
-  bool first_round = true;
-  OrderKey previous{};
-  for (;;) {
-    std::size_t next = hits.size();
-    OrderKey next_key{};
-    for (std::size_t k = 0; k < hits.size(); ++k) {
-      if (!(hits[k].distance < radius)) continue;  // also skips a NaN distance
-      const OrderKey key = key_of(k);
-      if (!first_round && !(previous < key)) continue;
-      if (next == hits.size() || key < next_key) {
-        next = k;
-        next_key = key;
-      }
-    }
-    if (next == hits.size()) break;
-    first_round = false;
-    previous = next_key;
-
-    MeshHit& candidate = hits[next];
-    bool keep = true;
-    for (std::size_t j = 0; j < hits.size() && keep; ++j) {
-      const MeshHit& kept = hits[j];
-      if (!kept.active) continue;
-      keep = !same_feature(kept, candidate) && dot(candidate.closest.point - kept.closest.point,
-                                                   plane_normal(kept)) > front_tolerance;
-    }
-    candidate.active = keep;
-  }
-}
-
-TriangleMesh make_tube_mesh(double r, double z0, double z1, int segments) {
-  if (!(r > 0) || !std::isfinite(r)) {
-    throw InputError("tube mesh: radius must be positive and finite, got " + std::to_string(r));
-  }
-  if (!(z1 > z0) || !std::isfinite(z0) || !std::isfinite(z1)) {
-    throw InputError("tube mesh: need finite z0 < z1, got z0 = " + std::to_string(z0) +
-                     ", z1 = " + std::to_string(z1));
-  }
-  if (segments < 3) {
-    throw InputError("tube mesh: need at least 3 segments, got " + std::to_string(segments));
-  }
-  // Vertices lie on radius r, so the flat facets come in to r*cos(pi/segments) at their
-  // middles: a particle can touch the wall slightly inside radius r. Each angle is computed
-  // once per index so the two triangles sharing a vertex get bit-identical coordinates.
-  std::vector<Vec3> ring(segments);
-  for (int k = 0; k < segments; ++k) {
-    const double angle = 2.0 * std::numbers::pi * k / segments;
-    ring[k] = {r * std::cos(angle), r * std::sin(angle), 0.0};
-  }
-  TriangleList triangles;
-  triangles.reserve(2 * segments);
-  for (int k = 0; k < segments; ++k) {
-    const Vec3& p = ring[k];
-    const Vec3& q = ring[(k + 1) % segments];
-    const Vec3 bottom_k{p.x, p.y, z0}, bottom_next{q.x, q.y, z0};
-    const Vec3 top_k{p.x, p.y, z1}, top_next{q.x, q.y, z1};
-    // Counter-clockwise seen from the axis: normals point inwards, towards the particles.
-    triangles.push_back({bottom_k, top_next, bottom_next});
-    triangles.push_back({bottom_k, top_k, top_next});
-  }
-  return TriangleMesh::from_triangles(triangles, 0.0);
-}
-
-TriangleMesh make_rectangle_mesh(double x0, double x1, double y0, double y1, double z, int nx,
-                                 int ny) {
-  if (!(x1 > x0) || !(y1 > y0) || !std::isfinite(x0) || !std::isfinite(x1) || !std::isfinite(y0) ||
-      !std::isfinite(y1) || !std::isfinite(z)) {
-    throw InputError("rectangle mesh: need finite x0 < x1 and y0 < y1");
-  }
-  if (nx < 1 || ny < 1) {
-    throw InputError("rectangle mesh: need nx, ny >= 1, got " + std::to_string(nx) + ", " +
-                     std::to_string(ny));
-  }
-  // Grid coordinates are computed from the index alone, so shared vertices are bit-identical
-  // and weld exactly.
-  const auto grid = [&](int i, int j) {
-    // The far ends are taken as given so the mesh spans exactly [x0,x1] x [y0,y1].
-    const double x = i == nx ? x1 : x0 + (x1 - x0) * i / nx;
-    const double y = j == ny ? y1 : y0 + (y1 - y0) * j / ny;
-    return Vec3{x, y, z};
-  };
-  TriangleList triangles;
-  triangles.reserve(2 * std::size_t(nx) * std::size_t(ny));
-  for (int j = 0; j < ny; ++j) {
-    for (int i = 0; i < nx; ++i) {
-      // Counter-clockwise seen from above: normals point to +z.
-      triangles.push_back({grid(i, j), grid(i + 1, j), grid(i + 1, j + 1)});
-      triangles.push_back({grid(i, j), grid(i + 1, j + 1), grid(i, j + 1)});
-    }
-  }
-  return TriangleMesh::from_triangles(triangles, 0.0);
 }
 
 }  // namespace repose
