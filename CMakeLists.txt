@@ -12,15 +12,20 @@ add_compile_options(-Wall -Wextra)
 find_package(OpenMP REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+find_package(tomlplusplus REQUIRED)
+
+include(cmake/embed_presets.cmake)
+repose_embed_presets(${CMAKE_CURRENT_BINARY_DIR}/generated/presets_embedded.cpp)
 
 # The engine and toolkit library: usable without the command line.
 # Every .cpp under src/ except the command line belongs to the library (globbed so that a
 # new small file needs no edit here).
 file(GLOB_RECURSE REPOSE_LIB_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(FILTER REPOSE_LIB_SOURCES EXCLUDE REGEX "/src/cli/")
-add_library(repose_lib ${REPOSE_LIB_SOURCES})
+add_library(repose_lib ${REPOSE_LIB_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/generated/presets_embedded.cpp)
 target_include_directories(repose_lib PUBLIC src)
-target_link_libraries(repose_lib PUBLIC OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json)
+target_link_libraries(repose_lib PUBLIC OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json
+  tomlplusplus::tomlplusplus)
 set_target_properties(repose_lib PROPERTIES OUTPUT_NAME repose)
 
 file(GLOB REPOSE_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)

@@ -7,5 +7,8 @@ namespace repose::cli {
 
 void register_demo(CLI::App& app);
 void register_bench(CLI::App& app);
+void register_measure(CLI::App& app);
+void register_run(CLI::App& app);
+void register_presets(CLI::App& app);
 
 }  // namespace repose::cli

@@ -10,8 +10,11 @@ int main(int argc, char** argv) {
   CLI::App app{"repose: angle-of-repose DEM simulation and friction calibration"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "repose 0.1.0");
+  repose::cli::register_run(app);
+  repose::cli::register_presets(app);
   repose::cli::register_demo(app);
   repose::cli::register_bench(app);
+  repose::cli::register_measure(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

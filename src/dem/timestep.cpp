@@ -49,7 +49,7 @@ TimeStepLimits time_step_limits(const MaterialTable& table, const TimeStepInputs
     }
     for (int w : in.wall_materials) consider(table.material(w), b.radius, b.mass);
   }
-  L.recommended = std::min(0.2 * L.rayleigh, L.hertz / 20.0);
+  L.recommended = std::min(in.rayleigh_fraction * L.rayleigh, L.hertz / 20.0);
   L.max_allowed = in.max_rayleigh_fraction * L.rayleigh;
   return L;
 }

@@ -35,6 +35,7 @@ struct TimeStepInputs {
   std::vector<int> wall_materials;
   double impact_speed = 2.0;  // fastest expected impact (m/s)
   double max_rayleigh_fraction = 1.0;
+  double rayleigh_fraction = 0.2;  // of the recommended step
 };
 
 TimeStepLimits time_step_limits(const MaterialTable& table, const TimeStepInputs& in);

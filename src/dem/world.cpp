@@ -37,6 +37,20 @@ int World::add_wall(Wall w) {
   return wall_count() - 1;
 }
 
+void World::remove_wall(int i) {
+  walls_.erase(walls_.begin() + i);
+  wall_lists_.erase(wall_lists_.begin() + i);
+  for (auto& acc : thread_totals_) acc.reset(wall_count());
+}
+
+void World::freeze_particle(int i) {
+  Particles& p = particles_;
+  p.frozen[i] = 1;
+  p.velocity[i] = p.omega[i] = p.force[i] = p.torque[i] = {};
+  p.inv_mass[i] = p.inv_inertia[i] = p.inv_roll_inertia[i] = 0.0;
+  prepared_ = false;  // frozen pairs leave the neighbour list at the next build
+}
+
 void World::build_pair_params() {
   const int nm = materials_.size();
   pair_params_.assign(nm * nm, PairParams{});
@@ -68,6 +82,7 @@ void World::prepare() {
   TimeStepInputs in;
   in.impact_speed = settings_.impact_speed;
   in.max_rayleigh_fraction = settings_.max_rayleigh_fraction;
+  in.rayleigh_fraction = settings_.time_step_fraction;
   for (int m = 0; m < materials_.size(); ++m) {
     double rmin = INFINITY, mass = 0;
     for (int i = 0; i < n; ++i)

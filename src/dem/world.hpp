@@ -23,6 +23,7 @@ struct WorldSettings {
   // A particle leaving this box stops the run (a blow-up guard); default: no limit.
   Vec3 domain_min{-1e3, -1e3, -1e3}, domain_max{1e3, 1e3, 1e3};
   ContactOptions contact;
+  double time_step_fraction = 0.2;     // automatic step: this fraction of the Rayleigh time
   double impact_speed = 2.0;           // design impact speed for the Hertz time-step bound
   double max_rayleigh_fraction = 1.0;  // a fixed step above this fraction of T_R is refused
 };
@@ -54,6 +55,9 @@ class World {
   const WorldSettings& settings() const { return settings_; }
 
   int add_wall(Wall w);
+  void remove_wall(int i);
+  // Glues particle i in place: it stops, and from now on only feels forces (a rough base).
+  void freeze_particle(int i);
   Wall& wall(int i) { return walls_[i]; }
   const Wall& wall(int i) const { return walls_[i]; }
   int wall_count() const { return static_cast<int>(walls_.size()); }

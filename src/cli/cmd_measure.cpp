@@ -1,0 +1,133 @@
+// `repose measure`: the angle of repose of a final pile read from a particle file (ours, a
+// LIGGGHTS dump or a CSV export); prints the angles and writes measure.json and profile.csv.
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "dem/errors.hpp"
+#include "io/atomic_file.hpp"
+#include "io/particle_table_reader.hpp"
+#include "measure/measurement_json.hpp"
+#include "measure/pile_selection.hpp"
+#include "measure/profile_angle.hpp"
+
+namespace repose::cli {
+namespace {
+
+struct MeasureArgs {
+  std::string file;
+  std::string out;  // empty: the file's folder
+  std::string axis = "auto";
+  std::string base_z = "auto";
+  std::string band = "0.2,0.8";
+  double slab = 1.5;
+  double bin = 1.0;
+  bool diagonals = false;
+  bool exclude_frozen = true;
+};
+
+double parse_number(const std::string& flag, const std::string& text, const char* expected) {
+  double v = 0;
+  const char* end = text.data() + text.size();
+  const auto [stop, ec] = std::from_chars(text.data(), end, v);
+  if (text.empty() || ec != std::errc() || stop != end || !std::isfinite(v))
+    throw InputError(flag + ": expected " + expected + ", got '" + text + "'");
+  return v;
+}
+
+// "A,B" as two numbers.
+std::pair<double, double> parse_pair(const std::string& flag, const std::string& text,
+                                     const char* expected) {
+  const auto comma = text.find(',');
+  if (comma == std::string::npos)
+    throw InputError(flag + ": expected " + expected + ", got '" + text + "'");
+  return {parse_number(flag, text.substr(0, comma), expected),
+          parse_number(flag, text.substr(comma + 1), expected)};
+}
+
+void run_measure(const MeasureArgs& a) {
+  const ParticleTable table = read_particle_table(a.file);
+  long frozen = 0;
+  for (int f : table.frozen) frozen += f != 0;
+  const PileSample pile = pile_particles(table, a.exclude_frozen);
+
+  ProfileOptions o;
+  o.slab_half_width = a.slab;
+  o.bin_width = a.bin;
+  o.diagonals = a.diagonals;
+  std::tie(o.band_low, o.band_high) = parse_pair("--band", a.band, "LOW,HIGH fractions of H");
+  const char* base_origin = "given";
+  if (a.base_z == "auto") {
+    o.base_z = auto_base_z(table);
+    base_origin = frozen > 0 ? "top of the frozen base" : "lowest particle bottom";
+  } else {
+    o.base_z = parse_number("--base-z", a.base_z, "a height in m or 'auto'");
+  }
+  const char* axis_origin = "given";
+  if (a.axis == "auto") {
+    const AxisXY c = centroid_xy(pile);
+    o.axis_x = c.x;
+    o.axis_y = c.y;
+    axis_origin = "centroid of the pile";
+  } else {
+    std::tie(o.axis_x, o.axis_y) = parse_pair("--axis", a.axis, "X,Y in m or 'auto'");
+  }
+
+  const PileMeasurement m = measure_pile(pile, o);
+
+  std::printf("measure: %s (%s, %zu particles, %zu measured%s)\n", a.file.c_str(),
+              table.format.c_str(), table.centre.size(), pile.centre.size(),
+              a.exclude_frozen && frozen > 0 ? ", frozen base left out" : "");
+  std::printf("axis (%.4f, %.4f) m (%s), base z %.4f m (%s)\n", o.axis_x, o.axis_y, axis_origin,
+              o.base_z, base_origin);
+  for (const auto& p : m.directions) {
+    if (p.valid)
+      std::printf("  %-5s %6.2f deg  (%d bins in the band)\n", p.name.c_str(), p.angle_deg,
+                  p.bins_used);
+    else
+      std::printf("  %-5s   invalid    (%d bins in the band)\n", p.name.c_str(), p.bins_used);
+  }
+  std::printf("angle of repose %.2f +- %.2f deg (mean +- std over the directions)\n", m.angle_mean,
+              m.angle_std);
+  std::printf("cone fit        %.2f deg\n", m.cone_angle_deg);
+  std::printf("pile height %.4f m, base radius %.4f m, mean diameter %.4f m\n", m.height,
+              m.base_radius, m.mean_diameter);
+  for (const auto& w : m.warnings) std::printf("warning: %s\n", w.c_str());
+
+  std::filesystem::path dir = a.out;
+  if (dir.empty()) dir = std::filesystem::path(a.file).parent_path();
+  if (dir.empty()) dir = ".";
+  nlohmann::json j = measurement_to_json(m, o);
+  j["source"] = a.file;
+  const std::string json_path = (dir / "measure.json").string();
+  const std::string csv_path = (dir / "profile.csv").string();
+  write_file_atomically(json_path, j.dump(2) + "\n");
+  write_file_atomically(csv_path, profile_csv(m));
+  std::printf("wrote %s and %s\n", json_path.c_str(), csv_path.c_str());
+}
+
+}  // namespace
+
+void register_measure(CLI::App& app) {
+  auto a = std::make_shared<MeasureArgs>();
+  CLI::App* c = app.add_subcommand(
+      "measure", "Angle of repose of a final pile (our final.csv, a LIGGGHTS dump or a CSV)");
+  c->add_option("file", a->file, "particle file")->required();
+  c->add_option("--out", a->out, "folder for measure.json and profile.csv (default: the file's)");
+  c->add_option("--axis", a->axis, "pile axis X,Y in m, or auto (centroid)")->capture_default_str();
+  c->add_option("--base-z", a->base_z, "top of the base in m, or auto")->capture_default_str();
+  c->add_option("--band", a->band, "fit band LOW,HIGH as fractions of the pile height")
+      ->capture_default_str();
+  c->add_option("--slab", a->slab, "slab half-width in mean diameters")->capture_default_str();
+  c->add_option("--bin", a->bin, "bin width in mean diameters")->capture_default_str();
+  c->add_flag("--diagonals", a->diagonals, "also the four 45-degree directions (all averaged)");
+  c->add_flag("--exclude-frozen,!--keep-frozen", a->exclude_frozen,
+              "leave out frozen (base) particles (default; --keep-frozen measures them too)");
+  c->callback([a]() { run_measure(*a); });
+}
+
+}  // namespace repose::cli

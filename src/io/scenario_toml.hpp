@@ -1,0 +1,27 @@
+// Reading scenarios: a TOML file or a built-in preset, plus command-line overrides with
+// dotted keys (--set pairs.pellet-steel.mu_s=0.45), into a validated Scenario. Unknown
+// keys, wrong types and out-of-range values are refused naming the source, the key and
+// the allowed range. Also writes a Scenario back out as JSON (for result.json).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "pile/scenario.hpp"
+
+namespace repose {
+
+// `what` is a preset name (see presets()) or a path to a .toml file; overrides are
+// "dotted.key=value" strings, applied in order. The value is read as TOML (numbers,
+// true/false, "quoted" or bare strings). Throws InputError.
+Scenario load_scenario(const std::string& what, const std::vector<std::string>& overrides = {});
+
+// Parses TOML text (named `source` in messages) with overrides; load_scenario's core.
+Scenario parse_scenario(const std::string& text, const std::string& source,
+                        const std::vector<std::string>& overrides = {});
+
+nlohmann::json scenario_to_json(const Scenario& s);
+
+}  // namespace repose

@@ -1,0 +1,55 @@
+// JSON and CSV forms of a PileMeasurement.
+#include "measure/measurement_json.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace repose {
+namespace {
+
+// NaN has no JSON spelling; say "undefined" explicitly rather than rely on the dumper.
+nlohmann::json number_or_null(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
+}  // namespace
+
+nlohmann::json measurement_to_json(const PileMeasurement& m, const ProfileOptions& o) {
+  nlohmann::json directions = nlohmann::json::object();
+  for (const auto& p : m.directions)
+    directions[p.name] = p.valid ? number_or_null(p.angle_deg) : nlohmann::json(nullptr);
+  return {
+      {"angle",
+       {{"mean", number_or_null(m.angle_mean)},
+        {"std", number_or_null(m.angle_std)},
+        {"directions", directions},
+        {"cone_fit", number_or_null(m.cone_angle_deg)}}},
+      {"pile",
+       {{"height", number_or_null(m.height)}, {"base_radius", number_or_null(m.base_radius)}}},
+      {"method",
+       {{"axis_x", o.axis_x},
+        {"axis_y", o.axis_y},
+        {"base_z", o.base_z},
+        {"slab_half_width", o.slab_half_width},
+        {"bin_width", o.bin_width},
+        {"band_low", o.band_low},
+        {"band_high", o.band_high},
+        {"diagonals", o.diagonals},
+        {"min_bins", o.min_bins},
+        {"mean_diameter", number_or_null(m.mean_diameter)}}},
+      {"warnings", m.warnings},
+  };
+}
+
+std::string profile_csv(const PileMeasurement& m) {
+  std::string csv = "direction,r,h\n";
+  char row[128];
+  for (const auto& p : m.directions)
+    for (std::size_t i = 0; i < p.r.size(); ++i) {
+      std::snprintf(row, sizeof row, "%s,%.9g,%.9g\n", p.name.c_str(), p.r[i], p.h[i]);
+      csv += row;
+    }
+  return csv;
+}
+
+}  // namespace repose

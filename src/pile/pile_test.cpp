@@ -1,0 +1,300 @@
+// The protocol of the lifting-cylinder test on top of the engine.
+#include "pile/pile_test.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <random>
+#include <sstream>
+
+#include "dem/errors.hpp"
+#include "pile/sample_generation.hpp"
+
+namespace repose {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+MaterialTable build_table(const Scenario& s) {
+  MaterialTable t;
+  for (const auto& m : s.materials) t.add(m);
+  for (const auto& p : s.pairs) t.set_pair(p.a, p.b, p.coefficients);
+  return t;
+}
+
+// Translational motion of the moving particles: what the rest criterion looks at (a sphere
+// spinning in place about the vertical is at rest for this purpose).
+struct Motion {
+  double max_speed = 0, kinetic = 0, potential = 0;
+  int moving = 0;
+};
+
+Motion motion(const World& w, double base_z, double rest_speed) {
+  const Particles& p = w.particles();
+  Motion m;
+  const double g = norm(w.settings().gravity);
+  for (int i = 0; i < p.size(); ++i) {
+    if (p.frozen[i]) continue;
+    const double v2 = norm2(p.velocity[i]);
+    m.max_speed = std::max(m.max_speed, v2);
+    m.kinetic += 0.5 * p.mass[i] * v2;
+    m.potential += p.mass[i] * g * std::max(0.0, p.position[i].z - base_z);
+    if (v2 > rest_speed * rest_speed) ++m.moving;
+  }
+  m.max_speed = std::sqrt(m.max_speed);
+  return m;
+}
+
+class ProtocolRunner {
+ public:
+  ProtocolRunner(const Scenario& s, const RunOptions& o, World& w, PileResult& r)
+      : s_(s), o_(o), w_(w), r_(r) {}
+
+  double base_z = 0.0;  // heights for the potential energy are measured from here
+
+  // Runs until `done` (checked every check interval) or the limit; on the rest criterion
+  // when `use_rest` is set. Returns the report of the phase.
+  template <class Done>
+  PhaseReport phase(const std::string& name, double limit, bool use_rest, Done&& done) {
+    PhaseReport rep;
+    rep.name = name;
+    const auto wall0 = Clock::now();
+    const double t0 = w_.time();
+    const long steps0 = w_.step_count();
+    const double check_every = std::max(w_.dt(), 0.005);
+    double next_check = t0 + check_every, next_progress = t0 + o_.progress_interval;
+    double next_frame = s_.output.vtk_interval > 0 ? next_frame_ : INFINITY;
+    double rest_since = -1.0;
+    bool finished = false;
+    while (!finished) {
+      if (w_.time() - t0 >= limit - 0.5 * w_.dt()) break;
+      w_.step();
+      if (w_.time() >= next_frame - 0.5 * w_.dt()) {
+        if (o_.frame) o_.frame(w_, name);
+        next_frame_ = next_frame = next_frame + s_.output.vtk_interval;
+      }
+      const bool check = w_.time() >= next_check - 0.5 * w_.dt();
+      const bool report = o_.progress && w_.time() >= next_progress - 0.5 * w_.dt();
+      if (!check && !report) continue;
+      const Motion m = motion(w_, base_z, s_.protocol.rest_speed);
+      if (check) {
+        next_check += check_every;
+        if (done()) {
+          finished = true;
+        } else if (use_rest) {
+          const bool rest = m.max_speed < s_.protocol.rest_speed ||
+                            m.kinetic < s_.protocol.rest_energy_ratio * m.potential;
+          if (!rest) {
+            rest_since = -1.0;
+          } else {
+            if (rest_since < 0) rest_since = w_.time();
+            if (w_.time() - rest_since >= s_.protocol.rest_hold - 0.5 * w_.dt()) {
+              finished = true;
+              rep.at_rest = true;
+            }
+          }
+        }
+      }
+      if (report) {
+        next_progress += o_.progress_interval;
+        ProgressInfo info;
+        info.phase = name;
+        info.time = w_.time();
+        info.phase_time = w_.time() - t0;
+        info.phase_limit = limit;
+        info.moving = m.moving;
+        info.max_speed = m.max_speed;
+        const double wall = std::chrono::duration<double>(Clock::now() - wall0).count();
+        const long steps = w_.step_count() - steps0;
+        info.steps_per_second = wall > 0 ? steps / wall : 0.0;
+        info.eta_seconds = info.steps_per_second > 0
+                               ? (limit - info.phase_time) / w_.dt() / info.steps_per_second
+                               : 0.0;
+        o_.progress(info);
+      }
+    }
+    rep.simulated_seconds = w_.time() - t0;
+    rep.wall_seconds = std::chrono::duration<double>(Clock::now() - wall0).count();
+    rep.steps = w_.step_count() - steps0;
+    rep.particles = w_.particles().size();
+    r_.max_overlap_ratio = std::max(r_.max_overlap_ratio, w_.last_stats().max_overlap_ratio);
+    r_.phases.push_back(rep);
+    return rep;
+  }
+
+  void warn_if_not_at_rest(const PhaseReport& rep, const char* key) {
+    if (!s_.protocol.rest_detection || rep.at_rest) return;
+    const Motion m = motion(w_, base_z, s_.protocol.rest_speed);
+    std::ostringstream msg;
+    msg << "phase '" << rep.name << "' reached its maximum time (" << key << " = "
+        << rep.simulated_seconds << " s) before coming to rest: " << m.moving
+        << " particles still faster than " << s_.protocol.rest_speed << " m/s (fastest "
+        << m.max_speed << " m/s)";
+    r_.warnings.push_back(msg.str());
+  }
+
+ private:
+  const Scenario& s_;
+  const RunOptions& o_;
+  World& w_;
+  PileResult& r_;
+  double next_frame_ = 0.0;
+};
+
+// The glued rough base: particles dropped into a temporary ring over the plate, settled,
+// then frozen. Returns the height of the layer's top surface.
+double build_particle_base(const Scenario& s, World& w, ProtocolRunner& run, double radius,
+                           std::mt19937_64& rng, PileResult& r) {
+  const BaseSpec& b = s.base;
+  const int mat = w.materials().id(b.material);
+  const double density = w.materials().material(mat).density;
+  const double thickness = b.layer_thickness > 0 ? b.layer_thickness : b.diameter;
+  // A dense random monolayer covers about 82 % of the plate.
+  const double layers = std::max(1.0, thickness / b.diameter);
+  const int count = static_cast<int>(
+      std::ceil(0.82 * layers * radius * radius / (0.25 * b.diameter * b.diameter)));
+  std::vector<double> radii(count, 0.5 * b.diameter);
+  const auto centres = insert_without_overlap(radii, radius, 0.0, 0.25, rng);
+  const int first = w.particles().size();
+  for (int k = 0; k < count; ++k) w.particles().add(centres[k], radii[k], density, mat);
+  const int ring = w.add_wall(make_shell_wall(
+      "base ring", w.materials().id(s.cylinder.material),
+      ShellGeometry::cylinder(0, 0, 2 * radius, 0.0, 2 * b.diameter * layers + 0.05, 0.002)));
+  const PhaseReport rep = run.phase("base", s.protocol.base_settle_time, s.protocol.rest_detection,
+                                    [] { return false; });
+  run.warn_if_not_at_rest(rep, "protocol.base_settle_time");
+  double top = 0.0;
+  for (int i = first; i < w.particles().size(); ++i) {
+    top = std::max(top, w.particles().position[i].z + w.particles().radius[i]);
+    w.freeze_particle(i);
+  }
+  w.remove_wall(ring);
+  r.base_particles = count;
+  return top;
+}
+
+}  // namespace
+
+PileResult run_pile_test(const Scenario& s, const RunOptions& o) {
+  validate_scenario(s);
+  const auto wall0 = Clock::now();
+  PileResult r;
+  r.scenario = s;
+  for (const auto& m : s.materials) r.material_names.push_back(m.name);
+  std::mt19937_64 rng(s.seed);
+
+  WorldSettings ws;
+  ws.time_step = s.time_step;
+  ws.time_step_fraction = s.time_step_fraction;
+  ws.threads = o.threads;
+  ws.contact.normal = parse_normal_model(s.contact.normal);
+  ws.contact.damping = parse_damping_model(s.contact.damping);
+  ws.contact.tangential_model = parse_tangential_model(s.contact.tangential);
+  ws.contact.rolling = parse_rolling_model(s.contact.rolling);
+  ws.contact.limit_normal_force = s.contact.limit_normal_force;
+  ws.contact.rolling_options.epsd_viscosity = s.contact.rolling_viscosity;
+  // The sample's diameters decide the footprint and the domain.
+  const Material* sample_mat = s.find_material(s.sample.material);
+  const std::vector<double> diameters = draw_sample_diameters(s.sample, sample_mat->density, rng);
+  if (diameters.empty()) throw InputError("key 'sample' describes no particles");
+  double d_mean = 0, d_max = 0, volume = 0;
+  for (double d : diameters) {
+    d_mean += d / diameters.size();
+    d_max = std::max(d_max, d);
+    volume += M_PI / 6 * d * d * d;
+  }
+  // Footprint of a 15-degree cone of the bulk (packing 0.6): generous for every group.
+  const double footprint = std::cbrt(3.0 * volume / 0.6 / (M_PI * std::tan(15.0 * M_PI / 180)));
+  const double base_radius = s.base.radius > 0 ? s.base.radius : footprint + 3 * d_max;
+  const double reach = std::max({base_radius, footprint, s.cylinder.inner_diameter}) * 3 + 0.5;
+  ws.domain_min = {-reach, -reach, -0.5};
+  ws.domain_max = {reach, reach, 10.0};
+  World w(build_table(s), ws);
+  const int steel =
+      w.materials().id(s.base.kind == "steel" ? s.base.material : s.cylinder.material);
+  w.add_wall(make_plane_wall("base plate", steel, {0, 0, 0}, {0, 0, 1}));
+
+  ProtocolRunner run(s, o, w, r);
+  double base_top = 0.0;
+  if (s.base.kind == "particles") base_top = build_particle_base(s, w, run, base_radius, rng, r);
+  run.base_z = base_top;
+
+  // The cylinder stands on the base; the sample is inserted inside it at random.
+  const double inner_r = 0.5 * s.cylinder.inner_diameter;
+  const int cyl = w.add_wall(make_shell_wall(
+      "cylinder", w.materials().id(s.cylinder.material),
+      ShellGeometry::cylinder(0, 0, s.cylinder.inner_diameter, base_top,
+                              base_top + s.cylinder.height, s.cylinder.wall_thickness)));
+  std::vector<double> radii(diameters.size());
+  for (std::size_t k = 0; k < radii.size(); ++k) radii[k] = 0.5 * diameters[k];
+  const auto centres = insert_without_overlap(radii, inner_r - 0.01 * d_max, base_top, 0.3, rng);
+  const int mat = w.materials().id(s.sample.material);
+  const int first_sample = w.particles().size();
+  for (std::size_t k = 0; k < radii.size(); ++k)
+    w.particles().add(centres[k], radii[k], sample_mat->density, mat);
+  r.particles = static_cast<int>(radii.size());
+  w.prepare();
+  for (const auto& warn : w.warnings()) r.warnings.push_back(warn);
+
+  const ProtocolSpec& p = s.protocol;
+  const PhaseReport settle =
+      run.phase("settle", p.settle_time, p.rest_detection, [] { return false; });
+  run.warn_if_not_at_rest(settle, "protocol.settle_time");
+
+  // Lift: a fixed distance, or until the lower edge is a margin above the pile's apex.
+  w.wall(cyl).velocity = {0, 0, p.lift_speed};
+  auto apex = [&] {
+    double top = 0;
+    for (int i = first_sample; i < w.particles().size(); ++i)
+      top = std::max(top, w.particles().position[i].z + w.particles().radius[i]);
+    return top;
+  };
+  const bool auto_lift = p.lift_distance <= 0;
+  const double lift_limit = auto_lift ? p.lift_max_time : p.lift_distance / p.lift_speed;
+  const PhaseReport lift = run.phase("lift", lift_limit, false, [&] {
+    if (!auto_lift) return false;
+    return base_top + w.wall(cyl).displacement.z > apex() + p.lift_margin * d_mean;
+  });
+  w.wall(cyl).velocity = {};
+  if (auto_lift && lift.simulated_seconds >= p.lift_max_time - w.dt())
+    r.warnings.push_back(
+        "phase 'lift' reached protocol.lift_max_time before the cylinder cleared "
+        "the apex");
+
+  const PhaseReport fin = run.phase("final", p.final_time, p.rest_detection, [] { return false; });
+  run.warn_if_not_at_rest(fin, "protocol.final_time");
+  if (o.frame && s.output.vtk) o.frame(w, "final");
+
+  // Measure the pile (sample particles only) above the base.
+  PileSample sample;
+  for (int i = first_sample; i < w.particles().size(); ++i) {
+    sample.centre.push_back(w.particles().position[i]);
+    sample.radius.push_back(w.particles().radius[i]);
+  }
+  r.measurement_options.base_z = base_top;
+  r.measurement = measure_pile(sample, r.measurement_options);
+  for (const auto& warn : r.measurement.warnings) r.warnings.push_back(warn);
+
+  // Nothing lost: every sample particle is still on or above the base.
+  int below = 0;
+  for (int i = first_sample; i < w.particles().size(); ++i)
+    if (w.particles().position[i].z < -w.particles().radius[i]) ++below;
+  if (below > 0)
+    r.warnings.push_back(std::to_string(below) + " particles ended below the base plate");
+
+  r.steps = w.step_count();
+  r.time_step = w.dt();
+  r.simulated_seconds = w.time();
+  r.wall_seconds = std::chrono::duration<double>(Clock::now() - wall0).count();
+  double pstep = 0, pwall = 0;
+  for (const auto& ph : r.phases) {
+    pstep += static_cast<double>(ph.steps) * ph.particles;
+    pwall += ph.wall_seconds;
+  }
+  r.particle_steps_per_second = pwall > 0 ? pstep / pwall : 0;
+  r.final_state = w.particles();
+  r.neighbour_builds = w.neighbours().builds();
+  return r;
+}
+
+}  // namespace repose

@@ -1,0 +1,67 @@
+// One virtual lifting-cylinder test as a plain function call: scenario in, PileResult out.
+// Phases: base (a particle layer settles, then is glued), fill + settle (the sample inside
+// the cylinder), lift (the cylinder rises at the protocol speed), final (the pile comes to
+// rest); then the angle is measured in four directions. Each phase ends on the rest
+// criterion (translational motion only) or its maximum time, reported as a warning.
+#pragma once
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "dem/world.hpp"
+#include "measure/profile_angle.hpp"
+#include "pile/scenario.hpp"
+
+namespace repose {
+
+struct PhaseReport {
+  std::string name;
+  double simulated_seconds = 0;
+  double wall_seconds = 0;
+  long steps = 0;
+  int particles = 0;     // in the world during the phase (base included)
+  bool at_rest = false;  // ended on the rest criterion (false: on its time or distance)
+};
+
+struct ProgressInfo {
+  std::string phase;
+  double time = 0;         // s simulated in total
+  double phase_time = 0;   // s simulated in this phase
+  double phase_limit = 0;  // s, the phase's maximum (or fixed) duration
+  int moving = 0;          // sample particles faster than the rest speed
+  double max_speed = 0;    // m/s
+  double steps_per_second = 0;
+  double eta_seconds = 0;  // wall seconds left in this phase at most
+};
+
+struct RunOptions {
+  int threads = 1;
+  double progress_interval = 0.05;  // s simulated between progress reports
+  std::function<void(const ProgressInfo&)> progress;
+  // Called every scenario.output.vtk_interval simulated seconds (if > 0) and at the end.
+  std::function<void(const World&, const std::string& phase)> frame;
+};
+
+struct PileResult {
+  Scenario scenario;
+  PileMeasurement measurement;
+  ProfileOptions measurement_options;
+  int particles = 0;       // of the sample
+  int base_particles = 0;  // glued layer
+  long steps = 0;
+  double time_step = 0;
+  double simulated_seconds = 0;
+  double wall_seconds = 0;
+  double particle_steps_per_second = 0;
+  double max_overlap_ratio = 0;  // largest delta / R seen at the end of each phase
+  long neighbour_builds = 0;     // Verlet list rebuilds over the run
+  std::vector<PhaseReport> phases;
+  std::vector<std::string> warnings;
+  Particles final_state;  // all particles, base included (frozen flag set)
+  std::vector<std::string> material_names;
+};
+
+PileResult run_pile_test(const Scenario& scenario, const RunOptions& options = {});
+
+}  // namespace repose

@@ -1,0 +1,94 @@
+// Random sequential insertion with a spatial hash.
+#include "pile/sample_generation.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <unordered_map>
+
+#include "dem/errors.hpp"
+
+namespace repose {
+
+std::vector<double> draw_sample_diameters(const SampleSpec& s, double density,
+                                          std::mt19937_64& rng) {
+  auto draw = [&]() -> double {
+    if (s.distribution == "uniform")
+      return std::uniform_real_distribution<double>(s.diameter_min, s.diameter_max)(rng);
+    if (s.distribution == "normal") {
+      std::normal_distribution<double> g(s.diameter_mean, s.diameter_std);
+      for (;;) {  // truncated to [min, max] by rejection
+        const double d = g(rng);
+        if (d >= s.diameter_min && d <= s.diameter_max) return d;
+      }
+    }
+    return s.diameter;
+  };
+  std::vector<double> d;
+  if (s.count > 0) {
+    for (int i = 0; i < s.count; ++i) d.push_back(draw());
+  } else {
+    double mass = 0;
+    while (mass < s.mass) {
+      d.push_back(draw());
+      mass += density * M_PI / 6.0 * d.back() * d.back() * d.back();
+    }
+  }
+  return d;
+}
+
+std::vector<Vec3> insert_without_overlap(const std::vector<double>& radii, double radius,
+                                         double z_bottom, double fraction, std::mt19937_64& rng) {
+  if (radii.empty()) return {};
+  const double rmax = *std::max_element(radii.begin(), radii.end());
+  if (radius <= rmax) throw InputError("insertion region narrower than a particle");
+  double volume = 0;
+  for (double r : radii) volume += 4.0 / 3.0 * M_PI * r * r * r;
+  double height = volume / (fraction * M_PI * radius * radius) + 2 * rmax;
+
+  // Hash grid of cell 2 rmax: any overlapping pair lies in neighbouring cells.
+  const double cell = 2.0 * rmax;
+  auto key = [&](int ix, int iy, int iz) {
+    return (static_cast<std::int64_t>(ix + 100000) << 40) ^
+           (static_cast<std::int64_t>(iy + 100000) << 20) ^ static_cast<std::int64_t>(iz);
+  };
+  std::unordered_map<std::int64_t, std::vector<int>> grid;
+  std::vector<Vec3> centres;
+  centres.reserve(radii.size());
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (std::size_t n = 0; n < radii.size(); ++n) {
+    const double r = radii[n];
+    const double reach = radius - r;
+    bool placed = false;
+    for (int attempt = 0; !placed; ++attempt) {
+      if (attempt > 0 && attempt % 2000 == 0) height *= 1.1;  // crowded: grow the column
+      // Uniform over the disc (sqrt for area), uniform in height.
+      const double rho = reach * std::sqrt(u(rng)), phi = 2 * M_PI * u(rng);
+      const Vec3 x{rho * std::cos(phi), rho * std::sin(phi),
+                   z_bottom + r + (height - 2 * r) * u(rng)};
+      const int ix = static_cast<int>(std::floor(x.x / cell));
+      const int iy = static_cast<int>(std::floor(x.y / cell));
+      const int iz = static_cast<int>(std::floor((x.z - z_bottom) / cell));
+      bool free = true;
+      for (int dz = -1; dz <= 1 && free; ++dz)
+        for (int dy = -1; dy <= 1 && free; ++dy)
+          for (int dx = -1; dx <= 1 && free; ++dx) {
+            auto it = grid.find(key(ix + dx, iy + dy, iz + dz));
+            if (it == grid.end()) continue;
+            for (int j : it->second) {
+              const double s = r + radii[j];
+              if (norm2(centres[j] - x) < s * s) {
+                free = false;
+                break;
+              }
+            }
+          }
+      if (!free) continue;
+      grid[key(ix, iy, iz)].push_back(static_cast<int>(n));
+      centres.push_back(x);
+      placed = true;
+    }
+  }
+  return centres;
+}
+
+}  // namespace repose

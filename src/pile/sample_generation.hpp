@@ -1,0 +1,27 @@
+// Random particles without overlap: diameters drawn from the sample's distribution, and
+// positions by random sequential insertion inside a vertical cylinder (the lifting
+// cylinder, or the disc of a base layer), with a hash grid so that 10^4 particles take
+// milliseconds. Deterministic for a given seed.
+#pragma once
+
+#include <cstdint>
+#include <random>
+#include <vector>
+
+#include "dem/vec3.hpp"
+#include "pile/scenario.hpp"
+
+namespace repose {
+
+// Diameters of the sample: count from sample.count, or from sample.mass and the density.
+std::vector<double> draw_sample_diameters(const SampleSpec& s, double density,
+                                          std::mt19937_64& rng);
+
+// Centres for spheres of the given radii inside the cylinder r < radius (about the z axis
+// through (0, 0)), z >= z_bottom, each at least one radius from the side and the bottom,
+// filling upwards at about `fraction` solid volume fraction (random insertion jams near
+// 0.38; 0.3 is quick). The column grows as needed.
+std::vector<Vec3> insert_without_overlap(const std::vector<double>& radii, double radius,
+                                         double z_bottom, double fraction, std::mt19937_64& rng);
+
+}  // namespace repose

@@ -1,0 +1,93 @@
+// The lifting-cylinder test as plain data: everything a run needs, in SI units, with the
+// documented defaults of docs/scenarios.md. Built from TOML by scenario_toml, checked by
+// validate_scenario, and echoed in full into result.json.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "dem/material.hpp"
+
+namespace repose {
+
+struct PairSpec {
+  std::string a, b;  // material names
+  PairCoefficients coefficients;
+};
+
+struct ContactSpec {
+  std::string normal = "hertz";
+  std::string damping = "viscous";
+  std::string tangential = "mindlin";
+  std::string rolling = "epsd";
+  bool limit_normal_force = false;
+  double rolling_viscosity = 0.3;  // eta_r of epsd (physics.md E21d)
+};
+
+struct SampleSpec {
+  std::string material = "pellet";
+  int count = 2000;                                     // particles; 0 = derive from mass
+  double mass = 0.0;                                    // kg, used when count = 0
+  std::string distribution = "fixed";                   // "fixed", "uniform", "normal" (truncated)
+  double diameter = 0.010;                              // m, fixed
+  double diameter_min = 0.008, diameter_max = 0.013;    // m, uniform and normal
+  double diameter_mean = 0.0105, diameter_std = 0.001;  // m, normal
+};
+
+struct CylinderSpec {
+  double inner_diameter = 0.10;   // m
+  double height = 0.30;           // m
+  double wall_thickness = 0.002;  // m
+  std::string material = "steel";
+};
+
+struct BaseSpec {
+  std::string kind = "steel";      // "steel": a plate; "particles": a glued particle layer
+  std::string material = "steel";  // the plate's material, or the layer's particle material
+  double diameter = 0.010;         // m, layer particles
+  double layer_thickness = 0.0;    // m; 0 = one particle diameter
+  double radius = 0.0;  // m, layer extent from the axis; 0 = estimated footprint + margin
+};
+
+struct ProtocolSpec {
+  bool rest_detection = true;       // phases end on rest (else they last their fixed time)
+  double rest_speed = 1e-3;         // m/s: largest translational speed at rest
+  double rest_energy_ratio = 1e-6;  // or translational KE / potential energy below this
+  double rest_hold = 0.1;           // s the rest criterion must hold
+  double base_settle_time = 1.0;    // s: base layer settling (max or fixed)
+  double settle_time = 3.0;         // s: sample settling inside the cylinder (max or fixed)
+  double lift_speed = 0.4;          // m/s along +z
+  double lift_distance = 0.0;       // m; 0 = "auto": until the lower edge clears the apex
+  double lift_margin = 1.0;         // sample diameters above the apex for "auto"
+  double lift_max_time = 5.0;       // s, safety limit of an "auto" lift
+  double final_time = 5.0;          // s: pile settling after the lift (max or fixed)
+};
+
+struct OutputSpec {
+  bool vtk = true;            // ParaView files (final frame at least)
+  double vtk_interval = 0.0;  // s between frames; 0 = final frame only
+};
+
+struct Scenario {
+  std::string name = "custom";
+  std::uint64_t seed = 1;
+  double time_step = 0.0;           // s; 0 = "auto"
+  double time_step_fraction = 0.2;  // of the Rayleigh time when auto
+  std::vector<Material> materials;
+  std::vector<PairSpec> pairs;
+  ContactSpec contact;
+  SampleSpec sample;
+  CylinderSpec cylinder;
+  BaseSpec base;
+  ProtocolSpec protocol;
+  OutputSpec output;
+
+  const Material* find_material(const std::string& name) const;
+  const PairSpec* find_pair(const std::string& a, const std::string& b) const;  // either order
+};
+
+// Throws InputError naming the key (e.g. "sample.count") and the allowed range.
+void validate_scenario(const Scenario& s);
+
+}  // namespace repose
