@@ -48,6 +48,12 @@ if(BUILD_TESTING)
   target_include_directories(verification_tests PRIVATE tests)
   gtest_discover_tests(verification_tests PROPERTIES LABELS verification DISCOVERY_TIMEOUT 60)
 
+  file(GLOB INTEGRATION_TESTS CONFIGURE_DEPENDS tests/integration/*.cpp)
+  add_executable(integration_tests ${INTEGRATION_TESTS})
+  target_link_libraries(integration_tests PRIVATE repose_lib GTest::gtest_main)
+  target_include_directories(integration_tests PRIVATE tests)
+  gtest_discover_tests(integration_tests PROPERTIES LABELS integration DISCOVERY_TIMEOUT 60)
+
   # The command line itself: help on every subcommand, bad input exits non-zero.
   add_test(NAME cli_help COMMAND repose --help)
   add_test(NAME cli_demo_help COMMAND repose demo --help)

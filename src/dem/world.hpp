@@ -56,6 +56,8 @@ class World {
 
   int add_wall(Wall w);
   void remove_wall(int i);
+  // Changes the contact model between steps (e.g. a frictionless settling stage).
+  void set_contact_options(const ContactOptions& c) { settings_.contact = c; }
   // Glues particle i in place: it stops, and from now on only feels forces (a rough base).
   void freeze_particle(int i);
   Wall& wall(int i) { return walls_[i]; }

@@ -210,6 +210,15 @@ Scenario from_table(const toml::table& root) {
     p.finish();
   }
   {
+    TableReader m(r.table("measure"), "measure");
+    m.number("slab_half_width", s.measure.slab_half_width);
+    m.number("bin_width", s.measure.bin_width);
+    m.number("band_low", s.measure.band_low);
+    m.number("band_high", s.measure.band_high);
+    m.boolean("diagonals", s.measure.diagonals);
+    m.finish();
+  }
+  {
     TableReader o(r.table("output"), "output");
     o.boolean("vtk", s.output.vtk);
     o.number("vtk_interval", s.output.vtk_interval);
@@ -367,6 +376,11 @@ nlohmann::json scenario_to_json(const Scenario& s) {
       {"lift_margin", p.lift_margin},
       {"lift_max_time", p.lift_max_time},
       {"final_time", p.final_time}};
+  j["measure"] = {{"slab_half_width", s.measure.slab_half_width},
+                  {"bin_width", s.measure.bin_width},
+                  {"band_low", s.measure.band_low},
+                  {"band_high", s.measure.band_high},
+                  {"diagonals", s.measure.diagonals}};
   j["output"] = {{"vtk", s.output.vtk}, {"vtk_interval", s.output.vtk_interval}};
   return j;
 }

@@ -141,8 +141,9 @@ class ProtocolRunner {
   double next_frame_ = 0.0;
 };
 
-// The glued rough base: particles dropped into a temporary ring over the plate, settled,
-// then frozen. Returns the height of the layer's top surface.
+// The glued rough base: particles dropped into a temporary ring over the plate, settled
+// without friction (so that they spread into full layers instead of heaping), then frozen.
+// Returns the height of the layer's top surface.
 double build_particle_base(const Scenario& s, World& w, ProtocolRunner& run, double radius,
                            std::mt19937_64& rng, PileResult& r) {
   const BaseSpec& b = s.base;
@@ -160,8 +161,14 @@ double build_particle_base(const Scenario& s, World& w, ProtocolRunner& run, dou
   const int ring = w.add_wall(make_shell_wall(
       "base ring", w.materials().id(s.cylinder.material),
       ShellGeometry::cylinder(0, 0, 2 * radius, 0.0, 2 * b.diameter * layers + 0.05, 0.002)));
+  const ContactOptions with_friction = w.settings().contact;
+  ContactOptions frictionless = with_friction;
+  frictionless.tangential_model = TangentialModel::none;
+  frictionless.rolling = RollingModel::none;
+  w.set_contact_options(frictionless);
   const PhaseReport rep = run.phase("base", s.protocol.base_settle_time, s.protocol.rest_detection,
                                     [] { return false; });
+  w.set_contact_options(with_friction);
   run.warn_if_not_at_rest(rep, "protocol.base_settle_time");
   double top = 0.0;
   for (int i = first; i < w.particles().size(); ++i) {
@@ -271,7 +278,13 @@ PileResult run_pile_test(const Scenario& s, const RunOptions& o) {
     sample.centre.push_back(w.particles().position[i]);
     sample.radius.push_back(w.particles().radius[i]);
   }
-  r.measurement_options.base_z = base_top;
+  ProfileOptions& mo = r.measurement_options;
+  mo.base_z = base_top;
+  mo.slab_half_width = s.measure.slab_half_width;
+  mo.bin_width = s.measure.bin_width;
+  mo.band_low = s.measure.band_low;
+  mo.band_high = s.measure.band_high;
+  mo.diagonals = s.measure.diagonals;
   r.measurement = measure_pile(sample, r.measurement_options);
   for (const auto& warn : r.measurement.warnings) r.warnings.push_back(warn);
 

@@ -124,6 +124,11 @@ void validate_scenario(const Scenario& s) {
   if (!p.rest_detection && p.lift_distance == 0)
     throw InputError(
         "key 'protocol.lift_distance' must be set (m) when protocol.rest_detection = false");
+  positive(s.measure.slab_half_width, "measure.slab_half_width", "diameters");
+  positive(s.measure.bin_width, "measure.bin_width", "diameters");
+  require(s.measure.band_low >= 0 && s.measure.band_low < s.measure.band_high, "measure.band_low",
+          s.measure.band_low, "[0, measure.band_high)");
+  require(s.measure.band_high <= 1, "measure.band_high", s.measure.band_high, "(band_low, 1]");
   non_negative(s.output.vtk_interval, "output.vtk_interval", "s (0: final frame only)");
 }
 

@@ -64,6 +64,15 @@ struct ProtocolSpec {
   double final_time = 5.0;          // s: pile settling after the lift (max or fixed)
 };
 
+// The angle measurement (physics.md 7.1); lengths in mean sample diameters d.
+struct MeasureSpec {
+  double slab_half_width = 1.5;  // d: particles this close to the vertical plane of a direction
+  double bin_width = 1.0;        // d: radial bins of the surface profile
+  double band_low = 0.2;         // the flank fit uses heights in [band_low H, band_high H]
+  double band_high = 0.8;
+  bool diagonals = false;  // also the four 45-degree directions
+};
+
 struct OutputSpec {
   bool vtk = true;            // ParaView files (final frame at least)
   double vtk_interval = 0.0;  // s between frames; 0 = final frame only
@@ -81,6 +90,7 @@ struct Scenario {
   CylinderSpec cylinder;
   BaseSpec base;
   ProtocolSpec protocol;
+  MeasureSpec measure;
   OutputSpec output;
 
   const Material* find_material(const std::string& name) const;

@@ -1,0 +1,122 @@
+// Small lifting-cylinder tests end to end (a few hundred pellets, one thread, seconds
+// each): the pile forms, nothing is lost, friction orders the angles, the same seed gives
+// the same numbers, a particle base stays glued, and final.csv measures the same again.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include "io/particle_table_reader.hpp"
+#include "io/result_files.hpp"
+#include "io/scenario_toml.hpp"
+#include "measure/pile_selection.hpp"
+#include "pile/pile_test.hpp"
+
+namespace repose {
+namespace {
+
+// P-Steel with 300 pellets (a squat column in the 0.10 m cylinder) and one friction pair
+// for both pellet-pellet and pellet-steel.
+Scenario small_pile(double mu_s, double mu_r, std::vector<std::string> extra = {}) {
+  std::vector<std::string> o = {"sample.count=300",
+                                "pairs.pellet-pellet.mu_s=" + std::to_string(mu_s),
+                                "pairs.pellet-pellet.mu_r=" + std::to_string(mu_r),
+                                "pairs.pellet-steel.mu_s=" + std::to_string(mu_s),
+                                "pairs.pellet-steel.mu_r=" + std::to_string(mu_r)};
+  o.insert(o.end(), extra.begin(), extra.end());
+  return load_scenario("P-Steel", o);
+}
+
+TEST(PileTest, FormsAPileAndLosesNothing) {
+  const PileResult r = run_pile_test(small_pile(0.6, 0.5));
+  EXPECT_EQ(r.particles, 300);
+  ASSERT_EQ(r.final_state.size(), 300);
+  for (int i = 0; i < r.final_state.size(); ++i) {
+    const Vec3& x = r.final_state.position[i];
+    EXPECT_GT(x.z, 0.0) << "particle " << i << " below the plate";
+    EXPECT_LT(std::hypot(x.x, x.y), 0.5) << "particle " << i << " ran away";
+  }
+  ASSERT_EQ(r.measurement.directions.size(), 4u);
+  for (const auto& d : r.measurement.directions) EXPECT_TRUE(d.valid) << d.name;
+  EXPECT_TRUE(std::isfinite(r.measurement.angle_mean));
+  EXPECT_GT(r.measurement.angle_mean, 5.0);
+  EXPECT_LT(r.measurement.angle_mean, 60.0);
+  ASSERT_EQ(r.phases.size(), 3u);  // settle, lift, final
+  EXPECT_EQ(r.phases[0].name, "settle");
+  EXPECT_TRUE(r.phases[0].at_rest);
+  EXPECT_TRUE(r.phases[2].at_rest);
+  // The lift ended with the cylinder's lower edge above the apex.
+  EXPECT_GT(r.phases[1].simulated_seconds * 0.4, r.measurement.height);
+}
+
+TEST(PileTest, LowFrictionPileIsClearlyFlatterThanHighFriction) {
+  const PileResult low = run_pile_test(small_pile(0.1, 0.05));
+  const PileResult high = run_pile_test(small_pile(0.6, 0.5));
+  // A low-friction pile may spread into a single layer, where no slope can be fitted:
+  // then its angle is undefined and its height one diameter.
+  EXPECT_LT(low.measurement.height, 0.6 * high.measurement.height);
+  if (std::isfinite(low.measurement.angle_mean)) {
+    EXPECT_LT(low.measurement.angle_mean, high.measurement.angle_mean - 5.0);
+  }
+  EXPECT_GT(high.measurement.angle_mean, 15.0);
+}
+
+TEST(PileTest, SameSeedGivesTheSameResultAndAnotherSeedDoesNot) {
+  const Scenario s = small_pile(0.5, 0.3, {"protocol.final_time=0.5"});
+  const PileResult a = run_pile_test(s), b = run_pile_test(s);
+  nlohmann::json ja = result_to_json(a, 1), jb = result_to_json(b, 1);
+  for (auto* j : {&ja, &jb}) {  // timings differ by nature
+    j->erase("wall_seconds");
+    j->erase("particle_steps_per_second");
+    for (auto& p : (*j)["phases"]) p.erase("wall_seconds");
+  }
+  EXPECT_EQ(ja.dump(), jb.dump());
+  EXPECT_EQ(final_csv(a), final_csv(b));
+  Scenario other = s;
+  other.seed = 2;
+  EXPECT_NE(final_csv(run_pile_test(other)), final_csv(a));
+}
+
+TEST(PileTest, FixedDurationPhasesLastTheirTime) {
+  const Scenario s = small_pile(0.5, 0.3,
+                                {"protocol.rest_detection=false", "protocol.settle_time=0.3",
+                                 "protocol.lift_distance=0.05", "protocol.final_time=0.2"});
+  const PileResult r = run_pile_test(s);
+  ASSERT_EQ(r.phases.size(), 3u);
+  EXPECT_NEAR(r.phases[0].simulated_seconds, 0.3, r.time_step);
+  EXPECT_NEAR(r.phases[1].simulated_seconds, 0.05 / 0.4, r.time_step);
+  EXPECT_NEAR(r.phases[2].simulated_seconds, 0.2, r.time_step);
+}
+
+TEST(PileTest, ParticleBaseStaysGluedAndTheFinalCsvMeasuresTheSame) {
+  const Scenario s = small_pile(0.5, 0.3,
+                                {"base.kind=\"particles\"", "base.material=\"pellet\"",
+                                 "base.diameter=0.010", "base.radius=0.12"});
+  const PileResult r = run_pile_test(s);
+  ASSERT_GT(r.base_particles, 100);
+  int frozen = 0, on_top = 0;
+  for (int i = 0; i < r.final_state.size(); ++i) {
+    if (!r.final_state.frozen[i]) continue;
+    ++frozen;
+    EXPECT_EQ(norm(r.final_state.velocity[i]), 0.0);
+    if (r.final_state.position[i].z > 0.0051) ++on_top;  // not touching the plate
+  }
+  EXPECT_EQ(frozen, r.base_particles);
+  EXPECT_LT(on_top, 0.02 * frozen) << "the layer of one diameter is not a monolayer";
+  EXPECT_GT(r.measurement.angle_mean, 5.0);
+
+  // final.csv read back and measured with the same options gives the same angle.
+  const auto path = std::filesystem::temp_directory_path() / "repose_test_final.csv";
+  std::ofstream(path) << final_csv(r);
+  const ParticleTable t = read_particle_table(path.string());
+  std::filesystem::remove(path);
+  ProfileOptions o = r.measurement_options;
+  EXPECT_DOUBLE_EQ(auto_base_z(t), o.base_z);
+  const PileMeasurement m = measure_pile(pile_particles(t, true), o);
+  EXPECT_DOUBLE_EQ(m.angle_mean, r.measurement.angle_mean);
+  EXPECT_DOUBLE_EQ(m.height, r.measurement.height);
+}
+
+}  // namespace
+}  // namespace repose
