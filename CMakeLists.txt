@@ -66,9 +66,14 @@ if(BUILD_TESTING)
   add_test(NAME cli_bench_small COMMAND repose bench --sizes 300 --threads 1 2 --steps 50
     --settle-time 0.01 --out ${CMAKE_CURRENT_BINARY_DIR}/bench-smoke.json)
   set_tests_properties(cli_bench_small PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*bench-smoke.json")
+  add_test(NAME cli_run_and_measure
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/run_and_measure.sh $<TARGET_FILE:repose>)
+  add_test(NAME cli_presets COMMAND repose presets)
+  set_tests_properties(cli_presets PROPERTIES PASS_REGULAR_EXPRESSION "P-Steel")
   add_test(NAME cli_demo_bad_rolling COMMAND repose demo --rolling spinning)
   set_tests_properties(cli_demo_bad_rolling PROPERTIES WILL_FAIL TRUE)
   set_tests_properties(cli_help cli_demo_help cli_bench_help cli_demo_small cli_bench_small
+    cli_run_and_measure cli_presets
     cli_demo_bad_rolling
     cli_demo_bad_restitution cli_demo_bad_time_step PROPERTIES LABELS cli)
 endif()

@@ -19,8 +19,9 @@ build: deps
 	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
+# The main job on its built-in default: the P-Steel test of the study, end to end.
 demo: build
-	./$(BUILD_DIR)/repose demo
+	./$(BUILD_DIR)/repose run P-Steel
 
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS)

@@ -1,0 +1,80 @@
+// Random insertion of the sample: no overlaps, inside the cylinder, sizes from the
+// distribution, deterministic for a seed, and quick for 10^4 particles.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "pile/sample_generation.hpp"
+
+namespace repose {
+namespace {
+
+TEST(SampleGeneration, TenThousandParticlesWithoutOverlapInsideTheCylinder) {
+  SampleSpec s;
+  s.count = 10000;
+  s.distribution = "uniform";
+  s.diameter_min = 0.008;
+  s.diameter_max = 0.013;
+  std::mt19937_64 rng(3);
+  const auto d = draw_sample_diameters(s, 2284.0, rng);
+  ASSERT_EQ(d.size(), 10000u);
+  for (double x : d) {
+    EXPECT_GE(x, 0.008);
+    EXPECT_LE(x, 0.013);
+  }
+  std::vector<double> r(d.size());
+  for (std::size_t k = 0; k < d.size(); ++k) r[k] = 0.5 * d[k];
+  const auto c = insert_without_overlap(r, 0.1, 0.02, 0.3, rng);
+  ASSERT_EQ(c.size(), r.size());
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    EXPECT_LE(std::hypot(c[i].x, c[i].y) + r[i], 0.1 + 1e-12) << i;
+    EXPECT_GE(c[i].z - r[i], 0.02 - 1e-12) << i;
+  }
+  // No overlaps: sort by z and compare neighbours within reach.
+  std::vector<int> order(c.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return c[a].z < c[b].z; });
+  long overlaps = 0;
+  for (std::size_t a = 0; a < order.size(); ++a)
+    for (std::size_t b = a + 1; b < order.size() && c[order[b]].z - c[order[a]].z < 0.013; ++b) {
+      const int i = order[a], j = order[b];
+      if (norm(c[i] - c[j]) < r[i] + r[j]) ++overlaps;
+    }
+  EXPECT_EQ(overlaps, 0);
+}
+
+TEST(SampleGeneration, SameSeedSamePositionsAndMassSetsTheCount) {
+  SampleSpec s;
+  s.count = 0;
+  s.mass = 4.0;  // kg of 10 mm pellets: 3345 of them
+  std::mt19937_64 a(7), b(7);
+  const auto da = draw_sample_diameters(s, 2284.0, a), db = draw_sample_diameters(s, 2284.0, b);
+  EXPECT_EQ(da.size(), 3345u);
+  std::vector<double> r(da.size(), 0.005);
+  const auto ca = insert_without_overlap(r, 0.05, 0.0, 0.3, a);
+  const auto cb = insert_without_overlap(r, 0.05, 0.0, 0.3, b);
+  ASSERT_EQ(ca.size(), cb.size());
+  for (std::size_t i = 0; i < ca.size(); ++i) EXPECT_EQ(norm(ca[i] - cb[i]), 0.0);
+}
+
+TEST(SampleGeneration, TruncatedNormalStaysInItsRange) {
+  SampleSpec s;
+  s.count = 5000;
+  s.distribution = "normal";
+  s.diameter_min = 0.006;
+  s.diameter_max = 0.008;
+  s.diameter_mean = 0.007;
+  s.diameter_std = 0.002;
+  std::mt19937_64 rng(1);
+  double mean = 0;
+  for (double x : draw_sample_diameters(s, 3300.0, rng)) {
+    EXPECT_GE(x, 0.006);
+    EXPECT_LE(x, 0.008);
+    mean += x / 5000;
+  }
+  EXPECT_NEAR(mean, 0.007, 1e-4);  // symmetric truncation keeps the mean
+}
+
+}  // namespace
+}  // namespace repose
