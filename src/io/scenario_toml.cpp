@@ -110,18 +110,43 @@ class TableReader {
   }
 };
 
-Material read_material(const std::string& name, const toml::table* t) {
-  Material m{name, 0, 0, 0};
+// Updates the keys a [materials.NAME] table gives; a material the study does not define
+// must give all three.
+void read_material(const std::string& name, const toml::table* t, Scenario& s) {
+  Material* m = nullptr;
+  for (auto& existing : s.materials)
+    if (existing.name == name) m = &existing;
+  if (!m) {
+    for (const char* key : {"density", "youngs_modulus", "poisson_ratio"})
+      if (!t->contains(key))
+        throw InputError("key 'materials." + name + "." + key +
+                         "' is required for a material the study does not define");
+    s.materials.push_back({name, 0, 0, 0});
+    m = &s.materials.back();
+  }
   TableReader r(t, "materials." + name);
-  r.number("density", m.density);
-  r.number("youngs_modulus", m.youngs_modulus);
-  r.number("poisson_ratio", m.poisson_ratio);
+  r.number("density", m->density);
+  r.number("youngs_modulus", m->youngs_modulus);
+  r.number("poisson_ratio", m->poisson_ratio);
   r.finish();
-  return m;
+}
+
+// The study's materials and pairs (mission.md): always defined, a scenario may change them.
+void add_study_defaults(Scenario& s) {
+  s.materials = {study::pellet(), study::sinter(), study::coke(), study::steel()};
+  s.pairs = {{"pellet", "pellet", {0.42, 0.65, 0.24}},
+             {"sinter", "sinter", {0.35, 0.76, 0.38}},
+             {"coke", "coke", {0.39, 0.87, 0.46}},
+             {"pellet", "steel", {0.62, 0.36, 0.16}},
+             {"sinter", "steel", {0.40, 0.52, 0.25}},
+             {"coke", "steel", {0.42, 0.50, 0.31}},
+             // The study varies pellet-coke; its e is 0.40, the friction pair a placeholder.
+             {"pellet", "coke", {0.40, 0.65, 0.24}}};
 }
 
 Scenario from_table(const toml::table& root) {
   Scenario s;
+  add_study_defaults(s);
   TableReader r(&root, "");
   r.string("name", s.name);
   r.seed("seed", s.seed);
@@ -132,7 +157,7 @@ Scenario from_table(const toml::table& root) {
     for (const auto& [k, v] : *mats) {
       const std::string name(k.str());
       if (!v.is_table()) throw InputError("key 'materials." + name + "' must be a table");
-      s.materials.push_back(read_material(name, v.as_table()));
+      read_material(name, v.as_table(), s);
     }
   }
   if (const toml::table* pairs = r.table("pairs")) {
@@ -142,15 +167,26 @@ Scenario from_table(const toml::table& root) {
       if (dash == std::string::npos || key.find('-', dash + 1) != std::string::npos)
         throw InputError("key 'pairs." + key + "' must name two materials joined by '-'");
       if (!v.is_table()) throw InputError("key 'pairs." + key + "' must be a table");
-      PairSpec p{key.substr(0, dash), key.substr(dash + 1), {}};
-      if (s.find_pair(p.a, p.b))
-        throw InputError("pair '" + p.a + "-" + p.b + "' is given twice (in either order)");
+      const std::string a = key.substr(0, dash), b = key.substr(dash + 1);
+      if (pairs->contains(b + "-" + a) && a != b)
+        throw InputError("pair '" + key + "' is given twice (in either order)");
+      PairSpec* p = nullptr;
+      for (auto& existing : s.pairs)
+        if ((existing.a == a && existing.b == b) || (existing.a == b && existing.b == a))
+          p = &existing;
+      if (!p) {  // a new pair must say everything
+        for (const char* c : {"restitution", "mu_s", "mu_r"})
+          if (!v.as_table()->contains(c))
+            throw InputError("key 'pairs." + key + "." + c +
+                             "' is required for a pair the study does not define");
+        s.pairs.push_back({a, b, {}});
+        p = &s.pairs.back();
+      }
       TableReader pr(v.as_table(), "pairs." + key);
-      pr.number("restitution", p.coefficients.restitution);
-      pr.number("mu_s", p.coefficients.mu_s);
-      pr.number("mu_r", p.coefficients.mu_r);
+      pr.number("restitution", p->coefficients.restitution);
+      pr.number("mu_s", p->coefficients.mu_s);
+      pr.number("mu_r", p->coefficients.mu_r);
       pr.finish();
-      s.pairs.push_back(p);
     }
   }
   {

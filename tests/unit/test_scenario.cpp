@@ -1,0 +1,93 @@
+// Scenario reading: defaults, presets, overrides with dotted keys (pairs in either order),
+// and refusal of unknown keys, wrong types and out-of-range values with source and key.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "dem/errors.hpp"
+#include "io/scenario_toml.hpp"
+#include "pile/presets.hpp"
+
+namespace repose {
+namespace {
+
+std::string error_of(const std::string& text, std::vector<std::string> overrides = {}) {
+  try {
+    parse_scenario(text, "test.toml", overrides);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Scenario, AllSevenPresetsLoadWithTheStudyFigures) {
+  ASSERT_EQ(presets().size(), 7u);
+  for (const char* name : {"P-P", "S-S", "C-C", "P-C", "P-Steel", "S-Steel", "C-Steel"}) {
+    const Scenario s = load_scenario(name);
+    EXPECT_EQ(s.name, name);
+    EXPECT_DOUBLE_EQ(s.time_step, 1.5e-5);
+    EXPECT_DOUBLE_EQ(s.protocol.lift_speed, 0.4);
+  }
+  const Scenario ps = load_scenario("P-Steel");
+  EXPECT_DOUBLE_EQ(ps.find_pair("steel", "pellet")->coefficients.mu_s, 0.36);
+  EXPECT_EQ(ps.base.kind, "steel");
+  EXPECT_EQ(load_scenario("P-C").base.material, "coke");
+}
+
+TEST(Scenario, OverridesTakeDottedKeysAndPairsInEitherOrder) {
+  const Scenario s =
+      load_scenario("P-Steel", {"pairs.steel-pellet.mu_s=0.45", "pairs.pellet-steel.mu_r=0.20",
+                                "protocol.lift_speed=0.3", "sample.count=1234", "time_step=1e-5",
+                                "seed=7", "contact.rolling=epsd2", "protocol.rest_detection=false",
+                                "protocol.lift_distance=0.35", "cylinder.inner_diameter=0.12"});
+  EXPECT_DOUBLE_EQ(s.find_pair("pellet", "steel")->coefficients.mu_s, 0.45);
+  EXPECT_DOUBLE_EQ(s.find_pair("pellet", "steel")->coefficients.mu_r, 0.20);
+  EXPECT_EQ(s.pairs.size(), load_scenario("P-Steel").pairs.size());  // no duplicate pair
+  EXPECT_DOUBLE_EQ(s.protocol.lift_speed, 0.3);
+  EXPECT_EQ(s.sample.count, 1234);
+  EXPECT_EQ(s.seed, 7u);
+  EXPECT_EQ(s.contact.rolling, "epsd2");
+  EXPECT_FALSE(s.protocol.rest_detection);
+  EXPECT_DOUBLE_EQ(s.cylinder.inner_diameter, 0.12);
+}
+
+TEST(Scenario, StudyMaterialsAndPairsAreDefaults) {
+  const Scenario s = parse_scenario("[sample]\nmaterial = \"sinter\"\n", "t.toml");
+  EXPECT_DOUBLE_EQ(s.find_material("sinter")->youngs_modulus, 3.5e9);
+  EXPECT_DOUBLE_EQ(s.find_pair("sinter", "steel")->coefficients.restitution, 0.40);
+  EXPECT_EQ(s.time_step, 0.0);  // auto
+  EXPECT_NE(error_of("[materials.gravel]\ndensity = 2600.0\n")
+                .find("materials.gravel.youngs_modulus' is required"),
+            std::string::npos);
+  EXPECT_NE(error_of("[pairs.pellet-sinter]\nmu_s = 0.5\n").find("pairs.pellet-sinter.restitution"),
+            std::string::npos);
+}
+
+TEST(Scenario, BadInputNamesSourceKeyAndRange) {
+  auto has = [](const std::string& msg, const std::string& part) {
+    return msg.find(part) != std::string::npos;
+  };
+  std::string m = error_of("[sample]\ncolour = 1\n");
+  EXPECT_TRUE(has(m, "test.toml") && has(m, "unknown key 'sample.colour'")) << m;
+  m = error_of("[sample]\ncount = \"many\"\n");
+  EXPECT_TRUE(has(m, "'sample.count' must be an integer")) << m;
+  m = error_of("[protocol]\nlift_speed = -0.4\n");
+  EXPECT_TRUE(has(m, "protocol.lift_speed") && has(m, "(0, 10]")) << m;
+  m = error_of("", {"pairs.pellet-steel.restitution=1.5"});
+  EXPECT_TRUE(has(m, "command line (--set)") && has(m, "(0, 1]")) << m;
+  m = error_of("", {"contact.rolling=spring"});
+  EXPECT_TRUE(has(m, "contact.rolling") && has(m, "epsd")) << m;
+  m = error_of("[sample\n");
+  EXPECT_TRUE(has(m, "test.toml:1") && has(m, "syntax")) << m;
+  m = error_of("", {"sample.count"});
+  EXPECT_TRUE(has(m, "key=value")) << m;
+  m = error_of("[base]\nkind = \"sand\"\n");
+  EXPECT_TRUE(has(m, "base.kind") && has(m, "steel, particles")) << m;
+  m = error_of("[pairs.pellet-steel]\nmu_s = 0.3\n[pairs.steel-pellet]\nmu_s = 0.4\n");
+  EXPECT_TRUE(has(m, "given twice")) << m;
+  EXPECT_NE(error_of("", {"protocol.rest_detection=false"}).find("protocol.lift_distance"),
+            std::string::npos);
+}
+
+}  // namespace
+}  // namespace repose
