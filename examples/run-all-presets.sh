@@ -17,7 +17,7 @@ for preset in $("$repose" presets | awk '{print $1}'); do
   awk -v g="$preset" '
     /^angle of repose/ { for (i = 1; i <= NF; ++i) if ($i ~ /^[+-][xy]$/) dirs = dirs (dirs ? " / " : "") $(i+1) }
     /^  mean/ { mean = $2; std = $4; height = $12 }
-    /particles \(\+/ { parts = $1 " (+" substr($3, 2) ")"; sim = $7; wall = $10; rate = $12 }
+    /particles \(\+/ { parts = $1 " (+" substr($3, 3) ")"; sim = $7; wall = $10; rate = $13 }
     END { printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", g, parts, mean, std, dirs, height, sim, wall, rate }
   ' "$out/$preset.log"
 done

@@ -161,14 +161,18 @@ double build_particle_base(const Scenario& s, World& w, ProtocolRunner& run, dou
   const int ring = w.add_wall(make_shell_wall(
       "base ring", w.materials().id(s.cylinder.material),
       ShellGeometry::cylinder(0, 0, 2 * radius, 0.0, 2 * b.diameter * layers + 0.05, 0.002)));
+  // Without friction the particles spread into full layers instead of heaping; but nothing
+  // then stops frictionless spheres gliding on the plate, so friction comes back for the rest.
   const ContactOptions with_friction = w.settings().contact;
   ContactOptions frictionless = with_friction;
   frictionless.tangential_model = TangentialModel::none;
   frictionless.rolling = RollingModel::none;
   w.set_contact_options(frictionless);
-  const PhaseReport rep = run.phase("base", s.protocol.base_settle_time, s.protocol.rest_detection,
-                                    [] { return false; });
+  const double spread_time = 0.6 * s.protocol.base_settle_time;
+  run.phase("base spread", spread_time, false, [] { return false; });
   w.set_contact_options(with_friction);
+  const PhaseReport rep = run.phase("base", s.protocol.base_settle_time - spread_time,
+                                    s.protocol.rest_detection, [] { return false; });
   run.warn_if_not_at_rest(rep, "protocol.base_settle_time");
   double top = 0.0;
   for (int i = first; i < w.particles().size(); ++i) {
