@@ -43,6 +43,7 @@ void World::compute_pair_forces(int t, ThreadTotals& acc) {
   const int* __restrict offset = neighbours_.offsets();
   const int* __restrict partner = neighbours_.partners();
   ContactHistory* __restrict history = neighbours_.histories();
+  std::uint8_t* __restrict touching = neighbours_.touching();
   const PairParams* __restrict pair = pair_params_.data();
   const int nmat = materials_.size();
   Vec3* __restrict F = force_buffers_[t].data();
@@ -66,9 +67,13 @@ void World::compute_pair_forces(int t, ThreadTotals& acc) {
       const double rsum = Ri + Rj;
       const double dist2 = norm2(d);
       if (dist2 >= rsum * rsum) {
-        history[k] = ContactHistory{};  // an open contact forgets its history
+        if (touching[k]) {  // the contact has just opened: it forgets its history
+          history[k] = ContactHistory{};
+          touching[k] = 0;
+        }
         continue;
       }
+      touching[k] = 1;
       const double dist = std::sqrt(dist2);
       ContactFrame c;
       c.n = dist > 0.0 ? d * (1.0 / dist) : Vec3{0.0, 0.0, 1.0};

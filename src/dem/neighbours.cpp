@@ -30,6 +30,7 @@ void NeighbourList::build(const Particles& p, int threads) {
     offset_.assign(1, 0);
     partner_.clear();
     history_.clear();
+    touching_.clear();
     return;
   }
 
@@ -80,6 +81,7 @@ void NeighbourList::build(const Particles& p, int threads) {
   std::vector<int> old_offset = std::move(offset_);
   std::vector<int> old_partner = std::move(partner_);
   std::vector<ContactHistory> old_history = std::move(history_);
+  std::vector<std::uint8_t> old_touching = std::move(touching_);
   // Particles appended since the last build have no old rows; the others keep their index.
   const int old_rows = std::min(n, static_cast<int>(old_offset.size()) - 1);
 
@@ -145,6 +147,7 @@ void NeighbourList::build(const Particles& p, int threads) {
 
   // Carry history: rows of the old and new lists are both sorted, so merge them.
   history_.assign(partner_.size(), ContactHistory{});
+  touching_.assign(partner_.size(), 0);
   if (old_rows > 0) {
 #pragma omp parallel for schedule(static) num_threads(nthreads)
     for (int i = 0; i < old_rows; ++i) {
@@ -152,7 +155,10 @@ void NeighbourList::build(const Particles& p, int threads) {
       const int end_old = old_offset[i + 1];
       for (int k = offset_[i]; k < offset_[i + 1] && k_old < end_old; ++k) {
         while (k_old < end_old && old_partner[k_old] < partner_[k]) ++k_old;
-        if (k_old < end_old && old_partner[k_old] == partner_[k]) history_[k] = old_history[k_old];
+        if (k_old < end_old && old_partner[k_old] == partner_[k]) {
+          history_[k] = old_history[k_old];
+          touching_[k] = old_touching[k_old];
+        }
       }
     }
   }

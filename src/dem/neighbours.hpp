@@ -4,6 +4,7 @@
 // Rebuild only when some particle has moved more than half the skin since the last build.
 #pragma once
 
+#include <cstdint>
 #include <vector>
 
 #include "dem/contact/contact_state.hpp"
@@ -40,6 +41,8 @@ class NeighbourList {
   const int* offsets() const { return offset_.data(); }
   const int* partners() const { return partner_.data(); }
   ContactHistory* histories() { return history_.data(); }
+  // 1 while the pair touches: an open pair's history is cleared once, not every step.
+  std::uint8_t* touching() { return touching_.data(); }
   int pair_count() const { return static_cast<int>(partner_.size()); }
   long builds() const { return builds_; }
 
@@ -47,6 +50,7 @@ class NeighbourList {
   double skin_;
   std::vector<int> offset_{0}, partner_;
   std::vector<ContactHistory> history_;
+  std::vector<std::uint8_t> touching_;
   std::vector<Vec3> reference_;  // positions at the last build
   long builds_ = 0;
   // Cell grid scratch, kept to avoid reallocations.

@@ -102,7 +102,7 @@ void World::prepare() {
 
   double rmax = 0;
   for (double r : particles_.radius) rmax = std::max(rmax, r);
-  neighbours_.set_skin(settings_.skin > 0.0 ? settings_.skin : 0.2 * rmax);
+  neighbours_.set_skin(settings_.skin > 0.0 ? settings_.skin : 0.4 * rmax);
   force_buffers_.assign(threads_, std::vector<Vec3>(n));
   torque_buffers_.assign(threads_, std::vector<Vec3>(n));
   // Lists are rebuilt, not reset: contacts of particles that were already there (appended

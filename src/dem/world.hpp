@@ -18,7 +18,7 @@ namespace repose {
 struct WorldSettings {
   double time_step = 0.0;  // s; 0 = automatic (TimeStepLimits::recommended)
   Vec3 gravity{0.0, 0.0, -9.81};
-  double skin = 0.0;  // Verlet skin (m); 0 = 0.2 x the largest particle radius
+  double skin = 0.0;  // Verlet skin (m); 0 = 0.4 x the largest particle radius (measured best)
   int threads = 1;
   // A particle leaving this box stops the run (a blow-up guard); default: no limit.
   Vec3 domain_min{-1e3, -1e3, -1e3}, domain_max{1e3, 1e3, 1e3};

@@ -25,9 +25,18 @@ struct MindlinTangential {
     // (E12) the normal has turned since the last step: bring the spring into the new plane.
     const double old2 = norm2(delta);
     if (old2 > 0.0) {
-      delta = tangential_part(delta, c.n);
-      const double new2 = norm2(delta);
-      if (o.rescale_history && new2 > 0.0) delta *= std::sqrt(old2 / new2);
+      const double dn = dot(delta, c.n);
+      delta -= dn * c.n;
+      if (o.rescale_history) {
+        // Keep the length: scale by sqrt(old2 / new2), new2 = old2 - dn^2. The normal turns
+        // by a tiny angle per step, so the series 1 + q/2 + 3q^2/8 (q = dn^2/old2, error
+        // below 1e-16 for q < 1e-6) saves a square root and a division in the hot loop.
+        const double q = dn * dn / old2;
+        if (q < 1e-6)
+          delta *= 1.0 + q * (0.5 + 0.375 * q);
+        else if (q < 1.0)
+          delta *= std::sqrt(1.0 / (1.0 - q));
+      }
     }
     const Vec3 vt = tangential_part(c.v_rel, c.n);
     delta += vt * dt;  // (E13)
