@@ -6,21 +6,12 @@
 
 #include "dem/errors.hpp"
 #include "dem/material.hpp"
+#include "support/expect_error.hpp"
 
 namespace repose {
 namespace {
 
-// Runs f, expects an InputError whose message contains every fragment.
-template <class F>
-void expect_input_error(F&& f, std::initializer_list<std::string> fragments) {
-  try {
-    f();
-    ADD_FAILURE() << "no InputError thrown";
-  } catch (const InputError& e) {
-    const std::string msg = e.what();
-    for (const auto& frag : fragments) EXPECT_NE(msg.find(frag), std::string::npos) << msg;
-  }
-}
+using testing::expect_input_error;
 
 TEST(Materials, RejectsNonPhysicalMaterialValues) {
   MaterialTable t;

@@ -14,6 +14,7 @@
 #include "measure/measurement_json.hpp"
 #include "measure/pile_selection.hpp"
 #include "measure/profile_angle.hpp"
+#include "support/expect_error.hpp"
 
 namespace repose {
 namespace {
@@ -73,17 +74,7 @@ const DirectionProfile& direction(const PileMeasurement& m, const std::string& n
   throw std::runtime_error("no direction " + name);
 }
 
-// Runs f, expects an InputError whose message contains every fragment.
-template <class F>
-void expect_input_error(F&& f, std::initializer_list<std::string> fragments) {
-  try {
-    f();
-    ADD_FAILURE() << "no InputError thrown";
-  } catch (const InputError& e) {
-    const std::string msg = e.what();
-    for (const auto& frag : fragments) EXPECT_NE(msg.find(frag), std::string::npos) << msg;
-  }
-}
+using testing::expect_input_error;
 
 TEST(Measure, AnalyticConesGiveTheirAngleInEveryDirection) {
   for (double alpha : {20.0, 25.0, 30.0, 35.0}) {
