@@ -8,6 +8,8 @@
 #include <ctime>
 #include <thread>
 
+#include <sys/resource.h>
+
 #include "scenes/scenes.hpp"
 
 namespace repose {
@@ -63,6 +65,15 @@ std::vector<BenchRun> run_bed_benchmark(const BenchOptions& o) {
   return runs;
 }
 
+namespace {
+// Peak resident memory of this process so far (kB on Linux).
+long peak_rss_kb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss;
+}
+}  // namespace
+
 nlohmann::json bench_to_json(const BenchOptions& o, const std::vector<BenchRun>& runs) {
   nlohmann::json j;
   char date[32];
@@ -73,6 +84,10 @@ nlohmann::json bench_to_json(const BenchOptions& o, const std::vector<BenchRun>&
   j["workload"] = "settled bed of pellets (d 10 mm, 2284 kg/m3, E 2.5e7, nu 0.25), steel box";
   j["time_step"] = o.time_step;
   j["steps"] = o.steps;
+  // Peak memory of the whole benchmark (the largest bed dominates), and per particle of it.
+  const int largest = *std::max_element(o.sizes.begin(), o.sizes.end());
+  j["peak_rss_kb"] = peak_rss_kb();
+  j["peak_rss_bytes_per_particle_of_largest_bed"] = peak_rss_kb() * 1024.0 / largest;
   for (const auto& r : runs) {
     j["runs"].push_back({{"particles", r.particles},
                          {"threads", r.threads},
