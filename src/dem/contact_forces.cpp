@@ -24,7 +24,8 @@ int thread_id() {
 
 }  // namespace
 
-// Runs inside the parallel region of compute_forces, on every thread (orphaned omp for).
+// Runs inside the parallel region of compute_forces, on every thread: thread t takes the
+// rows pair_row_split_[t] .. [t+1] and writes into its own force and torque buffers.
 template <class Rolling>
 void World::compute_pair_forces(int t, ThreadTotals& acc) {
   const Particles& p = particles_;
@@ -86,7 +87,6 @@ void World::compute_pair_forces(int t, ThreadTotals& acc) {
       // (E0) with r_i = arm_i n, r_j = -arm_j n.
       c.v_rel = vi - v[j] + cross(wi * arm_i + wj * arm_j, c.n);
       c.omega_rel = wi - wj;
-      c.omega_sum = wi + wj;
       const ContactResult r = ContactLaw<Rolling>::evaluate(c, arm_i, arm_j, pair_row[material[j]],
                                                             opt, dt, history[k]);
       Fi += r.force_i;
@@ -116,84 +116,82 @@ void World::compute_wall_forces(int w, ThreadTotals& acc) {
   if (auto* m = std::get_if<std::shared_ptr<const TriangleMesh>>(&wall.geometry)) mesh = m->get();
 
   double max_ratio = 0.0;
-  {
-    Vec3 wall_force;
-    long contacts = 0;
-    std::vector<MeshHit> hits;
-    // One contact of particle i with the wall: unit normal n towards the wall, overlap.
-    auto apply = [&](int i, const Vec3& n, double overlap, ContactHistory& hist) {
-      const int mi = p.material[i];
-      ContactFrame c;
-      c.n = n;
-      c.overlap = overlap;
-      c.R_eff = p.radius[i];
-      c.m_eff = p.mass[i];
-      c.I_roll = 1.0 / p.inv_roll_inertia[i];
-      const double arm = p.radius[i] - overlap;  // contact point on the wall surface
-      c.v_rel = p.velocity[i] + cross(p.omega[i], n * arm) - vw;
-      c.omega_rel = c.omega_sum = p.omega[i];
-      const ContactResult r =
-          ContactLaw<Rolling>::evaluate(c, arm, 0.0, params(mi, wall.material), opt, dt_, hist);
-      p.force[i] += r.force_i;
-      p.torque[i] += r.torque_i;
-      wall_force -= r.force_i;
-      ++contacts;
-      max_ratio = std::max(max_ratio, overlap / p.radius[i]);
-    };
+  Vec3 wall_force;
+  long contacts = 0;
+  std::vector<MeshHit> hits;
+  // One contact of particle i with the wall: unit normal n towards the wall, overlap.
+  auto apply = [&](int i, const Vec3& n, double overlap, ContactHistory& hist) {
+    const int mi = p.material[i];
+    ContactFrame c;
+    c.n = n;
+    c.overlap = overlap;
+    c.R_eff = p.radius[i];
+    c.m_eff = p.mass[i];
+    c.I_roll = 1.0 / p.inv_roll_inertia[i];
+    const double arm = p.radius[i] - overlap;  // contact point on the wall surface
+    c.v_rel = p.velocity[i] + cross(p.omega[i], n * arm) - vw;
+    c.omega_rel = p.omega[i];
+    const ContactResult r =
+        ContactLaw<Rolling>::evaluate(c, arm, 0.0, params(mi, wall.material), opt, dt_, hist);
+    p.force[i] += r.force_i;
+    p.torque[i] += r.torque_i;
+    wall_force -= r.force_i;
+    ++contacts;
+    max_ratio = std::max(max_ratio, overlap / p.radius[i]);
+  };
 #pragma omp for schedule(static)
-    for (int k = 0; k < ncand; ++k) {
-      const int i = wl.particle[k];
-      const double R = p.radius[i];
-      const Vec3 x = p.position[i] - disp;  // in the wall's own frame
-      const int f0 = wl.offset[k], f1 = wl.offset[k + 1];
-      if (const auto* plane = std::get_if<PlaneGeometry>(&wall.geometry)) {
-        const double d = plane->signed_distance(x);
-        if (d < R)
-          apply(i, -plane->normal, R - d, wl.history[f0]);
-        else
-          wl.history[f0] = ContactHistory{};
-      } else if (const auto* shell = std::get_if<ShellGeometry>(&wall.geometry)) {
-        const ShellGeometry::Closest cp = shell->closest(x);
-        if (cp.distance < R)
-          apply(i, cp.normal, R - cp.distance, wl.history[f0]);
-        else
-          wl.history[f0] = ContactHistory{};
-      } else {
-        hits.clear();
-        for (int f = f0; f < f1; ++f) {
-          MeshHit h;
-          h.triangle = wl.feature[f];
-          h.closest = mesh->closest_point(h.triangle, x);
-          h.distance = norm(x - h.closest.point);
-          hits.push_back(h);
+  for (int k = 0; k < ncand; ++k) {
+    const int i = wl.particle[k];
+    const double R = p.radius[i];
+    const Vec3 x = p.position[i] - disp;  // in the wall's own frame
+    const int f0 = wl.offset[k], f1 = wl.offset[k + 1];
+    if (const auto* plane = std::get_if<PlaneGeometry>(&wall.geometry)) {
+      const double d = plane->signed_distance(x);
+      if (d < R)
+        apply(i, -plane->normal, R - d, wl.history[f0]);
+      else
+        wl.history[f0] = ContactHistory{};
+    } else if (const auto* shell = std::get_if<ShellGeometry>(&wall.geometry)) {
+      const ShellGeometry::Closest cp = shell->closest(x);
+      if (cp.distance < R)
+        apply(i, cp.normal, R - cp.distance, wl.history[f0]);
+      else
+        wl.history[f0] = ContactHistory{};
+    } else {
+      hits.clear();
+      for (int f = f0; f < f1; ++f) {
+        MeshHit h;
+        h.triangle = wl.feature[f];
+        h.closest = mesh->closest_point(h.triangle, x);
+        h.distance = norm(x - h.closest.point);
+        hits.push_back(h);
+      }
+      resolve_mesh_contacts(*mesh, hits, x, R);
+      for (int f = f0; f < f1; ++f) {
+        const MeshHit& h = hits[f - f0];
+        if (!h.active) {
+          wl.history[f] = ContactHistory{};
+          continue;
         }
-        resolve_mesh_contacts(*mesh, hits, x, R);
-        for (int f = f0; f < f1; ++f) {
-          const MeshHit& h = hits[f - f0];
-          if (!h.active) {
-            wl.history[f] = ContactHistory{};
-            continue;
-          }
-          Vec3 n;
-          if (h.distance > 1e-9 * R) {
-            n = (h.closest.point - x) * (1.0 / h.distance);
-          } else {
-            // Centre (almost) on the surface: the direction is rounding noise. Push the
-            // particle back to the side it came from, judged by its velocity relative to
-            // the wall along the facet normal (a mesh is two-sided).
-            const auto& tv = mesh->triangle(h.triangle);
-            n = cross(mesh->vertex(tv[1]) - mesh->vertex(tv[0]),
-                      mesh->vertex(tv[2]) - mesh->vertex(tv[0]));
-            n *= 1.0 / norm(n);
-            if (dot(p.velocity[i] - vw, n) < 0.0) n = -n;
-          }
-          apply(i, n, R - h.distance, wl.history[f]);
+        Vec3 n;
+        if (h.distance > 1e-9 * R) {
+          n = (h.closest.point - x) * (1.0 / h.distance);
+        } else {
+          // Centre (almost) on the surface: the direction is rounding noise. Push the
+          // particle back to the side it came from, judged by its velocity relative to
+          // the wall along the facet normal (a mesh is two-sided).
+          const auto& tv = mesh->triangle(h.triangle);
+          n = cross(mesh->vertex(tv[1]) - mesh->vertex(tv[0]),
+                    mesh->vertex(tv[2]) - mesh->vertex(tv[0]));
+          n *= 1.0 / norm(n);
+          if (dot(p.velocity[i] - vw, n) < 0.0) n = -n;
         }
+        apply(i, n, R - h.distance, wl.history[f]);
       }
     }
-    acc.wall_force[w] += wall_force;
-    acc.wall_contacts += contacts;
   }
+  acc.wall_force[w] += wall_force;
+  acc.wall_contacts += contacts;
   acc.max_overlap_ratio = std::max(acc.max_overlap_ratio, max_ratio);
 }
 

@@ -180,10 +180,9 @@ void World::step() {
   const bool have_ref = static_cast<int>(ref.size()) == n;
   int bad = std::numeric_limits<int>::max();
   double max_d2 = have_ref ? 0.0 : INFINITY;
-#pragma omp parallel for schedule(static) num_threads(threads_) reduction(min    \
-                                                                          : bad) \
-    reduction(max                                                                \
-              : max_d2)
+  // clang-format off
+#pragma omp parallel for schedule(static) num_threads(threads_) reduction(min : bad) reduction(max : max_d2)
+  // clang-format on
   for (int i = 0; i < n; ++i) {
     p.velocity[i] += p.force[i] * (h * p.inv_mass[i]);
     p.omega[i] += p.torque[i] * (h * p.inv_inertia[i]);

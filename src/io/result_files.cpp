@@ -1,24 +1,13 @@
 // JSON and CSV of a finished pile test.
 #include "io/result_files.hpp"
 
-#include <charconv>
 #include <sstream>
 
+#include "io/number_text.hpp"
 #include "io/scenario_toml.hpp"
 #include "measure/measurement_json.hpp"
 
 namespace repose {
-namespace {
-
-// Shortest text that reads back to the same double.
-void put(std::string& out, double v) {
-  char buf[32];
-  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  out.append(buf, end);
-}
-
-}  // namespace
-
 nlohmann::json result_to_json(const PileResult& r, int threads) {
   nlohmann::json j = measurement_to_json(r.measurement, r.measurement_options);
   j["scenario"] = scenario_to_json(r.scenario);
@@ -53,7 +42,7 @@ std::string final_csv(const PileResult& r) {
     out += std::to_string(i);
     for (double v : {p.position[i].x, p.position[i].y, p.position[i].z, p.radius[i]}) {
       out += ',';
-      put(out, v);
+      append_number(out, v);
     }
     out += ',';
     out += r.material_names.at(p.material[i]);

@@ -2,30 +2,17 @@
 #include "io/vtk_writer.hpp"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 
 #include "dem/world.hpp"
 #include "io/atomic_file.hpp"
+#include "io/number_text.hpp"
 #include "io/wall_surfaces.hpp"
 
 namespace repose {
 namespace {
-
-// Shortest text that reads back to the same double (std::to_chars), so no precision is lost
-// at a fraction of the size of %.17g.
-void put(std::string& s, double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  s.append(buf, r.ptr);
-}
-void put(std::string& s, int v) {
-  char buf[16];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  s.append(buf, r.ptr);
-}
 
 // Values of one DataArray, six to a line to keep lines short in a text editor.
 template <class Get>
@@ -41,7 +28,7 @@ void data_array(std::string& s, const char* type, const char* name, int componen
   }
   if (components > 1) {
     s += " NumberOfComponents=\"";
-    put(s, components);
+    append_number(s, components);
     s += "\"";
   }
   s += " format=\"ascii\">\n";
@@ -54,11 +41,11 @@ void data_array(std::string& s, const char* type, const char* name, int componen
 }
 
 void put_vec(std::string& s, const Vec3& v) {
-  put(s, v.x);
+  append_number(s, v.x);
   s += ' ';
-  put(s, v.y);
+  append_number(s, v.y);
   s += ' ';
-  put(s, v.z);
+  append_number(s, v.z);
 }
 
 std::string header(int points, int verts, int polys) {
@@ -67,11 +54,11 @@ std::string header(int points, int verts, int polys) {
       "<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
       "  <PolyData>\n"
       "    <Piece NumberOfPoints=\"";
-  put(s, points);
+  append_number(s, points);
   s += "\" NumberOfVerts=\"";
-  put(s, verts);
+  append_number(s, verts);
   s += "\" NumberOfLines=\"0\" NumberOfStrips=\"0\" NumberOfPolys=\"";
-  put(s, polys);
+  append_number(s, polys);
   s += "\">\n";
   return s;
 }
@@ -97,7 +84,7 @@ void cells_section(std::string& s, const char* tag, int cells, int per_cell, Con
   s += ">\n";
   data_array(s, "Int32", "connectivity", 1, cells, conn);
   data_array(s, "Int32", "offsets", 1, cells,
-             [&](std::string& o, int i) { put(o, (i + 1) * per_cell); });
+             [&](std::string& o, int i) { append_number(o, (i + 1) * per_cell); });
   s += "      </";
   s += tag;
   s += ">\n";
@@ -147,19 +134,21 @@ std::string particles_vtp(const Particles& p) {
   const int n = p.size();
   std::string s = header(n, n, 0);
   s += "      <PointData Scalars=\"radius\" Vectors=\"velocity\">\n";
-  data_array(s, "Float64", "radius", 1, n, [&](std::string& o, int i) { put(o, p.radius[i]); });
+  data_array(s, "Float64", "radius", 1, n,
+             [&](std::string& o, int i) { append_number(o, p.radius[i]); });
   data_array(s, "Float64", "velocity", 3, n,
              [&](std::string& o, int i) { put_vec(o, p.velocity[i]); });
   data_array(s, "Float64", "omega", 3, n, [&](std::string& o, int i) { put_vec(o, p.omega[i]); });
   data_array(s, "Float64", "speed", 1, n,
-             [&](std::string& o, int i) { put(o, norm(p.velocity[i])); });
-  data_array(s, "Int32", "material", 1, n, [&](std::string& o, int i) { put(o, p.material[i]); });
+             [&](std::string& o, int i) { append_number(o, norm(p.velocity[i])); });
+  data_array(s, "Int32", "material", 1, n,
+             [&](std::string& o, int i) { append_number(o, p.material[i]); });
   data_array(s, "UInt8", "frozen", 1, n,
-             [&](std::string& o, int i) { put(o, static_cast<int>(p.frozen[i])); });
-  data_array(s, "Int32", "id", 1, n, [&](std::string& o, int i) { put(o, i); });
+             [&](std::string& o, int i) { append_number(o, static_cast<int>(p.frozen[i])); });
+  data_array(s, "Int32", "id", 1, n, [&](std::string& o, int i) { append_number(o, i); });
   s += "      </PointData>\n";
   points_section(s, p.position);
-  cells_section(s, "Verts", n, 1, [&](std::string& o, int i) { put(o, i); });
+  cells_section(s, "Verts", n, 1, [&](std::string& o, int i) { append_number(o, i); });
   s += footer;
   return s;
 }
@@ -172,16 +161,17 @@ std::string walls_vtp(const std::vector<const Wall*>& walls, double plane_half_s
   const int nt = static_cast<int>(surf.triangles.size());
   std::string s = header(np, 0, nt);
   s += "      <CellData Scalars=\"wall\">\n";
-  data_array(s, "Int32", "wall", 1, nt, [&](std::string& o, int i) { put(o, surf.wall[i]); });
+  data_array(s, "Int32", "wall", 1, nt,
+             [&](std::string& o, int i) { append_number(o, surf.wall[i]); });
   s += "      </CellData>\n";
   points_section(s, surf.points);
   cells_section(s, "Polys", nt, 3, [&](std::string& o, int i) {
     const auto& t = surf.triangles[i];
-    put(o, t[0]);
+    append_number(o, t[0]);
     o += ' ';
-    put(o, t[1]);
+    append_number(o, t[1]);
     o += ' ';
-    put(o, t[2]);
+    append_number(o, t[2]);
   });
   s += footer;
   return s;
@@ -221,9 +211,9 @@ std::string PvdSeries::xml() const {
       "  <Collection>\n";
   for (const Entry& e : entries_) {
     s += "    <DataSet timestep=\"";
-    put(s, e.time);
+    append_number(s, e.time);
     s += "\" group=\"\" part=\"";
-    put(s, e.part);
+    append_number(s, e.part);
     s += "\" file=\"";
     s += xml_escaped(e.file);
     s += "\"/>\n";

@@ -126,8 +126,8 @@ class ProtocolRunner {
     if (!s_.protocol.rest_detection || rep.at_rest) return;
     const Motion m = motion(w_, base_z, s_.protocol.rest_speed);
     std::ostringstream msg;
-    msg << "phase '" << rep.name << "' reached its maximum time (" << key << " = "
-        << rep.simulated_seconds << " s) before coming to rest: " << m.moving
+    msg << "phase '" << rep.name << "' reached its maximum time (" << rep.simulated_seconds
+        << " s, set by " << key << ") before coming to rest: " << m.moving
         << " particles still faster than " << s_.protocol.rest_speed << " m/s (fastest "
         << m.max_speed << " m/s)";
     r_.warnings.push_back(msg.str());

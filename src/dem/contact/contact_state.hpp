@@ -15,7 +15,6 @@ struct ContactFrame {
   double I_roll = 0;   // rolling inertia I_r (E21d)
   Vec3 v_rel;          // velocity of i relative to j at the contact point (E0)
   Vec3 omega_rel;      // omega_i - omega_j (omega_i for walls)
-  Vec3 omega_sum;      // omega_i + omega_j (omega_i for walls), for models that need it
 };
 
 // Per-contact memory, zeroed when the contact forms and dropped when it opens.
