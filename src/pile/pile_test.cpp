@@ -141,9 +141,8 @@ class ProtocolRunner {
   double next_frame_ = 0.0;
 };
 
-// The glued rough base: particles dropped into a temporary ring over the plate, settled
-// without friction (so that they spread into full layers instead of heaping), then frozen.
-// Returns the height of the layer's top surface.
+// The glued rough base: particles dropped into a temporary ring over the plate, spread
+// without friction, settled with friction, then frozen. Returns the layer's top height.
 double build_particle_base(const Scenario& s, World& w, ProtocolRunner& run, double radius,
                            std::mt19937_64& rng, PileResult& r) {
   const BaseSpec& b = s.base;
