@@ -13,6 +13,8 @@ find_package(OpenMP REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(tomlplusplus REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs)
 
 include(cmake/embed_presets.cmake)
 repose_embed_presets(${CMAKE_CURRENT_BINARY_DIR}/generated/presets_embedded.cpp)
@@ -25,7 +27,8 @@ list(FILTER REPOSE_LIB_SOURCES EXCLUDE REGEX "/src/cli/")
 add_library(repose_lib ${REPOSE_LIB_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/generated/presets_embedded.cpp)
 target_include_directories(repose_lib PUBLIC src)
 target_link_libraries(repose_lib PUBLIC OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json
-  tomlplusplus::tomlplusplus)
+  tomlplusplus::tomlplusplus Eigen3::Eigen ${OpenCV_LIBS})
+target_include_directories(repose_lib SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 set_target_properties(repose_lib PROPERTIES OUTPUT_NAME repose)
 
 file(GLOB REPOSE_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)

@@ -2,7 +2,8 @@
 # missing (as root, with apt-get), configure, build, then run.
 BUILD_DIR ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
-PACKAGES := cmake make g++ libgtest-dev nlohmann-json3-dev libcli11-dev libtomlplusplus-dev
+PACKAGES := cmake make g++ libgtest-dev nlohmann-json3-dev libcli11-dev libtomlplusplus-dev \
+  libeigen3-dev libopencv-dev gnuplot-nox
 
 .PHONY: deps build demo test bench format clean
 
