@@ -23,6 +23,8 @@ std::vector<BenchRun> run_bed_benchmark(const BenchOptions& o) {
     so.count = n;
     so.time_step = o.time_step;
     so.threads = max_threads;
+    so.shuffle_rows = o.shuffle_rows;
+    so.sort_interval = o.sort_interval;
     World settled = make_settled_bed(so);
     const auto s0 = clock::now();
     settled.run(static_cast<long>(o.settle_time / o.time_step));
@@ -84,6 +86,8 @@ nlohmann::json bench_to_json(const BenchOptions& o, const std::vector<BenchRun>&
   j["workload"] = "settled bed of pellets (d 10 mm, 2284 kg/m3, E 2.5e7, nu 0.25), steel box";
   j["time_step"] = o.time_step;
   j["steps"] = o.steps;
+  j["rows"] = o.shuffle_rows ? "random" : "lattice";
+  j["sort_interval"] = o.sort_interval;
   // Peak memory of the whole benchmark (the largest bed dominates), and per particle of it.
   const int largest = *std::max_element(o.sizes.begin(), o.sizes.end());
   j["peak_rss_kb"] = peak_rss_kb();

@@ -12,8 +12,10 @@ struct BenchOptions {
   std::vector<int> sizes{2000, 20000};
   std::vector<int> threads{1, 2};
   long steps = 2000;          // timed steps per run
-  double settle_time = 0.4;  // s of settling before timing (not timed)
+  double settle_time = 0.4;   // s of settling before timing (not timed)
   double time_step = 1.5e-5;  // s
+  bool shuffle_rows = true;   // rows in random order, as random insertion leaves them
+  int sort_interval = 10;     // spatial re-sort every this many list builds (0: never)
   bool verbose = true;
 };
 

@@ -19,6 +19,11 @@ void register_bench(CLI::App& app) {
   c->add_option("--steps", o->steps, "timed steps per run")->capture_default_str();
   c->add_option("--settle-time", o->settle_time, "settling before timing (s)")
       ->capture_default_str();
+  c->add_option("--sort-interval", o->sort_interval,
+                "spatial re-sort of the particle rows every N list builds (0: never)")
+      ->capture_default_str();
+  c->add_flag("!--lattice-order", o->shuffle_rows,
+              "keep the rows in lattice order (default: random, as random insertion leaves them)");
   c->add_option("--out", *out, "JSON result file")->capture_default_str();
   c->callback([o, out]() {
     const auto runs = run_bed_benchmark(*o);

@@ -76,12 +76,25 @@ void World::compute_pair_forces(int t, ThreadTotals& acc) {
       }
       touching[k] = 1;
       const double dist = std::sqrt(dist2);
+      // One division gives the four quotients of the contact: 1/dist, R* (E3), m* (E4) and
+      // the rolling inertia, from 1/(dist rsum sm si) (divisions dominate the scalar cost).
+      const double sm = inv_mass[i] + inv_mass[j], si = inv_roll[i] + inv_roll[j];
+      const double rs_sm = rsum * sm, rs_si = rsum * si;
       ContactFrame c;
-      c.n = dist > 0.0 ? d * (1.0 / dist) : Vec3{0.0, 0.0, 1.0};
+      if (dist > 0.0) {
+        const double q = 1.0 / (dist * rs_sm * si);
+        c.n = d * (rs_sm * si * q);
+        const double dq = dist * q;
+        c.R_eff = Ri * Rj * sm * si * dq;
+        c.m_eff = rs_si * dq;
+        c.I_roll = rs_sm * dq;
+      } else {  // coincident centres: any normal; the quotients the slow way
+        c.n = Vec3{0.0, 0.0, 1.0};
+        c.R_eff = Ri * Rj / rsum;
+        c.m_eff = 1.0 / sm;
+        c.I_roll = 1.0 / si;
+      }
       c.overlap = rsum - dist;
-      c.R_eff = Ri * Rj / rsum;
-      c.m_eff = 1.0 / (inv_mass[i] + inv_mass[j]);
-      c.I_roll = 1.0 / (inv_roll[i] + inv_roll[j]);
       const double arm_i = Ri - 0.5 * c.overlap, arm_j = Rj - 0.5 * c.overlap;
       const Vec3 wj = w[j];
       // (E0) with r_i = arm_i n, r_j = -arm_j n.
@@ -94,7 +107,9 @@ void World::compute_pair_forces(int t, ThreadTotals& acc) {
       Ti += r.torque_i;
       T[j] += r.torque_j;
       ++contacts;
-      max_ratio = std::max(max_ratio, c.overlap / std::min(Ri, Rj));
+      // The largest overlap ratio, divided only when it grows (rare after the first steps).
+      const double Rmin = std::min(Ri, Rj);
+      if (c.overlap > max_ratio * Rmin) max_ratio = c.overlap / Rmin;
     }
     F[i] += Fi;
     T[i] += Ti;

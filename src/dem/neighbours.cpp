@@ -164,4 +164,43 @@ void NeighbourList::build(const Particles& p, int threads) {
   }
 }
 
+void NeighbourList::renumber(const std::vector<int>& new_index) {
+  const int n = static_cast<int>(new_index.size());
+  const int rows = static_cast<int>(offset_.size()) - 1;
+  struct Entry {
+    int a, b;
+    ContactHistory h;
+    std::uint8_t touching;
+  };
+  std::vector<Entry> e;
+  e.reserve(partner_.size());
+  for (int i = 0; i < rows; ++i)
+    for (int k = offset_[i]; k < offset_[i + 1]; ++k) {
+      const int a = new_index[i], b = new_index[partner_[k]];
+      // A pair's history belongs to i -> j; the list keeps i < j, so a swap flips its sign.
+      const bool swap = b < a;
+      ContactHistory h = history_[k];
+      if (swap) h = ContactHistory{h.tangential * -1.0, h.rolling * -1.0};
+      e.push_back({swap ? b : a, swap ? a : b, h, touching_[k]});
+    }
+  std::sort(e.begin(), e.end(),
+            [](const Entry& x, const Entry& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; });
+  offset_.assign(n + 1, 0);
+  for (const Entry& x : e) ++offset_[x.a + 1];
+  for (int i = 0; i < n; ++i) offset_[i + 1] += offset_[i];
+  partner_.resize(e.size());
+  history_.resize(e.size());
+  touching_.resize(e.size());
+  for (std::size_t k = 0; k < e.size(); ++k) {
+    partner_[k] = e[k].b;
+    history_[k] = e[k].h;
+    touching_[k] = e[k].touching;
+  }
+  if (static_cast<int>(reference_.size()) == n) {
+    std::vector<Vec3> ref(n);
+    for (int i = 0; i < n; ++i) ref[new_index[i]] = reference_[i];
+    reference_ = std::move(ref);
+  }
+}
+
 }  // namespace repose

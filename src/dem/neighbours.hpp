@@ -30,6 +30,9 @@ class NeighbourList {
 
   // Rebuilds the list from the current positions; history of pairs still listed is kept.
   void build(const Particles& p, int threads);
+  // The particles were reordered (new_index[old] is where each went): renumber the pairs,
+  // their history and the reference positions, so the next build carries the history on.
+  void renumber(const std::vector<int>& new_index);
 
   // Row of particle i: partners j > i in [row_begin(i), row_end(i)), ascending.
   int row_begin(int i) const { return offset_[i]; }

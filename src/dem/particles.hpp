@@ -16,6 +16,9 @@ struct Particles {
   std::vector<double> inv_roll_inertia;  // 1/(I + m R^2) = 1/(1.4 m R^2), 0 when frozen
   std::vector<int> material;
   std::vector<std::uint8_t> frozen;
+  // Stable identity: the index at which the particle was added. The engine may reorder the
+  // arrays (spatial sorting for cache locality); id says which particle a row holds.
+  std::vector<int> id;
 
   int size() const { return static_cast<int>(radius.size()); }
 
@@ -24,6 +27,7 @@ struct Particles {
           const Vec3& v = {}, const Vec3& w = {}) {
     const double m = (4.0 / 3.0) * 3.14159265358979323846 * r * r * r * density;
     const double I = 0.4 * m * r * r;
+    id.push_back(size());
     position.push_back(x);
     velocity.push_back(is_frozen ? Vec3{} : v);
     omega.push_back(is_frozen ? Vec3{} : w);

@@ -91,4 +91,25 @@ void World::rebuild_wall_candidates(int w) {
   wl.built = true;
 }
 
+void World::renumber_wall_candidates(int w, const std::vector<int>& new_index) {
+  WallCandidates& wl = wall_lists_[w];
+  const int m = static_cast<int>(wl.particle.size());
+  std::vector<int> by_new(m);
+  for (int k = 0; k < m; ++k) by_new[k] = k;
+  std::sort(by_new.begin(), by_new.end(),
+            [&](int a, int b) { return new_index[wl.particle[a]] < new_index[wl.particle[b]]; });
+  WallCandidates out;
+  out.displacement_at_build = wl.displacement_at_build;
+  out.built = wl.built;
+  for (int k : by_new) {
+    out.particle.push_back(new_index[wl.particle[k]]);
+    for (int f = wl.offset[k]; f < wl.offset[k + 1]; ++f) {
+      out.feature.push_back(wl.feature[f]);
+      out.history.push_back(wl.history[f]);
+    }
+    out.offset.push_back(static_cast<int>(out.feature.size()));
+  }
+  wl = std::move(out);
+}
+
 }  // namespace repose

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "dem/errors.hpp"
+#include "dem/spatial_sort.hpp"
 
 namespace repose {
 
@@ -117,6 +118,11 @@ void World::update_lists(bool force_rebuild, double max_displacement2) {
   if (max_displacement2 < 0.0) max_displacement2 = neighbours_.max_displacement2(particles_);
   const bool particles_moved = force_rebuild || neighbours_.exceeds_half_skin(max_displacement2);
   if (particles_moved) {
+    // Sort at the first build (insertion order is often random) and then periodically.
+    if (settings_.sort_interval > 0 &&
+        (neighbours_.builds() == 0 ||
+         neighbours_.builds() - builds_at_last_sort_ >= settings_.sort_interval))
+      sort_particles();
     neighbours_.build(particles_, threads_);
     split_pair_rows();
   }
@@ -126,6 +132,17 @@ void World::update_lists(bool force_rebuild, double max_displacement2) {
         norm2(walls_[w].displacement - wl.displacement_at_build) > half_skin2)
       rebuild_wall_candidates(w);
   }
+}
+
+void World::sort_particles() {
+  builds_at_last_sort_ = neighbours_.builds();
+  double rmax = 0;
+  for (double r : particles_.radius) rmax = std::max(rmax, r);
+  const std::vector<int> order = spatial_order(particles_, 2.0 * rmax + neighbours_.skin());
+  const std::vector<int> new_index = inverse_order(order);
+  permute_particles(particles_, order);
+  neighbours_.renumber(new_index);
+  for (int w = 0; w < wall_count(); ++w) renumber_wall_candidates(w, new_index);
 }
 
 void World::split_pair_rows() {

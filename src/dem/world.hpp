@@ -26,6 +26,9 @@ struct WorldSettings {
   double time_step_fraction = 0.2;     // automatic step: this fraction of the Rayleigh time
   double impact_speed = 2.0;           // design impact speed for the Hertz time-step bound
   double max_rayleigh_fraction = 1.0;  // a fixed step above this fraction of T_R is refused
+  // Reorder the particle arrays by space every this many neighbour-list builds (0: never).
+  // Rows then move: use Particles::id to follow a particle.
+  int sort_interval = 0;
 };
 
 // Particle-wall candidate list of one wall: for each candidate particle, a run of
@@ -73,6 +76,9 @@ class World {
   // first forces. Called by the first step(); call it early to see errors and warnings.
   void prepare();
   void step();
+  // Puts the particle rows in cell order now (step() does it every sort_interval builds)
+  // and renumbers every list that refers to them; contacts keep their history.
+  void sort_particles();
   void run(long steps) {
     for (long s = 0; s < steps; ++s) step();
   }
@@ -129,6 +135,8 @@ class World {
   // Rebuilds the neighbour and wall lists when needed; max_displacement2 < 0: compute it.
   void update_lists(bool force_rebuild, double max_displacement2 = -1.0);
   void rebuild_wall_candidates(int w);
+  void renumber_wall_candidates(int w, const std::vector<int>& new_index);
+  long builds_at_last_sort_ = 0;
   void compute_forces();
   template <class Rolling>
   void compute_forces_with();

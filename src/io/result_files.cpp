@@ -38,8 +38,11 @@ std::string final_csv(const PileResult& r) {
   const Particles& p = r.final_state;
   std::string out = "id,x,y,z,radius,material,frozen\n";
   out.reserve(out.size() + 96 * p.size());
-  for (int i = 0; i < p.size(); ++i) {
-    out += std::to_string(i);
+  // Rows in id order (the engine may have reordered them), so files compare line by line.
+  std::vector<int> row_of_id(p.size());
+  for (int i = 0; i < p.size(); ++i) row_of_id[p.id[i]] = i;
+  for (int i : row_of_id) {
+    out += std::to_string(p.id[i]);
     for (double v : {p.position[i].x, p.position[i].y, p.position[i].z, p.radius[i]}) {
       out += ',';
       append_number(out, v);

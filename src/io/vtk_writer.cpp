@@ -145,7 +145,7 @@ std::string particles_vtp(const Particles& p) {
              [&](std::string& o, int i) { append_number(o, p.material[i]); });
   data_array(s, "UInt8", "frozen", 1, n,
              [&](std::string& o, int i) { append_number(o, static_cast<int>(p.frozen[i])); });
-  data_array(s, "Int32", "id", 1, n, [&](std::string& o, int i) { append_number(o, i); });
+  data_array(s, "Int32", "id", 1, n, [&](std::string& o, int i) { append_number(o, p.id[i]); });
   s += "      </PointData>\n";
   points_section(s, p.position);
   cells_section(s, "Verts", n, 1, [&](std::string& o, int i) { append_number(o, i); });

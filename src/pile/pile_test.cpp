@@ -174,7 +174,8 @@ double build_particle_base(const Scenario& s, World& w, ProtocolRunner& run, dou
                                     s.protocol.rest_detection, [] { return false; });
   run.warn_if_not_at_rest(rep, "protocol.base_settle_time");
   double top = 0.0;
-  for (int i = first; i < w.particles().size(); ++i) {
+  for (int i = 0; i < w.particles().size(); ++i) {
+    if (w.particles().id[i] < first) continue;  // rows may be reordered; ids are stable
     top = std::max(top, w.particles().position[i].z + w.particles().radius[i]);
     w.freeze_particle(i);
   }
@@ -197,6 +198,7 @@ PileResult run_pile_test(const Scenario& s, const RunOptions& o) {
   ws.time_step = s.time_step;
   ws.time_step_fraction = s.time_step_fraction;
   ws.threads = o.threads;
+  ws.sort_interval = 10;  // keeps partners near in memory as the pile mixes (measured: issue 4)
   ws.contact.normal = parse_normal_model(s.contact.normal);
   ws.contact.damping = parse_damping_model(s.contact.damping);
   ws.contact.tangential_model = parse_tangential_model(s.contact.tangential);
@@ -255,8 +257,9 @@ PileResult run_pile_test(const Scenario& s, const RunOptions& o) {
   w.wall(cyl).velocity = {0, 0, p.lift_speed};
   auto apex = [&] {
     double top = 0;
-    for (int i = first_sample; i < w.particles().size(); ++i)
-      top = std::max(top, w.particles().position[i].z + w.particles().radius[i]);
+    const Particles& q = w.particles();
+    for (int i = 0; i < q.size(); ++i)
+      if (!q.frozen[i]) top = std::max(top, q.position[i].z + q.radius[i]);
     return top;
   };
   const bool auto_lift = p.lift_distance <= 0;
@@ -277,9 +280,11 @@ PileResult run_pile_test(const Scenario& s, const RunOptions& o) {
 
   // Measure the pile (sample particles only) above the base.
   PileSample sample;
-  for (int i = first_sample; i < w.particles().size(); ++i) {
-    sample.centre.push_back(w.particles().position[i]);
-    sample.radius.push_back(w.particles().radius[i]);
+  const Particles& fp = w.particles();  // rows may be reordered; ids are stable
+  for (int i = 0; i < fp.size(); ++i) {
+    if (fp.id[i] < first_sample) continue;
+    sample.centre.push_back(fp.position[i]);
+    sample.radius.push_back(fp.radius[i]);
   }
   ProfileOptions& mo = r.measurement_options;
   mo.base_z = base_top;
@@ -293,8 +298,8 @@ PileResult run_pile_test(const Scenario& s, const RunOptions& o) {
 
   // Nothing lost: every sample particle is still on or above the base.
   int below = 0;
-  for (int i = first_sample; i < w.particles().size(); ++i)
-    if (w.particles().position[i].z < -w.particles().radius[i]) ++below;
+  for (int i = 0; i < fp.size(); ++i)
+    if (fp.id[i] >= first_sample && fp.position[i].z < -fp.radius[i]) ++below;
   if (below > 0)
     r.warnings.push_back(std::to_string(below) + " particles ended below the base plate");
 

@@ -27,6 +27,9 @@ struct SettledBedOptions {
   int count = 2000;           // pellets (d = 10 mm, study values)
   double time_step = 1.5e-5;  // s
   int threads = 1;
+  // Rows in random order (as random insertion leaves them) instead of lattice order.
+  bool shuffle_rows = true;
+  int sort_interval = 10;  // WorldSettings::sort_interval (0: never re-sort)
   std::uint64_t seed = 1;
 };
 

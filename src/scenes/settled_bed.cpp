@@ -2,7 +2,10 @@
 #include <cmath>
 #include <random>
 
+#include <algorithm>
+
 #include "dem/errors.hpp"
+#include "dem/spatial_sort.hpp"
 #include "scenes/scenes.hpp"
 
 namespace repose {
@@ -18,6 +21,7 @@ World make_settled_bed(const SettledBedOptions& o) {
   WorldSettings s;
   s.time_step = o.time_step;
   s.threads = o.threads;
+  s.sort_interval = o.sort_interval;
   s.domain_min = {-width, -width, -0.1};
   s.domain_max = {2 * width, 2 * width, 4 * width + 1.0};
   World world(study::table(), s);
@@ -41,6 +45,12 @@ World make_settled_bed(const SettledBedOptions& o) {
         world.particles().add(x, r, 2284.0, pellet, false, {speed(rng), speed(rng), speed(rng)});
         ++placed;
       }
+  if (o.shuffle_rows) {
+    std::vector<int> order(world.particles().size());
+    for (int i = 0; i < world.particles().size(); ++i) order[i] = i;
+    std::shuffle(order.begin(), order.end(), rng);
+    permute_particles(world.particles(), order);
+  }
   return world;
 }
 
