@@ -118,10 +118,14 @@ void World::compute_pair_forces(int t, ThreadTotals& acc) {
   acc.max_overlap_ratio = std::max(acc.max_overlap_ratio, max_ratio);
 }
 
-// Runs inside the parallel region of compute_forces, on every thread (orphaned omp for).
+// Runs inside the parallel region of compute_forces, on every thread: thread t takes its
+// static share of the wall's candidates and adds into its own buffers (no barrier needed
+// between walls, and the sum of the buffers stays in thread order).
 template <class Rolling>
-void World::compute_wall_forces(int w, ThreadTotals& acc) {
-  Particles& p = particles_;
+void World::compute_wall_forces(int w, int t, ThreadTotals& acc) {
+  const Particles& p = particles_;
+  Vec3* __restrict F = force_buffers_[t].data();
+  Vec3* __restrict T = torque_buffers_[t].data();
   Wall& wall = walls_[w];
   WallCandidates& wl = wall_lists_[w];
   const ContactOptions& opt = settings_.contact;
@@ -148,14 +152,15 @@ void World::compute_wall_forces(int w, ThreadTotals& acc) {
     c.omega_rel = p.omega[i];
     const ContactResult r =
         ContactLaw<Rolling>::evaluate(c, arm, 0.0, params(mi, wall.material), opt, dt_, hist);
-    p.force[i] += r.force_i;
-    p.torque[i] += r.torque_i;
+    F[i] += r.force_i;
+    T[i] += r.torque_i;
     wall_force -= r.force_i;
     ++contacts;
     max_ratio = std::max(max_ratio, overlap / p.radius[i]);
   };
-#pragma omp for schedule(static)
-  for (int k = 0; k < ncand; ++k) {
+  const int k_lo = static_cast<int>(static_cast<long>(ncand) * t / threads_);
+  const int k_hi = static_cast<int>(static_cast<long>(ncand) * (t + 1) / threads_);
+  for (int k = k_lo; k < k_hi; ++k) {
     const int i = wl.particle[k];
     const double R = p.radius[i];
     const Vec3 x = p.position[i] - disp;  // in the wall's own frame
@@ -210,11 +215,11 @@ void World::compute_wall_forces(int w, ThreadTotals& acc) {
   acc.max_overlap_ratio = std::max(acc.max_overlap_ratio, max_ratio);
 }
 
-// One parallel region per step for all contact work: pairs into per-thread buffers, the
-// ordered sum of the buffers plus gravity, then each wall (barriers between the stages,
-// since walls add to the summed forces).
+// One parallel region per step for all contact work: pair and wall contacts into per-thread
+// buffers, one barrier, then the ordered sum of the buffers plus gravity, fused with the
+// closing half kick of the step when kick_h > 0 (two synchronisations per force pass).
 template <class Rolling>
-void World::compute_forces_with() {
+void World::compute_forces_with(double kick_h) {
   Particles& p = particles_;
   const int n = p.size();
   const Vec3 g = settings_.gravity;
@@ -224,6 +229,7 @@ void World::compute_forces_with() {
     const int t = thread_id();
     ThreadTotals& acc = thread_totals_[t];
     compute_pair_forces<Rolling>(t, acc);
+    for (int w = 0; w < wall_count(); ++w) compute_wall_forces<Rolling>(w, t, acc);
 #pragma omp barrier
 #pragma omp for schedule(static)
     for (int i = 0; i < n; ++i) {
@@ -235,8 +241,11 @@ void World::compute_forces_with() {
       }
       p.force[i] = f;
       p.torque[i] = tq;
+      if (kick_h > 0.0) {  // (E24) second half kick; frozen rows have zero inverse mass
+        p.velocity[i] += f * (kick_h * p.inv_mass[i]);
+        p.omega[i] += tq * (kick_h * p.inv_inertia[i]);
+      }
     }
-    for (int w = 0; w < wall_count(); ++w) compute_wall_forces<Rolling>(w, acc);
   }
   stats_ = StepStats{};
   for (auto& w : walls_) w.contact_force = {};
@@ -248,10 +257,10 @@ void World::compute_forces_with() {
   }
 }
 
-void World::compute_forces() {
+void World::compute_forces(double kick_h) {
   if (static_cast<int>(thread_totals_.size()) != threads_) thread_totals_.resize(threads_);
   dispatch_rolling(settings_.contact.rolling,
-                   [&]<class Rolling>() { compute_forces_with<Rolling>(); });
+                   [&]<class Rolling>() { compute_forces_with<Rolling>(kick_h); });
 }
 
 }  // namespace repose

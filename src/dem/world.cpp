@@ -215,12 +215,7 @@ void World::step() {
   ++steps_;
   if (bad != std::numeric_limits<int>::max()) report_bad_particle(bad);
   update_lists(false, max_d2);
-  compute_forces();
-#pragma omp parallel for schedule(static) num_threads(threads_)
-  for (int i = 0; i < n; ++i) {
-    p.velocity[i] += p.force[i] * (h * p.inv_mass[i]);
-    p.omega[i] += p.torque[i] * (h * p.inv_inertia[i]);
-  }
+  compute_forces(h);  // and the closing half kick
 }
 
 double World::kinetic_energy() const {
