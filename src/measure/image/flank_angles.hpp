@@ -1,0 +1,38 @@
+// The two flank angles of a pile contour: from the fitted bell (the slope at its inflection
+// points, atan(a / (c sqrt(e))), the same on both sides of a symmetric bell) and from straight
+// lines fitted to each flank over a band of heights (as the profile method does).
+#pragma once
+
+#include <vector>
+
+#include "measure/image/bell_fit.hpp"
+
+namespace repose {
+
+struct FlankLine {
+  double slope = 0, intercept = 0;  // h = slope * x + intercept (mm)
+  double x_min = 0, x_max = 0;      // mm, the span of the points used
+  double angle_deg = 0;             // atan(|slope|); NaN when invalid
+  int points = 0;
+  bool valid = false;
+};
+
+struct FlankAngles {
+  double left = 0, right = 0, mean = 0;  // degrees (NaN when undefined)
+};
+
+struct LineAngles {
+  FlankLine left, right;
+  FlankAngles angles;
+  double height = 0;  // mm, H: the highest contour point
+  double apex_x = 0;  // mm, where it is (the flanks are split there)
+};
+
+FlankAngles bell_angles(const BellFit& fit);
+
+// Lines over the points whose height is within [band_low H, band_high H]; a flank with fewer
+// than 3 points there is invalid (NaN).
+LineAngles line_angles(const std::vector<double>& x, const std::vector<double>& h, double band_low,
+                       double band_high);
+
+}  // namespace repose

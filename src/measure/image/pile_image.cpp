@@ -1,0 +1,106 @@
+// The image pipeline, stage after stage (see pile_image.hpp).
+#include "measure/image/pile_image.hpp"
+
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+
+#include "dem/errors.hpp"
+#include "measure/image/mat_view.hpp"
+
+namespace repose {
+namespace {
+
+void check_options(const PileImageOptions& o, const std::string& label, const cv::Mat& gray) {
+  if (!(o.mm_per_px > 1e-4 && o.mm_per_px <= 1e3))
+    throw InputError(label + ": scale " + std::to_string(o.mm_per_px) +
+                     " mm/px is outside the allowed range (1e-4, 1000] mm/px");
+  if (o.threshold > 255 || std::isnan(o.threshold))
+    throw InputError(label + ": threshold " + std::to_string(o.threshold) +
+                     " is outside the allowed range [0, 255]");
+  if (o.base_row >= gray.rows)
+    throw InputError(label + ": base row " + std::to_string(o.base_row) +
+                     " is outside the picture (rows 0.." + std::to_string(gray.rows) + ")");
+  if (!(o.band_low >= 0 && o.band_low < o.band_high && o.band_high <= 1))
+    throw InputError(label + ": line-fit band must satisfy 0 <= low < high <= 1");
+  if (gray.cols < 16 || gray.rows < 16)
+    throw InputError(label + ": picture of " + std::to_string(gray.cols) + " x " +
+                     std::to_string(gray.rows) + " px is too small (at least 16 x 16)");
+}
+
+}  // namespace
+
+PileImageMeasurement measure_pile_image(const RasterImage& image, const PileImageOptions& o,
+                                        const std::string& label) {
+  const cv::Mat gray = to_gray(image);
+  check_options(o, label, gray);
+  PileImageMeasurement m;
+  m.width = gray.cols;
+  m.height = gray.rows;
+  m.mm_per_px = o.mm_per_px;
+  m.band_low = o.band_low;
+  m.band_high = o.band_high;
+
+  // 1. The base line: given, or the plate's edge. Without either, the blob's bottom (below).
+  bool have_base = false;
+  if (o.base_row >= 0) {
+    m.base.row0 = o.base_row;
+    m.base_origin = "given";
+    have_base = true;
+  } else if (auto plate = find_plate_line(gray)) {
+    m.base = *plate;
+    m.base_origin = "plate edge";
+    have_base = true;
+  }
+  // 2. Binarize and keep the blob on the base.
+  BinarizeOptions bo;
+  bo.threshold = o.threshold;
+  bo.polarity = o.polarity;
+  const Binarized bin = binarize(gray, have_base ? &m.base : nullptr, bo);
+  m.threshold = bin.threshold;
+  m.pile_dark = bin.pile_dark;
+  const cv::Mat blob = pile_blob(bin.mask, have_base ? &m.base : nullptr);
+  if (blob.empty())
+    throw InputError(label + ": no pile found (no " +
+                     std::string(bin.pile_dark ? "dark" : "light") +
+                     " blob stands on the base line; try --threshold)");
+  if (!have_base) {
+    m.base = blob_bottom(blob);
+    m.base_origin = "blob bottom";
+  }
+  const LevelFrame frame(m.base);
+  m.base_row = m.base.y_at(0.5 * gray.cols);
+  m.tilt_deg = frame.tilt_deg();
+
+  cv::Rect box = cv::boundingRect(blob);
+  if (box.x == 0 || box.x + box.width == gray.cols)
+    throw InputError(label + ": the pile touches the picture's " +
+                     std::string(box.x == 0 ? "left" : "right") +
+                     " edge; its whole outline must be in view");
+  if (box.height < 5 || box.width < 10)
+    throw InputError(label + ": no pile found (the largest blob on the base is only " +
+                     std::to_string(box.width) + " x " + std::to_string(box.height) + " px)");
+
+  // 3. Outline, bell, angles.
+  m.contour = upper_outline(gray, blob, bin, m.base, o.mm_per_px);
+  std::vector<double> x, h;
+  for (const auto& p : m.contour) {
+    x.push_back(p.x_mm);
+    h.push_back(p.h_mm);
+  }
+  m.bell = fit_bell(x, h, o.fit_offset);
+  if (!m.bell.converged) m.warnings.push_back(label + ": the bell fit did not converge");
+  m.gaussian = bell_angles(m.bell);
+  m.line = line_angles(x, h, o.band_low, o.band_high);
+  m.pile_height_mm = m.line.height;
+  m.pile_width_mm = x.back() - x.front();
+  if (!m.line.left.valid || !m.line.right.valid)
+    m.warnings.push_back(label + ": fewer than 3 outline points in the line-fit band on the " +
+                         std::string(!m.line.left.valid ? "left" : "right") + " flank");
+  if (std::abs(m.tilt_deg) > 3.0)
+    m.warnings.push_back(label + ": the base line is tilted by " + std::to_string(m.tilt_deg) +
+                         " deg; the picture was levelled by it");
+  return m;
+}
+
+}  // namespace repose
