@@ -15,6 +15,7 @@
 #include "dem/errors.hpp"
 #include "io/atomic_file.hpp"
 #include "io/result_files.hpp"
+#include "io/run_image_files.hpp"
 #include "io/scenario_toml.hpp"
 #include "io/vtk_writer.hpp"
 #include "measure/measurement_json.hpp"
@@ -83,7 +84,11 @@ void run(const RunArgs& a) {
     throw;
   }
   if (tty) std::printf("\n");
-  write_file_atomically(staging + "/result.json", result_to_json(r, a.threads).dump(2) + "\n");
+  nlohmann::json result = result_to_json(r, a.threads);
+  std::vector<std::string> image_warnings;
+  result["image"] = write_run_images(r, staging, image_warnings);  // silhouettes, issue 6
+  for (const auto& w : image_warnings) result["warnings"].push_back(w);
+  write_file_atomically(staging + "/result.json", result.dump(2) + "\n");
   write_file_atomically(staging + "/profile.csv", profile_csv(r.measurement));
   write_file_atomically(staging + "/final.csv", final_csv(r));
   if (fs::exists(out)) fs::remove(out);  // an empty folder given by the user
@@ -99,7 +104,16 @@ void run(const RunArgs& a) {
       "%.3g particle-steps/s\n",
       m.angle_mean, m.angle_std, m.cone_angle_deg, m.height, m.base_radius, r.particles,
       r.base_particles, r.steps, r.simulated_seconds, r.wall_seconds, r.particle_steps_per_second);
+  if (result["image"].contains("angle"))
+    std::printf("  image (silhouettes): line fit %.2f deg, bell inflection %.2f deg\n",
+                result["image"]["angle"]["mean"].is_number()
+                    ? result["image"]["angle"]["mean"].get<double>()
+                    : NAN,
+                result["image"]["angle"]["gaussian"]["mean"].is_number()
+                    ? result["image"]["angle"]["gaussian"]["mean"].get<double>()
+                    : NAN);
   for (const auto& w : r.warnings) std::printf("  warning: %s\n", w.c_str());
+  for (const auto& w : image_warnings) std::printf("  warning: %s\n", w.c_str());
   std::printf("wrote %s/result.json\n", out.c_str());
 }
 

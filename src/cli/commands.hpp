@@ -10,5 +10,7 @@ void register_bench(CLI::App& app);
 void register_measure(CLI::App& app);
 void register_run(CLI::App& app);
 void register_presets(CLI::App& app);
+void register_photo(CLI::App& app);
+void register_compare(CLI::App& app);
 
 }  // namespace repose::cli

@@ -15,6 +15,8 @@ int main(int argc, char** argv) {
   repose::cli::register_demo(app);
   repose::cli::register_bench(app);
   repose::cli::register_measure(app);
+  repose::cli::register_photo(app);
+  repose::cli::register_compare(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -12,14 +12,16 @@ namespace repose {
 namespace {
 
 void check_options(const PileImageOptions& o, const std::string& label, const cv::Mat& gray) {
-  if (!(o.mm_per_px > 1e-4 && o.mm_per_px <= 1e3))
+  // 50 mm/px puts 200 m of scene on a 4000 px photo, 1e-3 mm/px only 4 mm: beyond either
+  // the number is a mistake (metres for millimetres, pixels per mm for mm per pixel).
+  if (!(o.mm_per_px >= kMinMmPerPx && o.mm_per_px <= kMaxMmPerPx))
     throw InputError(label + ": scale " + std::to_string(o.mm_per_px) +
-                     " mm/px is outside the allowed range (1e-4, 1000] mm/px");
+                     " mm/px is outside the allowed range [0.001, 50] mm/px");
   if (o.threshold > 255 || std::isnan(o.threshold))
     throw InputError(label + ": threshold " + std::to_string(o.threshold) +
                      " is outside the allowed range [0, 255]");
   if (o.base_row >= gray.rows)
-    throw InputError(label + ": base row " + std::to_string(o.base_row) +
+    throw InputError(label + ": base row (--base-row) " + std::to_string(o.base_row) +
                      " is outside the picture (rows 0.." + std::to_string(gray.rows) + ")");
   if (!(o.band_low >= 0 && o.band_low < o.band_high && o.band_high <= 1))
     throw InputError(label + ": line-fit band must satisfy 0 <= low < high <= 1");

@@ -15,6 +15,8 @@
 
 namespace repose {
 
+inline constexpr double kMinMmPerPx = 1e-3, kMaxMmPerPx = 50.0;  // the allowed scales
+
 struct PileImageOptions {
   double mm_per_px = 0.0;   // scale, required: > 0
   double base_row = -1.0;   // continuous row of the base top; < 0: found (plate edge or blob)

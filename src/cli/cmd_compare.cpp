@@ -1,0 +1,128 @@
+// `repose compare RUN_DIR (PHOTO... | photo.json) [--out DIR]`: the simulated pile's bell
+// (from the run's silhouettes) against the lab pile's (from its photos, measured here, or a
+// photo.json), in one millimetre frame with a +-1 degree band around the lab bell; writes
+// compare.json, compare.csv and the plot (compare.png, compare.svg, compare.gp kept).
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "cli/photo_options.hpp"
+#include "cli/staged_folder.hpp"
+#include "io/atomic_file.hpp"
+#include "io/gnuplot_plot.hpp"
+#include "measure/image/bell_compare.hpp"
+#include "measure/image/overlay.hpp"
+#include "measure/image/photo_json.hpp"
+
+namespace repose::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct CompareArgs {
+  std::string run_dir;
+  std::vector<std::string> lab;  // photos, or one photo.json
+  PhotoArgs photo;
+  std::string out;  // default RUN_DIR/compare
+};
+
+nlohmann::json read_json(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot be read (no such file?)");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path + ": not valid JSON (" + std::string(e.what()) + ")");
+  }
+}
+
+std::string plot_body(const BellComparison& c, const BellCurve& sim, const BellCurve& lab) {
+  char title[256];
+  std::snprintf(title, sizeof title,
+                "simulation %.2f deg, lab %.2f deg (difference %+.2f deg); RMS difference "
+                "%.2f mm",
+                sim.angle_deg, lab.angle_deg, c.angle_difference, c.rms_difference);
+  return std::string("set encoding utf8\nset datafile separator ','\n") + "set title '" + title +
+         "'\nset xlabel 'x - b (mm), each bell centred on its own b'\n"
+         "set ylabel 'h (mm) above its own base'\nset grid\nset key top right\n"
+         "plot 'compare.csv' skip 1 using 1:4:5 with filledcurves lc rgb '#cfe0f5' "
+         "title 'lab bell, slope ±1°', \\\n"
+         "  '' skip 1 using 1:3 with lines lw 2 lc rgb '#1f4e9c' title 'lab bell', \\\n"
+         "  '' skip 1 using 1:2 with lines lw 2 dt 2 lc rgb '#c0392b' title 'simulated bell'\n";
+}
+
+void run_compare(const CompareArgs& a) {
+  const std::string result_path = (fs::path(a.run_dir) / "result.json").string();
+  if (!fs::is_directory(a.run_dir))
+    throw InputError("run folder '" + a.run_dir + "': not a folder (give a `repose run` output)");
+  const BellCurve sim = bell_from_result_json(read_json(result_path), result_path);
+
+  nlohmann::json photo;
+  PhotoSet set;
+  std::string lab_source;
+  const bool from_json = a.lab.size() == 1 && fs::path(a.lab.front()).extension() == ".json";
+  if (from_json) {
+    photo = read_json(a.lab.front());
+    lab_source = a.lab.front();
+  } else {
+    set = measure_photo_files(a.lab, photo_scale(a.photo), photo_image_options(a.photo));
+    photo = photo_to_json(set.views, set.files);
+    lab_source =
+        a.lab.front() +
+        (a.lab.size() > 1 ? " (+" + std::to_string(a.lab.size() - 1) + " more)" : std::string());
+  }
+  const BellCurve lab = bell_from_photo_json(photo, lab_source);
+  const BellComparison c = compare_bells(sim, lab);
+
+  const std::string out = a.out.empty() ? (fs::path(a.run_dir) / "compare").string() : a.out;
+  StagedFolder folder(out, "--out");
+  nlohmann::json j = comparison_to_json(c, sim, lab);
+  if (!from_json) {
+    write_file_atomically(folder.file("photo.json"), photo.dump(2) + "\n");
+    for (std::size_t k = 0; k < set.views.size(); ++k)
+      write_file_atomically(folder.file(fs::path(set.files[k]).stem().string() + "-" +
+                                        std::to_string(k + 1) + "-overlay.png"),
+                            encode_png(draw_overlay(set.images[k], set.views[k])));
+  }
+  write_file_atomically(folder.file("compare.csv"), comparison_csv(c));
+  const PlotOutcome plot = render_gnuplot(folder.path(), "compare", plot_body(c, sim, lab));
+  j["plot"] = plot.rendered ? nlohmann::json("compare.png") : nlohmann::json(nullptr);
+  if (!plot.rendered) j["warnings"] = {plot.message};
+  write_file_atomically(folder.file("compare.json"), j.dump(2) + "\n");
+  folder.commit();
+
+  std::printf("compare: simulation %s, lab %s\n", result_path.c_str(), lab_source.c_str());
+  std::printf("  simulated bell a %.2f c %.2f mm, angle %.2f deg (bell %.2f deg)\n", sim.a, sim.c,
+              sim.angle_deg, sim.gaussian_angle_deg);
+  std::printf("  lab bell       a %.2f c %.2f mm, angle %.2f deg (bell %.2f deg)\n", lab.a, lab.c,
+              lab.angle_deg, lab.gaussian_angle_deg);
+  std::printf(
+      "  angle difference %+.2f deg (bell %+.2f deg), RMS contour difference %.2f mm, "
+      "%.0f%% of the simulated bell inside the lab's +-1 deg band\n",
+      c.angle_difference, c.gaussian_angle_difference, c.rms_difference,
+      100 * c.inside_band_fraction);
+  if (!plot.rendered) std::printf("  warning: %s\n", plot.message.c_str());
+  std::printf("wrote %s/compare.json, compare.csv%s\n", out.c_str(),
+              plot.rendered ? ", compare.png, compare.svg, compare.gp" : ", compare.gp");
+}
+
+}  // namespace
+
+void register_compare(CLI::App& app) {
+  auto a = std::make_shared<CompareArgs>();
+  CLI::App* c = app.add_subcommand(
+      "compare", "Simulated against lab pile contour: both Gaussian bells, +-1 deg band, plot");
+  c->add_option("run_dir", a->run_dir, "a `repose run` output folder")->required();
+  c->add_option("lab", a->lab,
+                "lab photos of the pile (scale options as for photo), or a "
+                "photo.json")
+      ->required();
+  add_photo_options(c, a->photo);
+  c->add_option("--out", a->out, "output folder (default RUN_DIR/compare)");
+  c->callback([a]() { run_compare(*a); });
+}
+
+}  // namespace repose::cli

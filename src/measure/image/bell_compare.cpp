@@ -1,0 +1,147 @@
+// Bell comparison (see bell_compare.hpp).
+#include "measure/image/bell_compare.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "dem/errors.hpp"
+#include "io/number_text.hpp"
+
+namespace repose {
+namespace {
+
+constexpr double kRad = M_PI / 180.0;
+
+double bell(double a, double c, double d, double x) {
+  return a * std::exp(-x * x / (2 * c * c)) + d;
+}
+
+double number(const nlohmann::json& j, const std::string& what, const std::string& file) {
+  if (!j.is_number()) throw InputError(file + ": " + what + " is missing or not a number");
+  return j.get<double>();
+}
+
+const nlohmann::json& field(const nlohmann::json& j, const char* key, const std::string& path,
+                            const std::string& file) {
+  if (!j.is_object() || !j.contains(key)) throw InputError(file + ": has no field " + path);
+  return j.at(key);
+}
+
+}  // namespace
+
+BellComparison compare_bells(const BellCurve& sim, const BellCurve& lab, int points) {
+  for (const BellCurve* b : {&sim, &lab})
+    if (!(b->a > 0 && b->c > 0))
+      throw InputError(b->source + ": the bell needs a > 0 and c > 0 (a = " + std::to_string(b->a) +
+                       ", c = " + std::to_string(b->c) + " mm)");
+  BellComparison r;
+  r.angle_difference = sim.angle_deg - lab.angle_deg;
+  r.gaussian_angle_difference = sim.gaussian_angle_deg - lab.gaussian_angle_deg;
+  // The band is defined on the lab bell's own inflection angle, so it is a statement about
+  // the contour: a bell of the lab's height, one degree steeper or flatter.
+  const double theta = std::atan(lab.a / (lab.c * std::sqrt(std::exp(1.0))));
+  r.band_c_steep = lab.a / (std::tan(theta + kRad) * std::sqrt(std::exp(1.0)));
+  r.band_c_flat = lab.a / (std::tan(std::max(theta - kRad, 1e-3)) * std::sqrt(std::exp(1.0)));
+  const double span = 3.5 * std::max({sim.c, lab.c, r.band_c_flat});
+  double ss = 0;
+  int inside = 0;
+  for (int k = 0; k < points; ++k) {
+    const double x = -span + 2 * span * k / (points - 1);
+    const double hs = bell(sim.a, sim.c, sim.d, x), hl = bell(lab.a, lab.c, lab.d, x);
+    const double lo = bell(lab.a, r.band_c_steep, lab.d, x);
+    const double hi = bell(lab.a, r.band_c_flat, lab.d, x);
+    r.x.push_back(x);
+    r.sim.push_back(hs);
+    r.lab.push_back(hl);
+    r.band_low.push_back(lo);
+    r.band_high.push_back(hi);
+    ss += (hs - hl) * (hs - hl);
+    r.max_difference = std::max(r.max_difference, std::abs(hs - hl));
+    inside += hs >= lo - 1e-9 && hs <= hi + 1e-9;
+  }
+  r.rms_difference = std::sqrt(ss / points);
+  r.inside_band_fraction = static_cast<double>(inside) / points;
+  return r;
+}
+
+BellCurve bell_from_result_json(const nlohmann::json& j, const std::string& file) {
+  const nlohmann::json& image = field(j, "image", "image", file);
+  const nlohmann::json& g = field(image, "gaussian", "image.gaussian", file);
+  BellCurve b;
+  b.source = file;
+  int n = 0;
+  for (const auto& [dir, p] : g.items()) {
+    b.a += number(p.value("a", nlohmann::json()), "image.gaussian." + dir + ".a", file);
+    b.c += number(p.value("c", nlohmann::json()), "image.gaussian." + dir + ".c", file);
+    b.d += p.value("d", 0.0);
+    ++n;
+  }
+  if (n == 0) throw InputError(file + ": image.gaussian has no directions");
+  b.a /= n;
+  b.c /= n;
+  b.d /= n;
+  const nlohmann::json& angle = field(image, "angle", "image.angle", file);
+  b.angle_deg = number(angle.value("mean", nlohmann::json()), "image.angle.mean", file);
+  b.gaussian_angle_deg =
+      number(field(angle, "gaussian", "image.angle.gaussian", file).value("mean", nlohmann::json()),
+             "image.angle.gaussian.mean", file);
+  return b;
+}
+
+BellCurve bell_from_photo_json(const nlohmann::json& j, const std::string& file) {
+  const nlohmann::json& g = field(j, "gaussian", "gaussian", file);
+  const nlohmann::json& angle = field(j, "angle", "angle", file);
+  BellCurve b;
+  b.source = file;
+  b.a = number(g.value("a", nlohmann::json()), "gaussian.a", file);
+  b.c = number(g.value("c", nlohmann::json()), "gaussian.c", file);
+  b.d = g.value("d", nlohmann::json(0.0)).is_number() ? g.value("d", 0.0) : 0.0;
+  b.angle_deg = number(angle.value("mean", nlohmann::json()), "angle.mean", file);
+  b.gaussian_angle_deg =
+      number(field(angle, "gaussian", "angle.gaussian", file).value("mean", nlohmann::json()),
+             "angle.gaussian.mean", file);
+  return b;
+}
+
+nlohmann::json comparison_to_json(const BellComparison& c, const BellCurve& sim,
+                                  const BellCurve& lab) {
+  auto curve = [](const BellCurve& b) {
+    return nlohmann::json{{"source", b.source},
+                          {"a", b.a},
+                          {"c", b.c},
+                          {"d", b.d},
+                          {"angle", b.angle_deg},
+                          {"gaussian_angle", b.gaussian_angle_deg}};
+  };
+  return {{"simulation", curve(sim)},
+          {"lab", curve(lab)},
+          {"rms_difference_mm", c.rms_difference},
+          {"max_difference_mm", c.max_difference},
+          {"angle_difference", c.angle_difference},
+          {"gaussian_angle_difference", c.gaussian_angle_difference},
+          {"band",
+           {{"definition",
+             "bells of the lab's height a whose inflection-slope angle is the lab bell's +- 1 "
+             "deg: c = a / (tan(theta -+ 1 deg) sqrt(e))"},
+            {"c_steep", c.band_c_steep},
+            {"c_flat", c.band_c_flat},
+            {"simulation_inside_fraction", c.inside_band_fraction}}},
+          {"frame", "each bell centred on its own b, heights from its own base, mm"},
+          {"length_unit", "mm"}};
+}
+
+std::string comparison_csv(const BellComparison& c) {
+  std::string out = "x_mm,sim_mm,lab_mm,band_low_mm,band_high_mm\n";
+  for (std::size_t k = 0; k < c.x.size(); ++k) {
+    bool first = true;
+    for (double v : {c.x[k], c.sim[k], c.lab[k], c.band_low[k], c.band_high[k]}) {
+      if (!first) out += ',';
+      first = false;
+      append_number(out, v);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+}  // namespace repose

@@ -1,0 +1,71 @@
+// Four silhouettes of a pile, measured (see run_silhouettes.hpp).
+#include "measure/image/run_silhouettes.hpp"
+
+#include <cmath>
+
+#include "measure/image/image_summary.hpp"
+#include "measure/image/photo_json.hpp"
+
+namespace repose {
+
+std::vector<SilhouetteView> measure_silhouettes(const PileSample& pile,
+                                                const SilhouetteSetOptions& o) {
+  std::vector<SilhouetteView> out;
+  for (const char* view : {"+x", "-x", "+y", "-y"}) {
+    SilhouetteOptions so;
+    so.view = view;
+    so.axis_x = o.axis_x;
+    so.axis_y = o.axis_y;
+    so.base_z = o.base_z;
+    so.mm_per_px = o.mm_per_px;
+    SilhouetteView v;
+    v.silhouette = render_silhouette(pile, so);
+    PileImageOptions po;
+    po.mm_per_px = v.silhouette.mm_per_px;
+    po.base_row = v.silhouette.base_row;
+    po.polarity = PilePolarity::dark;
+    po.threshold = 64;  // between the pile (0) and both the plate (128) and background (255)
+    po.band_low = o.band_low;
+    po.band_high = o.band_high;
+    v.measurement = measure_pile_image(v.silhouette.image, po, std::string("silhouette ") + view);
+    out.push_back(std::move(v));
+  }
+  return out;
+}
+
+nlohmann::json silhouettes_to_json(const std::vector<SilhouetteView>& views) {
+  std::vector<PileImageMeasurement> ms;
+  for (const auto& v : views) ms.push_back(v.measurement);
+  const ImageSummary s = summarize_views(ms);
+  nlohmann::json directions = nlohmann::json::object(), bells = nlohmann::json::object();
+  std::vector<std::string> warnings;
+  for (const auto& v : views) {
+    const PileImageMeasurement& m = v.measurement;
+    auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); };
+    directions[v.silhouette.view] = {
+        {"left", num(m.line.angles.left)},     {"right", num(m.line.angles.right)},
+        {"mean", num(m.line.angles.mean)},     {"left_dir", v.silhouette.left_dir},
+        {"right_dir", v.silhouette.right_dir}, {"gaussian_angle", num(m.gaussian.mean)},
+        {"pile_height_mm", m.pile_height_mm}};
+    BellFit b = m.bell;
+    b.b -= v.silhouette.origin_px * v.silhouette.mm_per_px;  // from the axis, not the edge
+    bells[v.silhouette.view] = bell_to_json(b);
+    warnings.insert(warnings.end(), m.warnings.begin(), m.warnings.end());
+  }
+  auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); };
+  return {{"angle",
+           {{"left", num(s.headline.left)},
+            {"right", num(s.headline.right)},
+            {"mean", num(s.headline.mean)},
+            {"std", num(s.std_deg)},
+            {"method", kHeadlineMethod},
+            {"line", angles_to_json(s.line)},
+            {"gaussian", angles_to_json(s.gaussian)}}},
+          {"directions", directions},
+          {"gaussian", bells},
+          {"mm_per_px", views.empty() ? 0.0 : views.front().silhouette.mm_per_px},
+          {"length_unit", "mm"},
+          {"warnings", warnings}};
+}
+
+}  // namespace repose

@@ -1,0 +1,36 @@
+// The image measurement of a simulated pile: its silhouettes seen from +x, -x, +y and -y,
+// each measured by the same pipeline as a lab photo (scale and base row taken from the
+// render), plus their JSON for a run's result.json.
+#pragma once
+
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "measure/image/pile_image.hpp"
+#include "measure/image/silhouette_render.hpp"
+
+namespace repose {
+
+struct SilhouetteView {
+  Silhouette silhouette;
+  PileImageMeasurement measurement;
+};
+
+struct SilhouetteSetOptions {
+  double axis_x = 0, axis_y = 0;  // m
+  double base_z = 0;              // m
+  double mm_per_px = 0;           // 0: d/20
+  double band_low = 0.2, band_high = 0.8;
+};
+
+// Throws InputError for an empty sample or a pile the pipeline cannot measure.
+std::vector<SilhouetteView> measure_silhouettes(const PileSample& pile,
+                                                const SilhouetteSetOptions& options);
+
+// {"angle": {...averaged, as in photo.json}, "directions": {"+x": {"left", "right", "mean",
+// "left_dir", "right_dir", "gaussian_angle"}, ...}, "gaussian": {"+x": {"a", "b", "c", "d",
+// "se_a", ..., "rms"}, ...}, "mm_per_px", "length_unit": "mm"}; b is measured from the axis.
+nlohmann::json silhouettes_to_json(const std::vector<SilhouetteView>& views);
+
+}  // namespace repose
