@@ -71,6 +71,13 @@ if(BUILD_TESTING)
   set_tests_properties(cli_bench_small PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*bench-smoke.json")
   add_test(NAME cli_run_and_measure
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/run_and_measure.sh $<TARGET_FILE:repose>)
+  # Issue 6: photo and compare refuse bad input cleanly; a run's silhouettes feed compare.
+  add_test(NAME cli_photo_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/photo_errors.sh
+    $<TARGET_FILE:repose> ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME cli_run_image_compare
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/run_image_compare.sh
+    $<TARGET_FILE:repose> ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(cli_photo_errors cli_run_image_compare PROPERTIES LABELS cli)
   add_test(NAME cli_presets COMMAND repose presets)
   set_tests_properties(cli_presets PROPERTIES PASS_REGULAR_EXPRESSION "P-Steel")
   add_test(NAME cli_demo_bad_rolling COMMAND repose demo --rolling spinning)

@@ -1,0 +1,52 @@
+// The image measurement of a real simulated pile: 600 pellets settle and are lifted (one
+// thread, seconds), then the four rendered silhouettes give an angle within 1.5 degrees of
+// the profile method on the same pile, and the run's image files and JSON are complete.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "io/run_image_files.hpp"
+#include "io/scenario_toml.hpp"
+#include "pile/pile_test.hpp"
+
+namespace repose {
+namespace {
+
+TEST(PileImage, SilhouettesAgreeWithTheProfileMethod) {
+  // A high-friction pile, tall enough (about 5 d) for the profile method to have several bins
+  // in its band in every direction; a squatter pile makes its directions scatter by 5 deg.
+  const PileResult r = run_pile_test(load_scenario(
+      "P-Steel",
+      {"sample.count=600", "pairs.pellet-pellet.mu_s=0.6", "pairs.pellet-pellet.mu_r=0.5",
+       "pairs.pellet-steel.mu_s=0.6", "pairs.pellet-steel.mu_r=0.5"}));
+  ASSERT_TRUE(std::isfinite(r.measurement.angle_mean));
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("repose-pile-image-" + std::to_string(getpid()));
+  std::filesystem::create_directories(dir);
+  std::vector<std::string> warnings;
+  const nlohmann::json j = write_run_images(r, dir.string(), warnings);
+  ASSERT_FALSE(j.contains("error")) << j.dump();
+  const double image = j["angle"]["mean"].get<double>();
+  std::printf(
+      "600-pellet pile: profile %.3f deg (std %.2f), silhouettes %.3f deg (std %.2f), "
+      "bell %.3f deg\n",
+      r.measurement.angle_mean, r.measurement.angle_std, image, j["angle"]["std"].get<double>(),
+      j["angle"]["gaussian"]["mean"].get<double>());
+  EXPECT_NEAR(image, r.measurement.angle_mean, 1.5);
+  for (const char* d : {"+x", "-x", "+y", "-y"}) {
+    EXPECT_TRUE(j["directions"][d]["mean"].is_number()) << d;
+    EXPECT_GT(j["gaussian"][d]["a"].get<double>(), 0.5 * r.measurement.height * 1e3) << d;
+    // The bell is centred on the cylinder's axis within a few pellets.
+    EXPECT_LT(std::abs(j["gaussian"][d]["b"].get<double>()), 3 * r.measurement.mean_diameter * 1e3)
+        << d;
+    for (const std::string suffix : {".png", "-overlay.png"})
+      EXPECT_GT(std::filesystem::file_size(dir / ("silhouette-" + std::string(d) + suffix)), 0u);
+  }
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace repose
