@@ -81,11 +81,13 @@ void run_compare(const CompareArgs& a) {
   StagedFolder folder(out, "--out");
   nlohmann::json j = comparison_to_json(c, sim, lab);
   if (!from_json) {
-    write_file_atomically(folder.file("photo.json"), photo.dump(2) + "\n");
-    for (std::size_t k = 0; k < set.views.size(); ++k)
-      write_file_atomically(folder.file(fs::path(set.files[k]).stem().string() + "-" +
-                                        std::to_string(k + 1) + "-overlay.png"),
+    const std::vector<std::string> overlays = overlay_file_names(set.files);
+    for (std::size_t k = 0; k < set.views.size(); ++k) {
+      photo["views"][k]["overlay"] = overlays[k];
+      write_file_atomically(folder.file(overlays[k]),
                             encode_png(draw_overlay(set.images[k], set.views[k])));
+    }
+    write_file_atomically(folder.file("photo.json"), photo.dump(2) + "\n");
   }
   write_file_atomically(folder.file("compare.csv"), comparison_csv(c));
   const PlotOutcome plot = render_gnuplot(folder.path(), "compare", plot_body(c, sim, lab));

@@ -5,7 +5,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <set>
 #include <string>
 
 #include "cli/commands.hpp"
@@ -26,21 +25,6 @@ struct PhotoCommandArgs {
   std::string out;  // default: <first image without its extension>-photo
 };
 
-// One overlay name per picture: <stem>-overlay.png, numbered when two stems are the same.
-std::vector<std::string> overlay_names(const std::vector<std::string>& files) {
-  std::vector<std::string> names;
-  std::set<std::string> used;
-  for (std::size_t k = 0; k < files.size(); ++k) {
-    std::string n = fs::path(files[k]).stem().string() + "-overlay.png";
-    if (!used.insert(n).second) {
-      n = fs::path(files[k]).stem().string() + "-" + std::to_string(k + 1) + "-overlay.png";
-      used.insert(n);
-    }
-    names.push_back(n);
-  }
-  return names;
-}
-
 void print_view(const std::string& file, const PileImageMeasurement& m) {
   std::printf(
       "  %s: line %.2f / %.2f deg, bell %.2f deg (a %.2f, c %.2f mm, rms %.2f mm), %s"
@@ -57,7 +41,7 @@ void run_photo(const PhotoCommandArgs& a) {
   // Everything is measured before anything is written: bad input leaves no folder behind.
   const PhotoSet set = measure_photo_files(a.images, scale, options);
   StagedFolder folder(out, "--out");
-  const std::vector<std::string> overlays = overlay_names(set.files);
+  const std::vector<std::string> overlays = overlay_file_names(set.files);
   nlohmann::json j = photo_to_json(set.views, set.files);
   for (std::size_t k = 0; k < set.views.size(); ++k) {
     j["views"][k]["overlay"] = overlays[k];

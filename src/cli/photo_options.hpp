@@ -1,7 +1,10 @@
 // The options shared by `repose photo` and `repose compare` for measuring lab photos.
 #pragma once
 
+#include <filesystem>
+#include <set>
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -35,6 +38,22 @@ inline void add_photo_options(CLI::App* c, PhotoArgs& a) {
   c->add_flag("--fit-offset", a.fit_offset, "fit h = a exp(...) + d instead of d = 0");
   c->add_option("--band", a.band, "line-fit band LOW,HIGH as fractions of the pile height")
       ->capture_default_str();
+}
+
+// One overlay name per picture: <stem>-overlay.png, numbered when two stems are the same.
+inline std::vector<std::string> overlay_file_names(const std::vector<std::string>& files) {
+  std::vector<std::string> names;
+  std::set<std::string> used;
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    const std::string stem = std::filesystem::path(files[k]).stem().string();
+    std::string n = stem + "-overlay.png";
+    if (!used.insert(n).second) {
+      n = stem + "-" + std::to_string(k + 1) + "-overlay.png";
+      used.insert(n);
+    }
+    names.push_back(n);
+  }
+  return names;
 }
 
 inline PhotoScale photo_scale(const PhotoArgs& a) {

@@ -33,7 +33,7 @@ grep -q "angle difference" "$dir/log2" || { echo "compare printed no summary"; e
 # From the photo directly (measured again, its overlay kept); default folder RUN_DIR/compare.
 "$repose" compare "$dir/run" "$photo" --mm-per-px 0.7 > /dev/null
 [ -s "$dir/run/compare/compare.png" ] && [ -s "$dir/run/compare/photo.json" ] &&
-  [ -s "$dir/run/compare/lab-pile-1-overlay.png" ] || { echo "compare from photos: files missing"; exit 1; }
+  [ -s "$dir/run/compare/lab-pile-overlay.png" ] || { echo "compare from photos: files missing"; exit 1; }
 # The same angles either way.
 diff <(grep -F '"angle_difference"' "$dir/cmp/compare.json") \
      <(grep -F '"angle_difference"' "$dir/run/compare/compare.json") > /dev/null ||

@@ -73,7 +73,7 @@ BellCurve bell_from_result_json(const nlohmann::json& j, const std::string& file
   for (const auto& [dir, p] : g.items()) {
     b.a += number(p.value("a", nlohmann::json()), "image.gaussian." + dir + ".a", file);
     b.c += number(p.value("c", nlohmann::json()), "image.gaussian." + dir + ".c", file);
-    b.d += p.value("d", 0.0);
+    if (p.contains("d") && p["d"].is_number()) b.d += p["d"].get<double>();
     ++n;
   }
   if (n == 0) throw InputError(file + ": image.gaussian has no directions");
@@ -95,7 +95,7 @@ BellCurve bell_from_photo_json(const nlohmann::json& j, const std::string& file)
   b.source = file;
   b.a = number(g.value("a", nlohmann::json()), "gaussian.a", file);
   b.c = number(g.value("c", nlohmann::json()), "gaussian.c", file);
-  b.d = g.value("d", nlohmann::json(0.0)).is_number() ? g.value("d", 0.0) : 0.0;
+  b.d = g.contains("d") && g["d"].is_number() ? g["d"].get<double>() : 0.0;
   b.angle_deg = number(angle.value("mean", nlohmann::json()), "angle.mean", file);
   b.gaussian_angle_deg =
       number(field(angle, "gaussian", "angle.gaussian", file).value("mean", nlohmann::json()),

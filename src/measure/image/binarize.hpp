@@ -28,7 +28,7 @@ struct Binarized {
 // automatic threshold.
 Binarized binarize(const cv::Mat& gray, const BaseLine* base, const BinarizeOptions& options);
 
-// The largest 8-connected blob of `mask` whose lowest pixel is within 3 px of the base line
+// The largest 8-connected blob of `mask` whose lowest pixel is within 4 px of the base line
 // (pixels below the line are not pile); with no base line, the largest blob of all. Returns
 // an empty Mat when there is none.
 cv::Mat pile_blob(const cv::Mat& mask, const BaseLine* base);

@@ -34,6 +34,7 @@ std::vector<SilhouetteView> measure_silhouettes(const PileSample& pile,
 }
 
 nlohmann::json silhouettes_to_json(const std::vector<SilhouetteView>& views) {
+  auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); };
   std::vector<PileImageMeasurement> ms;
   for (const auto& v : views) ms.push_back(v.measurement);
   const ImageSummary s = summarize_views(ms);
@@ -41,7 +42,6 @@ nlohmann::json silhouettes_to_json(const std::vector<SilhouetteView>& views) {
   std::vector<std::string> warnings;
   for (const auto& v : views) {
     const PileImageMeasurement& m = v.measurement;
-    auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); };
     directions[v.silhouette.view] = {
         {"left", num(m.line.angles.left)},     {"right", num(m.line.angles.right)},
         {"mean", num(m.line.angles.mean)},     {"left_dir", v.silhouette.left_dir},
@@ -52,7 +52,6 @@ nlohmann::json silhouettes_to_json(const std::vector<SilhouetteView>& views) {
     bells[v.silhouette.view] = bell_to_json(b);
     warnings.insert(warnings.end(), m.warnings.begin(), m.warnings.end());
   }
-  auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); };
   return {{"angle",
            {{"left", num(s.headline.left)},
             {"right", num(s.headline.right)},
