@@ -31,12 +31,11 @@ double median_of_top_rows(const cv::Mat& gray) {
 }  // namespace
 
 Binarized binarize(const cv::Mat& gray, const BaseLine* base, const BinarizeOptions& o) {
+  // The histogram leaves out the plate and the 3 px above its (blurred) edge.
   std::array<double, 256> hist{};
   for (int i = 0; i < gray.rows; ++i)
     for (int j = 0; j < gray.cols; ++j)
-      if (above_base(base, i + 3, j))
-        hist[gray.at<uchar>(i, j)] += 1;  // 3 px clear of the
-                                          // blurred plate edge
+      if (above_base(base, i + 3, j)) hist[gray.at<uchar>(i, j)] += 1;
   OtsuSplit split;
   if (o.threshold >= 0) {
     split = split_at(hist, o.threshold);
