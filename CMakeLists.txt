@@ -69,6 +69,9 @@ if(BUILD_TESTING)
   add_test(NAME cli_bench_small COMMAND repose bench --sizes 300 --threads 1 2 --steps 50
     --settle-time 0.01 --out ${CMAKE_CURRENT_BINARY_DIR}/bench-smoke.json)
   set_tests_properties(cli_bench_small PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*bench-smoke.json")
+  add_test(NAME cli_speed_study
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/speed_study.sh $<TARGET_FILE:repose>)
+  set_tests_properties(cli_speed_study PROPERTIES LABELS cli)
   add_test(NAME cli_run_and_measure
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/run_and_measure.sh $<TARGET_FILE:repose>)
   # Issue 6: photo and compare refuse bad input cleanly; a run's silhouettes feed compare.

@@ -156,8 +156,8 @@ run_ours() {  # threads repeat
     --set sample.count=$COUNT --set sample.diameter=$DIAMETER --set contact.rolling=epsd2 \
     --set pairs.pellet-steel.mu_s=0.45 --set pairs.pellet-steel.mu_r=0.20 \
     --set pairs.pellet-pellet.mu_s=0.65 --set pairs.pellet-pellet.mu_r=0.24 \
-    --set time_step=$DT --set cylinder.inner_diameter=$INNER_DIAMETER \
-    --set cylinder.height=$HEIGHT --set protocol.rest_detection=false \
+    --set time_step=$DT --set container.inner_diameter=$INNER_DIAMETER \
+    --set container.height=$HEIGHT --set protocol.rest_detection=false \
     --set protocol.settle_time=$SETTLE_TIME --set protocol.lift_distance=$LIFT_DISTANCE \
     --set protocol.final_time=$FINAL_TIME --set output.vtk=false \
     --threads "$n" --quiet --out "$dir/out" >"$dir/stdout.txt" 2>"$dir/stderr.txt" || {

@@ -12,5 +12,6 @@ void register_run(CLI::App& app);
 void register_presets(CLI::App& app);
 void register_photo(CLI::App& app);
 void register_compare(CLI::App& app);
+void register_speed_study(CLI::App& app);
 
 }  // namespace repose::cli

@@ -212,12 +212,23 @@ Scenario from_table(const toml::table& root) {
     a.number("diameter_std", s.sample.diameter_std);
     a.finish();
   }
+  if (root.contains("cylinder"))
+    throw InputError(
+        "table 'cylinder' is now 'container' (kind = \"cylinder\" with inner_diameter, height, "
+        "wall_thickness, material; or kind = \"funnel\"): rename [cylinder] to [container]");
   {
-    TableReader c(r.table("cylinder"), "cylinder");
-    c.number("inner_diameter", s.cylinder.inner_diameter);
-    c.number("height", s.cylinder.height);
-    c.number("wall_thickness", s.cylinder.wall_thickness);
-    c.string("material", s.cylinder.material);
+    TableReader c(r.table("container"), "container");
+    ContainerSpec& k = s.container;
+    c.string("kind", k.kind);
+    c.string("material", k.material);
+    c.number("wall_thickness", k.wall_thickness);
+    c.number("inner_diameter", k.inner_diameter);
+    c.number("height", k.height);
+    c.number("top_diameter", k.top_diameter);
+    c.number("outlet_diameter", k.outlet_diameter);
+    c.number("cone_height", k.cone_height);
+    c.number("neck_height", k.neck_height);
+    c.number("outlet_gap", k.outlet_gap);
     c.finish();
   }
   {
@@ -390,10 +401,18 @@ nlohmann::json scenario_to_json(const Scenario& s) {
                  {"diameter_max", a.diameter_max},
                  {"diameter_mean", a.diameter_mean},
                  {"diameter_std", a.diameter_std}};
-  j["cylinder"] = {{"inner_diameter", s.cylinder.inner_diameter},
-                   {"height", s.cylinder.height},
-                   {"wall_thickness", s.cylinder.wall_thickness},
-                   {"material", s.cylinder.material}};
+  const ContainerSpec& k = s.container;
+  j["container"] = {
+      {"kind", k.kind}, {"material", k.material}, {"wall_thickness", k.wall_thickness}};
+  if (k.is_funnel()) {
+    j["container"].update({{"top_diameter", k.top_diameter},
+                           {"outlet_diameter", k.outlet_diameter},
+                           {"cone_height", k.cone_height},
+                           {"neck_height", k.neck_height},
+                           {"outlet_gap", k.outlet_gap}});
+  } else {
+    j["container"].update({{"inner_diameter", k.inner_diameter}, {"height", k.height}});
+  }
   j["base"] = {{"kind", s.base.kind},
                {"material", s.base.material},
                {"diameter", s.base.diameter},

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "dem/errors.hpp"
+#include "pile/container.hpp"
 #include "pile/sample_generation.hpp"
 
 namespace repose {
@@ -158,7 +159,7 @@ double build_particle_base(const Scenario& s, World& w, ProtocolRunner& run, dou
   const int first = w.particles().size();
   for (int k = 0; k < count; ++k) w.particles().add(centres[k], radii[k], density, mat);
   const int ring = w.add_wall(make_shell_wall(
-      "base ring", w.materials().id(s.cylinder.material),
+      "base ring", w.materials().id(s.container.material),
       ShellGeometry::cylinder(0, 0, 2 * radius, 0.0, 2 * b.diameter * layers + 0.05, 0.002)));
   // Without friction the particles spread into full layers instead of heaping; but nothing
   // then stops frictionless spheres gliding on the plate, so friction comes back for the rest.
@@ -218,12 +219,12 @@ PileResult run_pile_test(const Scenario& s, const RunOptions& o) {
   // Footprint of a 15-degree cone of the bulk (packing 0.6): generous for every group.
   const double footprint = std::cbrt(3.0 * volume / 0.6 / (M_PI * std::tan(15.0 * M_PI / 180)));
   const double base_radius = s.base.radius > 0 ? s.base.radius : footprint + 3 * d_max;
-  const double reach = std::max({base_radius, footprint, s.cylinder.inner_diameter}) * 3 + 0.5;
+  const double reach = std::max({base_radius, footprint, s.container.widest_diameter()}) * 3 + 0.5;
   ws.domain_min = {-reach, -reach, -0.5};
   ws.domain_max = {reach, reach, 10.0};
   World w(build_table(s), ws);
   const int steel =
-      w.materials().id(s.base.kind == "steel" ? s.base.material : s.cylinder.material);
+      w.materials().id(s.base.kind == "steel" ? s.base.material : s.container.material);
   w.add_wall(make_plane_wall("base plate", steel, {0, 0, 0}, {0, 0, 1}));
 
   ProtocolRunner run(s, o, w, r);
@@ -231,15 +232,15 @@ PileResult run_pile_test(const Scenario& s, const RunOptions& o) {
   if (s.base.kind == "particles") base_top = build_particle_base(s, w, run, base_radius, rng, r);
   run.base_z = base_top;
 
-  // The cylinder stands on the base; the sample is inserted inside it at random.
-  const double inner_r = 0.5 * s.cylinder.inner_diameter;
-  const int cyl = w.add_wall(make_shell_wall(
-      "cylinder", w.materials().id(s.cylinder.material),
-      ShellGeometry::cylinder(0, 0, s.cylinder.inner_diameter, base_top,
-                              base_top + s.cylinder.height, s.cylinder.wall_thickness)));
+  // The container stands on the base (or a gap above it); the sample is inserted inside it
+  // at random.
+  const ContainerSpec& box = s.container;
+  const std::vector<int> container = add_container_walls(w, box, base_top);
+  const double lower_edge0 = base_top + box.lower_gap();
   std::vector<double> radii(diameters.size());
   for (std::size_t k = 0; k < radii.size(); ++k) radii[k] = 0.5 * diameters[k];
-  const auto centres = insert_without_overlap(radii, inner_r - 0.01 * d_max, base_top, 0.3, rng);
+  const auto centres = insert_without_overlap(radii, container_insertion_reach(box, 0.01 * d_max),
+                                              0.5 * box.widest_diameter(), lower_edge0, 0.3, rng);
   const int mat = w.materials().id(s.sample.material);
   const int first_sample = w.particles().size();
   for (std::size_t k = 0; k < radii.size(); ++k)
@@ -254,7 +255,7 @@ PileResult run_pile_test(const Scenario& s, const RunOptions& o) {
   run.warn_if_not_at_rest(settle, "protocol.settle_time");
 
   // Lift: a fixed distance, or until the lower edge is a margin above the pile's apex.
-  w.wall(cyl).velocity = {0, 0, p.lift_speed};
+  for (int c : container) w.wall(c).velocity = {0, 0, p.lift_speed};
   auto apex = [&] {
     double top = 0;
     const Particles& q = w.particles();
@@ -266,9 +267,9 @@ PileResult run_pile_test(const Scenario& s, const RunOptions& o) {
   const double lift_limit = auto_lift ? p.lift_max_time : p.lift_distance / p.lift_speed;
   const PhaseReport lift = run.phase("lift", lift_limit, false, [&] {
     if (!auto_lift) return false;
-    return base_top + w.wall(cyl).displacement.z > apex() + p.lift_margin * d_mean;
+    return lower_edge0 + w.wall(container[0]).displacement.z > apex() + p.lift_margin * d_mean;
   });
-  w.wall(cyl).velocity = {};
+  for (int c : container) w.wall(c).velocity = {};
   if (auto_lift && lift.simulated_seconds >= p.lift_max_time - w.dt())
     r.warnings.push_back(
         "phase 'lift' reached protocol.lift_max_time before the cylinder cleared "

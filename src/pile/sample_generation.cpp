@@ -38,12 +38,32 @@ std::vector<double> draw_sample_diameters(const SampleSpec& s, double density,
 
 std::vector<Vec3> insert_without_overlap(const std::vector<double>& radii, double radius,
                                          double z_bottom, double fraction, std::mt19937_64& rng) {
+  if (!radii.empty() && radius <= *std::max_element(radii.begin(), radii.end()))
+    throw InputError("insertion region narrower than a particle");
+  return insert_without_overlap(
+      radii, [radius](double, double r) { return radius - r; }, radius, z_bottom, fraction, rng);
+}
+
+std::vector<Vec3> insert_without_overlap(const std::vector<double>& radii,
+                                         const InsertionReach& reach, double max_radius,
+                                         double z_bottom, double fraction, std::mt19937_64& rng) {
   if (radii.empty()) return {};
   const double rmax = *std::max_element(radii.begin(), radii.end());
-  if (radius <= rmax) throw InputError("insertion region narrower than a particle");
   double volume = 0;
   for (double r : radii) volume += 4.0 / 3.0 * M_PI * r * r * r;
-  double height = volume / (fraction * M_PI * radius * radius) + 2 * rmax;
+  // Height that holds the sample at `fraction`: integrate the usable cross-section upwards.
+  // reach(z, 0) is the region's own radius at z.
+  const double dz = 0.25 * rmax, needed = volume / fraction;
+  double height = 0, held = 0, area = 0;
+  for (int k = 0; held < needed; ++k) {
+    const double a = std::max(0.0, reach(height + 0.5 * dz, 0.0));
+    area = M_PI * a * a;
+    held += area * dz;
+    height += dz;
+    if (k > 10000000) throw InputError("insertion region holds no particle");
+  }
+  height -= (held - needed) / area;  // the last slice only in part
+  height += 2 * rmax;
 
   // Hash grid of cell 2 rmax: any overlapping pair lies in neighbouring cells.
   const double cell = 2.0 * rmax;
@@ -57,14 +77,16 @@ std::vector<Vec3> insert_without_overlap(const std::vector<double>& radii, doubl
   std::uniform_real_distribution<double> u(0.0, 1.0);
   for (std::size_t n = 0; n < radii.size(); ++n) {
     const double r = radii[n];
-    const double reach = radius - r;
+    const double bound = max_radius - r;
     bool placed = false;
     for (int attempt = 0; !placed; ++attempt) {
       if (attempt > 0 && attempt % 2000 == 0) height *= 1.1;  // crowded: grow the column
-      // Uniform over the disc (sqrt for area), uniform in height.
-      const double rho = reach * std::sqrt(u(rng)), phi = 2 * M_PI * u(rng);
+      // Uniform over the bounding disc (sqrt for area), uniform in height, then rejection:
+      // uniform over the region.
+      const double rho = bound * std::sqrt(u(rng)), phi = 2 * M_PI * u(rng);
       const Vec3 x{rho * std::cos(phi), rho * std::sin(phi),
                    z_bottom + r + (height - 2 * r) * u(rng)};
+      if (rho > reach(x.z - z_bottom, r)) continue;
       const int ix = static_cast<int>(std::floor(x.x / cell));
       const int iy = static_cast<int>(std::floor(x.y / cell));
       const int iz = static_cast<int>(std::floor((x.z - z_bottom) / cell));

@@ -1,10 +1,11 @@
 // Random particles without overlap: diameters drawn from the sample's distribution, and
 // positions by random sequential insertion inside a vertical cylinder (the lifting
-// cylinder, or the disc of a base layer), with a hash grid so that 10^4 particles take
-// milliseconds. Deterministic for a given seed.
+// cylinder, or the disc of a base layer) or a region of revolution (a funnel), with a hash grid so
+// that 10^4 particles take milliseconds. Deterministic for a given seed.
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <random>
 #include <vector>
 
@@ -22,6 +23,15 @@ std::vector<double> draw_sample_diameters(const SampleSpec& s, double density,
 // filling upwards at about `fraction` solid volume fraction (random insertion jams near
 // 0.38; 0.3 is quick). The column grows as needed.
 std::vector<Vec3> insert_without_overlap(const std::vector<double>& radii, double radius,
+                                         double z_bottom, double fraction, std::mt19937_64& rng);
+
+// The same inside a region of revolution about the z axis: reach(z, r) is the largest
+// distance from the axis of the centre of a sphere of radius r at height z above z_bottom
+// that keeps it clear of the region's side (e.g. a funnel's slanted face); it may be <= 0
+// where no sphere fits. max_radius bounds reach from above.
+using InsertionReach = std::function<double(double z_above_bottom, double r)>;
+std::vector<Vec3> insert_without_overlap(const std::vector<double>& radii,
+                                         const InsertionReach& reach, double max_radius,
                                          double z_bottom, double fraction, std::mt19937_64& rng);
 
 }  // namespace repose

@@ -89,15 +89,28 @@ void validate_scenario(const Scenario& s) {
     }
   }
 
-  const CylinderSpec& c = s.cylinder;
-  positive(c.inner_diameter, "cylinder.inner_diameter", "m");
-  positive(c.height, "cylinder.height", "m");
-  positive(c.wall_thickness, "cylinder.wall_thickness", "m");
+  const ContainerSpec& c = s.container;
+  one_of(c.kind, "container.kind", {"cylinder", "funnel"});
+  positive(c.wall_thickness, "container.wall_thickness", "m");
   if (!s.find_material(c.material))
-    throw InputError("key 'cylinder.material' = \"" + c.material + "\" is not a defined material");
+    throw InputError("key 'container.material' = \"" + c.material + "\" is not a defined material");
   const double dmax = a.distribution == "fixed" ? a.diameter : a.diameter_max;
-  require(c.inner_diameter >= 2.0 * dmax, "cylinder.inner_diameter", c.inner_diameter,
-          "[2 x the largest sample diameter, inf) m");
+  if (c.is_funnel()) {
+    // A funnel's outlet narrower than about 4 to 6 particles arches and jams.
+    require(std::isfinite(c.outlet_diameter) && c.outlet_diameter >= 3.0 * dmax,
+            "container.outlet_diameter", c.outlet_diameter,
+            "[3 x the largest sample diameter, inf) m");
+    require(std::isfinite(c.top_diameter) && c.top_diameter > c.outlet_diameter,
+            "container.top_diameter", c.top_diameter, "(container.outlet_diameter, inf) m");
+    positive(c.cone_height, "container.cone_height", "m");
+    non_negative(c.neck_height, "container.neck_height", "m");
+    non_negative(c.outlet_gap, "container.outlet_gap", "m");
+  } else {
+    positive(c.inner_diameter, "container.inner_diameter", "m");
+    positive(c.height, "container.height", "m");
+    require(c.inner_diameter >= 2.0 * dmax, "container.inner_diameter", c.inner_diameter,
+            "[2 x the largest sample diameter, inf) m");
+  }
 
   const BaseSpec& b = s.base;
   one_of(b.kind, "base.kind", {"steel", "particles"});

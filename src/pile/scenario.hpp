@@ -3,6 +3,8 @@
 // validate_scenario, and echoed in full into result.json.
 #pragma once
 
+#include <algorithm>
+
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -35,11 +37,37 @@ struct SampleSpec {
   double diameter_mean = 0.0105, diameter_std = 0.001;  // m, normal
 };
 
-struct CylinderSpec {
-  double inner_diameter = 0.10;   // m
-  double height = 0.30;           // m
-  double wall_thickness = 0.002;  // m
+// The container that is filled and lifted: a cylinder open at both ends, or a funnel (a cone
+// frustum, wide end up, with an optional cylindrical neck below its outlet). Both are thin
+// axisymmetric shells about the z axis with rounded rims.
+struct ContainerSpec {
+  std::string kind = "cylinder";  // "cylinder" or "funnel"
   std::string material = "steel";
+  double wall_thickness = 0.002;  // m
+  // cylinder
+  double inner_diameter = 0.10;  // m
+  double height = 0.30;          // m
+  // funnel (inner faces)
+  double top_diameter = 0.0;     // m, at the top of the cone
+  double outlet_diameter = 0.0;  // m, at the bottom of the cone, and of the neck
+  double cone_height = 0.0;      // m
+  double neck_height = 0.0;      // m, cylindrical neck under the cone (0: none)
+  double outlet_gap = 0.0;       // m, the lower edge's height above the base (0: on the base)
+
+  bool is_funnel() const { return kind == "funnel"; }
+  // Inner diameter at the lower edge and the widest inner diameter.
+  double lower_diameter() const { return is_funnel() ? outlet_diameter : inner_diameter; }
+  double widest_diameter() const { return is_funnel() ? top_diameter : inner_diameter; }
+  // Height of the lower edge above the base, and of the top above the lower edge.
+  double lower_gap() const { return is_funnel() ? outlet_gap : 0.0; }
+  double total_height() const { return is_funnel() ? neck_height + cone_height : height; }
+  // Inner radius at height z above the lower edge (0 <= z <= total_height()).
+  double inner_radius_at(double z) const {
+    if (!is_funnel()) return 0.5 * inner_diameter;
+    if (z <= neck_height) return 0.5 * outlet_diameter;
+    const double t = std::min(1.0, (z - neck_height) / cone_height);
+    return 0.5 * (outlet_diameter + t * (top_diameter - outlet_diameter));
+  }
 };
 
 struct BaseSpec {
@@ -59,6 +87,7 @@ struct ProtocolSpec {
   double settle_time = 3.0;         // s: sample settling inside the cylinder (max or fixed)
   double lift_speed = 0.4;          // m/s along +z
   double lift_distance = 0.0;       // m; 0 = "auto": until the lower edge clears the apex
+                                    // (the highest particle, in the container or not)
   double lift_margin = 1.0;         // sample diameters above the apex for "auto"
   double lift_max_time = 5.0;       // s, safety limit of an "auto" lift
   double final_time = 5.0;          // s: pile settling after the lift (max or fixed)
@@ -87,7 +116,7 @@ struct Scenario {
   std::vector<PairSpec> pairs;
   ContactSpec contact;
   SampleSpec sample;
-  CylinderSpec cylinder;
+  ContainerSpec container;
   BaseSpec base;
   ProtocolSpec protocol;
   MeasureSpec measure;

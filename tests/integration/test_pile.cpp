@@ -16,10 +16,13 @@
 namespace repose {
 namespace {
 
-// P-Steel with 300 pellets (a squat column in the 0.10 m cylinder) and one friction pair
-// for both pellet-pellet and pellet-steel.
+// P-Steel with 300 pellets (a squat column in the 0.10 m cylinder, whatever the preset's
+// container) and one friction pair for both pellet-pellet and pellet-steel.
 Scenario small_pile(double mu_s, double mu_r, std::vector<std::string> extra = {}) {
   std::vector<std::string> o = {"sample.count=300",
+                                "container.kind=cylinder",
+                                "container.inner_diameter=0.10",
+                                "container.height=0.30",
                                 "pairs.pellet-pellet.mu_s=" + std::to_string(mu_s),
                                 "pairs.pellet-pellet.mu_r=" + std::to_string(mu_r),
                                 "pairs.pellet-steel.mu_s=" + std::to_string(mu_s),

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "pile/container.hpp"
 #include "pile/sample_generation.hpp"
 
 namespace repose {
@@ -74,6 +75,38 @@ TEST(SampleGeneration, TruncatedNormalStaysInItsRange) {
     mean += x / 5000;
   }
   EXPECT_NEAR(mean, 0.007, 1e-4);  // symmetric truncation keeps the mean
+}
+
+TEST(SampleGeneration, FunnelFillsClearOfItsWallsFromTheOutletUp) {
+  ContainerSpec f;
+  f.kind = "funnel";
+  f.top_diameter = 0.25;
+  f.outlet_diameter = 0.06;
+  f.cone_height = 0.15;
+  f.neck_height = 0.02;
+  World w(study::table(), WorldSettings{});
+  const double base = 0.01;
+  const std::vector<int> walls = add_container_walls(w, f, base);
+  ASSERT_EQ(walls.size(), 2u);  // neck and cone
+  std::vector<double> r(2500, 0.005);
+  std::mt19937_64 rng(5);
+  const auto c =
+      insert_without_overlap(r, container_insertion_reach(f, 1e-4), 0.125, base, 0.3, rng);
+  ASSERT_EQ(c.size(), r.size());
+  int in_neck = 0, above_top = 0;
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    EXPECT_GE(c[i].z - r[i], base - 1e-12) << i;
+    for (int k : walls) {
+      const auto& shell = std::get<ShellGeometry>(w.wall(k).geometry);
+      EXPECT_GE(shell.closest(c[i]).distance, r[i]) << "particle " << i << " touches wall " << k;
+    }
+    in_neck += c[i].z < base + f.neck_height;
+    above_top += c[i].z > base + f.total_height();
+  }
+  // The whole region is filled: the neck gets particles, and 2500 pellets at 30 % (4.4
+  // litres) need more than the 3.2 litres of the funnel, so the column goes on above it.
+  EXPECT_GT(in_neck, 5);
+  EXPECT_GT(above_top, 100);
 }
 
 }  // namespace

@@ -39,7 +39,7 @@ TEST(Scenario, OverridesTakeDottedKeysAndPairsInEitherOrder) {
       load_scenario("P-Steel", {"pairs.steel-pellet.mu_s=0.45", "pairs.pellet-steel.mu_r=0.20",
                                 "protocol.lift_speed=0.3", "sample.count=1234", "time_step=1e-5",
                                 "seed=7", "contact.rolling=epsd2", "protocol.rest_detection=false",
-                                "protocol.lift_distance=0.35", "cylinder.inner_diameter=0.12"});
+                                "protocol.lift_distance=0.35", "container.inner_diameter=0.12"});
   EXPECT_DOUBLE_EQ(s.find_pair("pellet", "steel")->coefficients.mu_s, 0.45);
   EXPECT_DOUBLE_EQ(s.find_pair("pellet", "steel")->coefficients.mu_r, 0.20);
   EXPECT_EQ(s.pairs.size(), load_scenario("P-Steel").pairs.size());  // no duplicate pair
@@ -48,7 +48,7 @@ TEST(Scenario, OverridesTakeDottedKeysAndPairsInEitherOrder) {
   EXPECT_EQ(s.seed, 7u);
   EXPECT_EQ(s.contact.rolling, "epsd2");
   EXPECT_FALSE(s.protocol.rest_detection);
-  EXPECT_DOUBLE_EQ(s.cylinder.inner_diameter, 0.12);
+  EXPECT_DOUBLE_EQ(s.container.inner_diameter, 0.12);
 }
 
 TEST(Scenario, StudyMaterialsAndPairsAreDefaults) {
@@ -87,6 +87,56 @@ TEST(Scenario, BadInputNamesSourceKeyAndRange) {
   EXPECT_TRUE(has(m, "given twice")) << m;
   EXPECT_NE(error_of("", {"protocol.rest_detection=false"}).find("protocol.lift_distance"),
             std::string::npos);
+}
+
+TEST(Scenario, ContainerCylinderOrFunnel) {
+  const Scenario f = parse_scenario(
+      "[container]\nkind = \"funnel\"\ntop_diameter = 0.25\noutlet_diameter = 0.06\n"
+      "cone_height = 0.15\nneck_height = 0.02\noutlet_gap = 0.001\n",
+      "test.toml");
+  EXPECT_TRUE(f.container.is_funnel());
+  EXPECT_DOUBLE_EQ(f.container.lower_diameter(), 0.06);
+  EXPECT_DOUBLE_EQ(f.container.widest_diameter(), 0.25);
+  EXPECT_DOUBLE_EQ(f.container.total_height(), 0.17);
+  EXPECT_DOUBLE_EQ(f.container.inner_radius_at(0.01), 0.03);                 // neck
+  EXPECT_DOUBLE_EQ(f.container.inner_radius_at(0.02 + 0.075), 0.5 * 0.155);  // half-way up
+  EXPECT_DOUBLE_EQ(f.container.inner_radius_at(1.0), 0.125);                 // above: the top
+  const auto j = scenario_to_json(f);
+  EXPECT_EQ(j["container"]["kind"], "funnel");
+  EXPECT_DOUBLE_EQ(j["container"]["outlet_gap"].get<double>(), 0.001);
+  EXPECT_FALSE(j["container"].contains("inner_diameter"));
+  // Presets stay loadable with overrides of the new table.
+  const Scenario c =
+      load_scenario("P-Steel", {"container.inner_diameter=0.2", "container.height=0.15"});
+  EXPECT_EQ(c.container.kind, "cylinder");
+  EXPECT_DOUBLE_EQ(c.container.lower_diameter(), 0.2);
+}
+
+TEST(Scenario, ContainerErrorsNameTheKeyAndRange) {
+  auto has = [](const std::string& msg, const std::string& part) {
+    return msg.find(part) != std::string::npos;
+  };
+  const std::string funnel =
+      "[container]\nkind = \"funnel\"\ntop_diameter = 0.25\noutlet_diameter = 0.06\n"
+      "cone_height = 0.15\n";
+  std::string m = error_of(funnel, {"container.outlet_diameter=0.02"});
+  EXPECT_TRUE(has(m, "container.outlet_diameter") && has(m, "3 x the largest sample diameter"))
+      << m;
+  m = error_of(funnel, {"container.top_diameter=0.05"});
+  EXPECT_TRUE(has(m, "container.top_diameter") && has(m, "(container.outlet_diameter, inf)")) << m;
+  m = error_of(funnel, {"container.cone_height=0"});
+  EXPECT_TRUE(has(m, "container.cone_height") && has(m, "(0, inf)")) << m;
+  m = error_of(funnel, {"container.outlet_gap=-0.01"});
+  EXPECT_TRUE(has(m, "container.outlet_gap") && has(m, "[0, inf)")) << m;
+  m = error_of("[container]\nkind = \"bucket\"\n");
+  EXPECT_TRUE(has(m, "container.kind") && has(m, "cylinder, funnel")) << m;
+  m = error_of("[container]\ndepth = 1\n");
+  EXPECT_TRUE(has(m, "unknown key 'container.depth'")) << m;
+  // The old table name gets the new one in its message, from a file or from --set.
+  m = error_of("[cylinder]\ninner_diameter = 0.1\n");
+  EXPECT_TRUE(has(m, "'cylinder' is now 'container'")) << m;
+  m = error_of("", {"cylinder.inner_diameter=0.1"});
+  EXPECT_TRUE(has(m, "'cylinder' is now 'container'")) << m;
 }
 
 }  // namespace

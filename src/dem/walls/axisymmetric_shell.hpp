@@ -25,11 +25,14 @@ struct ShellGeometry {
             0.5 * thickness};
   }
   // Cone frustum (funnel) whose inner face has diameter d_bottom at z_bottom and d_top at
-  // z_top (approximately: the faces are offset normal to the slanted mid-surface).
+  // z_top: the faces are offset normal to the slanted mid-surface, so the mid-surface lies
+  // h / cos(alpha) further out horizontally (alpha: the half-angle of the cone).
   static ShellGeometry frustum(double axis_x, double axis_y, double d_bottom, double d_top,
                                double z_bottom, double z_top, double thickness) {
     const double h = 0.5 * thickness;
-    return {axis_x, axis_y, 0.5 * d_bottom + h, z_bottom, 0.5 * d_top + h, z_top, h};
+    const double slope = 0.5 * (d_top - d_bottom) / (z_top - z_bottom);
+    const double offset = h * std::sqrt(1.0 + slope * slope);
+    return {axis_x, axis_y, 0.5 * d_bottom + offset, z_bottom, 0.5 * d_top + offset, z_top, h};
   }
 
   struct Closest {

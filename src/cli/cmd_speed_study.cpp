@@ -1,0 +1,199 @@
+// `repose speed-study GROUP --speeds 0.1:0.7:0.1 [--seeds N] [--set k=v]... [--out DIR]
+// [--jobs N]`: the lifting-speed study. Prints a table, writes DIR/speed.csv (one row per
+// run), DIR/speed-mean.csv (one row per speed), DIR/study.json, the plot speed.png/.svg
+// with its gnuplot script, and each run's result.json and final.csv under DIR/runs/.
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "cli/commands.hpp"
+#include "cli/staged_folder.hpp"
+#include "io/atomic_file.hpp"
+#include "io/gnuplot_plot.hpp"
+#include "io/number_text.hpp"
+#include "io/result_files.hpp"
+#include "io/scenario_toml.hpp"
+#include "study/speed_study.hpp"
+
+namespace repose::cli {
+namespace {
+
+struct SpeedStudyArgs {
+  std::string scenario;
+  std::vector<std::string> overrides;
+  std::string speeds = "0.1:0.7:0.1";
+  int seeds = 2;
+  int jobs = 0;
+  std::string out;
+  bool quiet = false;
+};
+
+std::string number(double v) {
+  if (!std::isfinite(v)) return "nan";
+  std::string s;
+  append_number(s, v);
+  return s;
+}
+
+std::string run_folder(const SpeedRun& r) {
+  char name[64];
+  std::snprintf(name, sizeof name, "speed-%.3f-seed-%llu", r.speed,
+                static_cast<unsigned long long>(r.seed));
+  return name;
+}
+
+std::string runs_csv(const SpeedStudyResult& r) {
+  std::string s = "speed,seed,angle_mean,angle_std,wall_seconds\n";
+  for (const auto& run : r.runs)
+    s += number(run.speed) + "," + std::to_string(run.seed) + "," + number(run.angle_mean) + "," +
+         number(run.angle_std) + "," + number(run.wall_seconds) + "\n";
+  return s;
+}
+
+std::string means_csv(const SpeedStudyResult& r) {
+  std::string s = "speed,runs,angle_mean,angle_std,angle_min,angle_max\n";
+  for (const auto& m : r.speeds)
+    s += number(m.speed) + "," + std::to_string(m.runs) + "," + number(m.angle_mean) + "," +
+         number(m.angle_std) + "," + number(m.angle_min) + "," + number(m.angle_max) + "\n";
+  return s;
+}
+
+std::string plot_script(const std::string& title, const SpeedStudyOptions& o) {
+  return "# Angle of repose against lift speed: each run (points) and the mean over seeds\n"
+         "# (line); the band of the spread shaded. Data: speed.csv, speed-mean.csv.\n"
+         "set datafile separator ','\n"
+         "set title '" +
+         title +
+         "' noenhanced\n"
+         "set xlabel 'lift speed (m/s)'\n"
+         "set ylabel 'angle of repose (deg)'\n"
+         "set grid\n"
+         "set key top right\n"
+         "set object 1 rect from first " +
+         number(o.band_low) + ", graph 0 to first " + number(o.band_high) +
+         ", graph 1 behind fillcolor rgb '#eeeeee' fillstyle solid 1.0 noborder\n"
+         "plot 'speed.csv' skip 1 using 1:3 with points pt 7 ps 0.8 lc rgb '#888888' "
+         "title 'runs (seeds)', \\\n"
+         "     'speed-mean.csv' skip 1 using 1:3:4 with yerrorlines lw 2 pt 5 lc rgb '#1f4e9c' "
+         "title 'mean +- std over seeds'\n";
+}
+
+void run_speed_study_command(const SpeedStudyArgs& a) {
+  const Scenario base = load_scenario(a.scenario, a.overrides);
+  SpeedStudyOptions o;
+  o.speeds = parse_speed_list(a.speeds, "--speeds");
+  o.seeds = a.seeds;
+  o.jobs = a.jobs;
+  if (a.jobs < 0 || a.jobs > 1024)
+    throw InputError("--jobs = " + std::to_string(a.jobs) + " is out of range; allowed [0, 1024]");
+  std::string out = a.out;
+  if (out.empty()) {
+    char stamp[32];
+    const std::time_t now = std::time(nullptr);
+    std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
+    out = "runs/speed-" + base.name + "-" + stamp;
+  }
+  StagedFolder folder(out, "--out");
+  const std::size_t total = o.speeds.size() * static_cast<std::size_t>(o.seeds);
+  if (!a.quiet)
+    std::printf("repose speed-study %s: %zu speeds x %d seeds = %zu runs, output %s\n",
+                base.name.c_str(), o.speeds.size(), o.seeds, total, out.c_str());
+  std::size_t finished = 0;
+  std::vector<RunOutcome> outcomes;
+  const SpeedStudyResult r = run_speed_study(
+      base, o,
+      [&](const SpeedRun& run) {
+        ++finished;
+        if (a.quiet) return;
+        if (run.ok)
+          std::printf("  [%zu/%zu] speed %.3f m/s seed %llu: %.2f +- %.2f deg, %.1f s\n", finished,
+                      total, run.speed, static_cast<unsigned long long>(run.seed), run.angle_mean,
+                      run.angle_std, run.wall_seconds);
+        else
+          std::printf("  [%zu/%zu] speed %.3f m/s seed %llu: failed: %s\n", finished, total,
+                      run.speed, static_cast<unsigned long long>(run.seed), run.error.c_str());
+        std::fflush(stdout);
+      },
+      &outcomes);
+
+  namespace fs = std::filesystem;
+  for (std::size_t k = 0; k < r.runs.size(); ++k) {
+    if (!outcomes[k].ok) continue;
+    const fs::path dir = fs::path(folder.path()) / "runs" / run_folder(r.runs[k]);
+    fs::create_directories(dir);
+    write_file_atomically((dir / "result.json").string(),
+                          result_to_json(outcomes[k].result, 1).dump(2) + "\n");
+    write_file_atomically((dir / "final.csv").string(), final_csv(outcomes[k].result));
+  }
+  write_file_atomically(folder.file("speed.csv"), runs_csv(r));
+  write_file_atomically(folder.file("speed-mean.csv"), means_csv(r));
+  nlohmann::json j;
+  j["scenario"] = scenario_to_json(base);
+  j["seeds"] = o.seeds;
+  j["band"] = {o.band_low, o.band_high};
+  j["spread"] = std::isfinite(r.spread) ? nlohmann::json(r.spread) : nlohmann::json(nullptr);
+  j["speeds_in_band"] = r.speeds_in_band;
+  for (const auto& m : r.speeds)
+    j["speeds"].push_back({{"speed", m.speed},
+                           {"runs", m.runs},
+                           {"angle_mean", std::isfinite(m.angle_mean) ? nlohmann::json(m.angle_mean)
+                                                                      : nlohmann::json(nullptr)},
+                           {"angle_std", std::isfinite(m.angle_std) ? nlohmann::json(m.angle_std)
+                                                                    : nlohmann::json(nullptr)}});
+  for (const auto& run : r.runs) {
+    nlohmann::json row = {{"speed", run.speed}, {"seed", run.seed}, {"ok", run.ok}};
+    if (run.ok) {
+      row["angle_mean"] = run.angle_mean;
+      row["angle_std"] =
+          std::isfinite(run.angle_std) ? nlohmann::json(run.angle_std) : nlohmann::json(nullptr);
+      row["wall_seconds"] = run.wall_seconds;
+      row["warnings"] = run.warnings;
+      row["folder"] = "runs/" + run_folder(run);
+    } else {
+      row["error"] = run.error;
+    }
+    j["runs"].push_back(row);
+  }
+  write_file_atomically(folder.file("study.json"), j.dump(2) + "\n");
+  const PlotOutcome plot = render_gnuplot(folder.path(), "speed",
+                                          plot_script(base.name + ": angle against lift speed", o));
+
+  std::printf("\n  speed (m/s)  runs  mean (deg)  std over seeds  min     max\n");
+  for (const auto& m : r.speeds)
+    std::printf("  %10.3f  %4d  %10.2f  %14.2f  %6.2f  %6.2f\n", m.speed, m.runs, m.angle_mean,
+                m.angle_std, m.angle_min, m.angle_max);
+  std::printf("spread (max - min of the means, %.2f-%.2f m/s, %d speeds): %.2f deg\n", o.band_low,
+              o.band_high, r.speeds_in_band, r.spread);
+  int failed = 0;
+  for (const auto& run : r.runs) failed += !run.ok;
+  if (failed) std::printf("warning: %d runs failed (see study.json)\n", failed);
+  if (!plot.rendered) std::printf("warning: no plot: %s\n", plot.message.c_str());
+  folder.commit();
+  std::printf("wrote %s/speed.csv, speed-mean.csv, study.json%s\n", out.c_str(),
+              plot.rendered ? ", speed.png, speed.svg" : "");
+}
+
+}  // namespace
+
+void register_speed_study(CLI::App& app) {
+  auto a = std::make_shared<SpeedStudyArgs>();
+  CLI::App* c = app.add_subcommand(
+      "speed-study", "Lifting-speed study: the angle at several lift speeds and seeds");
+  c->add_option("scenario", a->scenario, "preset name (see `repose presets`) or scenario .toml")
+      ->required();
+  c->add_option("--speeds", a->speeds, "START:STOP:STEP or A,B,C in m/s")->capture_default_str();
+  c->add_option("--seeds", a->seeds, "seeds per speed (scenario seed, +1, ...)")
+      ->capture_default_str();
+  c->add_option("--set", a->overrides, "override a scenario key, e.g. pairs.pellet-steel.mu_s=0.55")
+      ->allow_extra_args(false);
+  c->add_option("--jobs", a->jobs, "runs at a time, one thread each (0: one per core)")
+      ->capture_default_str();
+  c->add_option("--out", a->out, "output folder (default runs/speed-<name>-<timestamp>)");
+  c->add_flag("--quiet", a->quiet, "no line per finished run");
+  c->callback([a]() { run_speed_study_command(*a); });
+}
+
+}  // namespace repose::cli

@@ -1,0 +1,139 @@
+// Lifting-speed study: scenarios, parallel runs and the summary (see speed_study.hpp).
+#include "study/speed_study.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <sstream>
+
+#include "dem/errors.hpp"
+
+namespace repose {
+
+namespace {
+
+double parse_speed(const std::string& text, const std::string& flag) {
+  double v = 0;
+  const char* end = text.data() + text.size();
+  const auto [stop, ec] = std::from_chars(text.data(), end, v);
+  if (text.empty() || ec != std::errc() || stop != end || !std::isfinite(v) || v <= 0)
+    throw InputError(flag + ": '" + text +
+                     "' is not a speed; expected START:STOP:STEP or A,B,C with speeds in "
+                     "(0, inf) m/s");
+  return v;
+}
+
+std::vector<std::string> split(const std::string& s, char c) {
+  std::vector<std::string> out;
+  std::string item;
+  std::istringstream in(s);
+  while (std::getline(in, item, c)) out.push_back(item);
+  if (!s.empty() && s.back() == c) out.push_back("");
+  return out;
+}
+
+}  // namespace
+
+std::vector<double> parse_speed_list(const std::string& text, const std::string& flag) {
+  std::vector<double> speeds;
+  if (text.find(':') != std::string::npos) {
+    const auto parts = split(text, ':');
+    if (parts.size() != 3)
+      throw InputError(flag + ": '" + text + "' must be START:STOP:STEP, e.g. 0.1:0.7:0.1");
+    const double a = parse_speed(parts[0], flag), b = parse_speed(parts[1], flag);
+    const double step = parse_speed(parts[2], flag);
+    if (b < a) throw InputError(flag + ": STOP " + parts[1] + " is below START " + parts[0]);
+    const double n = std::floor((b - a) / step + 1e-9);
+    if (n > 999) throw InputError(flag + ": more than 1000 speeds; allowed [1, 1000]");
+    // Multiples of the step, rounded to 1e-9 m/s, so 0.1:0.7:0.1 gives exactly 0.3, 0.7.
+    for (int k = 0; k <= static_cast<int>(n); ++k)
+      speeds.push_back(std::round((a + k * step) * 1e9) / 1e9);
+  } else {
+    for (const auto& p : split(text, ',')) speeds.push_back(parse_speed(p, flag));
+    if (speeds.size() > 1000) throw InputError(flag + ": more than 1000 speeds; allowed [1, 1000]");
+  }
+  if (speeds.empty()) throw InputError(flag + ": no speed given");
+  return speeds;
+}
+
+std::vector<Scenario> speed_study_scenarios(const Scenario& base, const SpeedStudyOptions& o) {
+  if (o.seeds < 1 || o.seeds > 1000)
+    throw InputError("--seeds = " + std::to_string(o.seeds) +
+                     " is out of range; allowed [1, 1000]");
+  std::vector<Scenario> out;
+  for (double v : o.speeds)
+    for (int k = 0; k < o.seeds; ++k) {
+      Scenario s = base;
+      s.protocol.lift_speed = v;
+      s.seed = base.seed + static_cast<std::uint64_t>(k);
+      out.push_back(std::move(s));
+    }
+  return out;
+}
+
+SpeedStudyResult summarise_speed_runs(std::vector<SpeedRun> runs, const SpeedStudyOptions& o) {
+  SpeedStudyResult r;
+  r.runs = std::move(runs);
+  for (double v : o.speeds) {
+    SpeedMean m;
+    m.speed = v;
+    std::vector<double> a;
+    for (const auto& run : r.runs)
+      if (run.speed == v && run.ok && std::isfinite(run.angle_mean)) a.push_back(run.angle_mean);
+    m.runs = static_cast<int>(a.size());
+    if (a.empty()) {
+      m.angle_mean = m.angle_std = m.angle_min = m.angle_max = NAN;
+    } else {
+      double sum = 0;
+      for (double x : a) sum += x;
+      m.angle_mean = sum / a.size();
+      double ss = 0;
+      for (double x : a) ss += (x - m.angle_mean) * (x - m.angle_mean);
+      m.angle_std = a.size() > 1 ? std::sqrt(ss / (a.size() - 1)) : NAN;
+      m.angle_min = *std::min_element(a.begin(), a.end());
+      m.angle_max = *std::max_element(a.begin(), a.end());
+    }
+    r.speeds.push_back(m);
+  }
+  double lo = INFINITY, hi = -INFINITY;
+  for (const auto& m : r.speeds)
+    if (m.speed >= o.band_low - 1e-9 && m.speed <= o.band_high + 1e-9 && m.runs > 0) {
+      lo = std::min(lo, m.angle_mean);
+      hi = std::max(hi, m.angle_mean);
+      ++r.speeds_in_band;
+    }
+  r.spread = r.speeds_in_band >= 2 ? hi - lo : NAN;
+  return r;
+}
+
+SpeedStudyResult run_speed_study(const Scenario& base, const SpeedStudyOptions& o,
+                                 const std::function<void(const SpeedRun&)>& on_run,
+                                 std::vector<RunOutcome>* outcomes) {
+  const std::vector<Scenario> scenarios = speed_study_scenarios(base, o);
+  auto to_run = [&](std::size_t k, const RunOutcome& out) {
+    SpeedRun run;
+    run.speed = scenarios[k].protocol.lift_speed;
+    run.seed = scenarios[k].seed;
+    run.ok = out.ok;
+    run.error = out.error;
+    if (out.ok) {
+      run.angle_mean = out.result.measurement.angle_mean;
+      run.angle_std = out.result.measurement.angle_std;
+      run.wall_seconds = out.result.wall_seconds;
+      run.warnings = out.result.warnings;
+    } else {
+      run.angle_mean = run.angle_std = NAN;
+    }
+    return run;
+  };
+  std::vector<RunOutcome> done =
+      run_in_parallel(scenarios, o.jobs, [&](std::size_t k, const RunOutcome& out) {
+        if (on_run) on_run(to_run(k, out));
+      });
+  std::vector<SpeedRun> runs;
+  for (std::size_t k = 0; k < done.size(); ++k) runs.push_back(to_run(k, done[k]));
+  if (outcomes) *outcomes = std::move(done);
+  return summarise_speed_runs(std::move(runs), o);
+}
+
+}  // namespace repose
