@@ -152,7 +152,9 @@ run_ours() {  # threads repeat
   wait_idle
   echo "[$(date +%T)] repose, $n thread(s), repeat $rep" >&2
   local j0 j1; j0=$(busy_jiffies)
-  /usr/bin/time -v -o "$dir/time.txt" "$REPOSE_BIN" run P-Steel \
+  # The narrow-cylinder scenario (the presets' container changed in issue 5), pinned in full.
+  /usr/bin/time -v -o "$dir/time.txt" "$REPOSE_BIN" run "$ROOT/examples/narrow-cylinder.toml" \
+    --set container.kind=cylinder \
     --set sample.count=$COUNT --set sample.diameter=$DIAMETER --set contact.rolling=epsd2 \
     --set pairs.pellet-steel.mu_s=0.45 --set pairs.pellet-steel.mu_r=0.20 \
     --set pairs.pellet-pellet.mu_s=0.65 --set pairs.pellet-pellet.mu_r=0.24 \

@@ -55,12 +55,13 @@ std::vector<BenchRun> run_bed_benchmark(const BenchOptions& o) {
       r.contacts_per_particle = static_cast<double>(contacts) / o.steps / n;
       r.neighbour_builds = w.neighbours().builds() - builds0;
       r.settle_wall_seconds = settle_s;
+      r.engine_bytes_per_particle = static_cast<double>(w.memory_bytes()) / n;
       if (o.verbose)
         std::printf(
-            "  %6d particles, %d thread(s): %.3e particle-steps/s, %.1f ns/contact, "
-            "%.2f contacts/particle, %ld rebuilds\n",
-            n, t, r.particle_steps_per_second, r.ns_per_contact, r.contacts_per_particle,
-            r.neighbour_builds);
+            "  %6d particles, %d thread(s): %.3e particle-steps/s, %.1f ns/particle-step, "
+            "%.1f ns/contact, %.2f contacts/particle, %ld rebuilds, %.0f B/particle\n",
+            n, t, r.particle_steps_per_second, r.ns_per_particle_step, r.ns_per_contact,
+            r.contacts_per_particle, r.neighbour_builds, r.engine_bytes_per_particle);
       runs.push_back(r);
     }
   }
@@ -102,7 +103,8 @@ nlohmann::json bench_to_json(const BenchOptions& o, const std::vector<BenchRun>&
                          {"ns_per_contact", r.ns_per_contact},
                          {"contacts_per_particle", r.contacts_per_particle},
                          {"neighbour_builds", r.neighbour_builds},
-                         {"settle_wall_seconds", r.settle_wall_seconds}});
+                         {"settle_wall_seconds", r.settle_wall_seconds},
+                         {"engine_bytes_per_particle", r.engine_bytes_per_particle}});
   }
   return j;
 }

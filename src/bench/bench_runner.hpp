@@ -29,6 +29,7 @@ struct BenchRun {
   double contacts_per_particle = 0;
   long neighbour_builds = 0;
   double settle_wall_seconds = 0;
+  double engine_bytes_per_particle = 0;  // World::memory_bytes() / particles after the run
 };
 
 std::vector<BenchRun> run_bed_benchmark(const BenchOptions& o);

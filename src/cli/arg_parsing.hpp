@@ -1,4 +1,4 @@
-// Small parsers for option values of the image subcommands, with messages that name the flag
+// Small parsers for option values of the subcommands, with messages that name the flag
 // and what it expects.
 #pragma once
 

@@ -1,12 +1,12 @@
 // `repose measure`: the angle of repose of a final pile read from a particle file (ours, a
 // LIGGGHTS dump or a CSV export); prints the angles and writes measure.json and profile.csv.
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <string>
 
+#include "cli/arg_parsing.hpp"
 #include "cli/commands.hpp"
 #include "dem/errors.hpp"
 #include "io/atomic_file.hpp"
@@ -30,25 +30,6 @@ struct MeasureArgs {
   bool exclude_frozen = true;
 };
 
-double parse_number(const std::string& flag, const std::string& text, const char* expected) {
-  double v = 0;
-  const char* end = text.data() + text.size();
-  const auto [stop, ec] = std::from_chars(text.data(), end, v);
-  if (text.empty() || ec != std::errc() || stop != end || !std::isfinite(v))
-    throw InputError(flag + ": expected " + expected + ", got '" + text + "'");
-  return v;
-}
-
-// "A,B" as two numbers.
-std::pair<double, double> parse_pair(const std::string& flag, const std::string& text,
-                                     const char* expected) {
-  const auto comma = text.find(',');
-  if (comma == std::string::npos)
-    throw InputError(flag + ": expected " + expected + ", got '" + text + "'");
-  return {parse_number(flag, text.substr(0, comma), expected),
-          parse_number(flag, text.substr(comma + 1), expected)};
-}
-
 void run_measure(const MeasureArgs& a) {
   const ParticleTable table = read_particle_table(a.file);
   long frozen = 0;
@@ -59,13 +40,13 @@ void run_measure(const MeasureArgs& a) {
   o.slab_half_width = a.slab;
   o.bin_width = a.bin;
   o.diagonals = a.diagonals;
-  std::tie(o.band_low, o.band_high) = parse_pair("--band", a.band, "LOW,HIGH fractions of H");
+  std::tie(o.band_low, o.band_high) = parse_flag_pair("--band", a.band, "LOW,HIGH fractions of H");
   const char* base_origin = "given";
   if (a.base_z == "auto") {
     o.base_z = auto_base_z(table);
     base_origin = frozen > 0 ? "top of the frozen base" : "lowest particle bottom";
   } else {
-    o.base_z = parse_number("--base-z", a.base_z, "a height in m or 'auto'");
+    o.base_z = parse_flag_number("--base-z", a.base_z, "a height in m or 'auto'");
   }
   const char* axis_origin = "given";
   if (a.axis == "auto") {
@@ -74,7 +55,7 @@ void run_measure(const MeasureArgs& a) {
     o.axis_y = c.y;
     axis_origin = "centroid of the pile";
   } else {
-    std::tie(o.axis_x, o.axis_y) = parse_pair("--axis", a.axis, "X,Y in m or 'auto'");
+    std::tie(o.axis_x, o.axis_y) = parse_flag_pair("--axis", a.axis, "X,Y in m or 'auto'");
   }
 
   const PileMeasurement m = measure_pile(pile, o);

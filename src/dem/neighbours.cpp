@@ -203,4 +203,10 @@ void NeighbourList::renumber(const std::vector<int>& new_index) {
   }
 }
 
+std::size_t NeighbourList::memory_bytes() const {
+  auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  return bytes(offset_) + bytes(partner_) + bytes(history_) + bytes(touching_) + bytes(reference_) +
+         bytes(cell_start_) + bytes(cell_items_) + bytes(particle_cell_);
+}
+
 }  // namespace repose

@@ -48,6 +48,8 @@ class NeighbourList {
   std::uint8_t* touching() { return touching_.data(); }
   int pair_count() const { return static_cast<int>(partner_.size()); }
   long builds() const { return builds_; }
+  // Heap bytes held (list, history, reference positions, grid scratch).
+  std::size_t memory_bytes() const;
 
  private:
   double skin_;

@@ -218,6 +218,21 @@ void World::step() {
   compute_forces(h);  // and the closing half kick
 }
 
+std::size_t World::memory_bytes() const {
+  auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
+  const Particles& p = particles_;
+  std::size_t b = bytes(p.position) + bytes(p.velocity) + bytes(p.omega) + bytes(p.force) +
+                  bytes(p.torque) + bytes(p.radius) + bytes(p.mass) + bytes(p.inv_mass) +
+                  bytes(p.inv_inertia) + bytes(p.inv_roll_inertia) + bytes(p.material) +
+                  bytes(p.frozen) + bytes(p.id);
+  b += neighbours_.memory_bytes() + bytes(pair_params_) + bytes(pair_row_split_);
+  for (const auto& wl : wall_lists_)
+    b += bytes(wl.particle) + bytes(wl.offset) + bytes(wl.feature) + bytes(wl.history);
+  for (const auto& f : force_buffers_) b += bytes(f);
+  for (const auto& t : torque_buffers_) b += bytes(t);
+  return b;
+}
+
 double World::kinetic_energy() const {
   double e = 0;
   for (int i = 0; i < particles_.size(); ++i) {

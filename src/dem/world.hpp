@@ -92,6 +92,10 @@ class World {
   const NeighbourList& neighbours() const { return neighbours_; }
   const WallCandidates& wall_candidates(int w) const { return wall_lists_[w]; }
 
+  // Heap bytes the engine holds for this world: particle arrays, lists with their history,
+  // per-thread buffers (what memory per particle is made of; libraries not counted).
+  std::size_t memory_bytes() const;
+
   // Diagnostics over moving (non-frozen) particles.
   double kinetic_energy() const;  // translational + rotational (J)
   double max_speed() const;       // largest |v| (m/s)

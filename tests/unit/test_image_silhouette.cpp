@@ -7,6 +7,7 @@
 
 #include "measure/image/run_silhouettes.hpp"
 #include "measure/profile_angle.hpp"
+#include "support/analytic_piles.hpp"
 #include "support/expect_error.hpp"
 
 namespace repose {
@@ -14,23 +15,9 @@ namespace {
 
 constexpr double kD = 0.010;  // sphere diameter (m)
 
-// Columns of spheres on a hexagonal grid under a cone of base radius R0 and angle alpha
-// whose apex is above (cx, cy); the top sphere of each column touches the cone with its top.
+// An analytic cone of spheres (tests/support/analytic_piles.hpp).
 PileSample column_cone(double alpha_deg, double base_radius, double cx, double cy, double base_z) {
-  const double R = kD / 2, slope = std::tan(alpha_deg * M_PI / 180), H = base_radius * slope;
-  PileSample s;
-  const int n = static_cast<int>(base_radius / kD) + 2;
-  for (int j = -2 * n; j <= 2 * n; ++j)
-    for (int i = -n; i <= n; ++i) {
-      const double y = j * kD * std::sqrt(3.0) / 2, x = (i + (j % 2 != 0 ? 0.5 : 0.0)) * kD;
-      const double h = H - slope * std::hypot(x, y);
-      if (h < kD) continue;
-      for (double z = h - R; z >= R - 1e-12; z -= kD) {
-        s.centre.push_back({cx + x, cy + y, base_z + z});
-        s.radius.push_back(R);
-      }
-    }
-  return s;
+  return testing::column_cone(alpha_deg, base_radius, kD, cx, cy, base_z);
 }
 
 TEST(ImageSilhouette, RenderHasTheScaleAndBaseRowItReports) {

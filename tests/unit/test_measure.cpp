@@ -14,6 +14,7 @@
 #include "measure/measurement_json.hpp"
 #include "measure/pile_selection.hpp"
 #include "measure/profile_angle.hpp"
+#include "support/analytic_piles.hpp"
 #include "support/expect_error.hpp"
 
 namespace repose {
@@ -26,25 +27,9 @@ double radians(double deg) {
   return deg * 3.14159265358979323846 / 180.0;
 }
 
-// Columns of spheres on a hexagonal grid of spacing d under a cone of base radius 0.1 m and
-// angle alpha, apex above (cx, cy). The top sphere of each column touches the cone with its
-// top (z+R is the cone's height there); the spheres below fill the column down to the base.
-// Columns too short for one whole sphere are left out, as a real toe has none either.
+// An analytic cone of base radius 0.1 m (tests/support/analytic_piles.hpp).
 PileSample column_cone(double alpha_deg, double cx = 0, double cy = 0, double base_z = 0) {
-  const double R = kD / 2, slope = std::tan(radians(alpha_deg)), H = kBaseRadius * slope;
-  PileSample s;
-  const int n = static_cast<int>(kBaseRadius / kD) + 2;
-  for (int j = -2 * n; j <= 2 * n; ++j)
-    for (int i = -n; i <= n; ++i) {
-      const double y = j * kD * std::sqrt(3.0) / 2, x = (i + (j % 2 != 0 ? 0.5 : 0.0)) * kD;
-      const double h = H - slope * std::hypot(x, y);
-      if (h < kD) continue;
-      for (double z = h - R; z >= R - 1e-12; z -= kD) {
-        s.centre.push_back({cx + x, cy + y, base_z + z});
-        s.radius.push_back(R);
-      }
-    }
-  return s;
+  return testing::column_cone(alpha_deg, kBaseRadius, kD, cx, cy, base_z);
 }
 
 // A face-centred cubic packing of spheres clipped to a cone of the given base radius: a sphere
