@@ -3,7 +3,7 @@
 BUILD_DIR ?= build
 JOBS ?= $(shell nproc 2>/dev/null || echo 2)
 PACKAGES := cmake make g++ libgtest-dev nlohmann-json3-dev libcli11-dev libtomlplusplus-dev \
-  libeigen3-dev libopencv-dev gnuplot-nox
+  libeigen3-dev libopencv-dev gnuplot-nox jq
 
 .PHONY: deps build demo test bench format clean
 

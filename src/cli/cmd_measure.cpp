@@ -11,6 +11,7 @@
 #include "dem/errors.hpp"
 #include "io/atomic_file.hpp"
 #include "io/particle_table_reader.hpp"
+#include "measure/image/run_silhouettes.hpp"
 #include "measure/measurement_json.hpp"
 #include "measure/pile_selection.hpp"
 #include "measure/profile_angle.hpp"
@@ -77,6 +78,25 @@ void run_measure(const MeasureArgs& a) {
   std::printf("cone fit        %.2f deg\n", m.cone_angle_deg);
   std::printf("pile height %.4f m, base radius %.4f m, mean diameter %.4f m\n", m.height,
               m.base_radius, m.mean_diameter);
+  // The image measurement of the same pile: its four silhouettes (docs/image.md).
+  nlohmann::json image;
+  try {
+    SilhouetteSetOptions so;
+    so.axis_x = o.axis_x;
+    so.axis_y = o.axis_y;
+    so.base_z = o.base_z;
+    so.band_low = o.band_low;
+    so.band_high = o.band_high;
+    image = silhouettes_to_json(measure_silhouettes(pile, so));
+    std::printf("image (silhouettes): line fit %.2f deg, bell inflection %.2f deg\n",
+                image["angle"]["mean"].is_number() ? image["angle"]["mean"].get<double>() : NAN,
+                image["angle"]["gaussian"]["mean"].is_number()
+                    ? image["angle"]["gaussian"]["mean"].get<double>()
+                    : NAN);
+  } catch (const InputError& e) {
+    image = {{"error", e.what()}};
+    std::printf("warning: no image measurement: %s\n", e.what());
+  }
   for (const auto& w : m.warnings) std::printf("warning: %s\n", w.c_str());
 
   std::filesystem::path dir = a.out;
@@ -84,6 +104,7 @@ void run_measure(const MeasureArgs& a) {
   if (dir.empty()) dir = ".";
   nlohmann::json j = measurement_to_json(m, o);
   j["source"] = a.file;
+  j["image"] = image;
   const std::string json_path = (dir / "measure.json").string();
   const std::string csv_path = (dir / "profile.csv").string();
   write_file_atomically(json_path, j.dump(2) + "\n");

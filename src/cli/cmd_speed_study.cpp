@@ -46,18 +46,20 @@ std::string run_folder(const SpeedRun& r) {
 }
 
 std::string runs_csv(const SpeedStudyResult& r) {
-  std::string s = "speed,seed,angle_mean,angle_std,wall_seconds\n";
+  std::string s = "speed,seed,angle_mean,angle_std,wall_seconds,image_angle_mean\n";
   for (const auto& run : r.runs)
     s += number(run.speed) + "," + std::to_string(run.seed) + "," + number(run.angle_mean) + "," +
-         number(run.angle_std) + "," + number(run.wall_seconds) + "\n";
+         number(run.angle_std) + "," + number(run.wall_seconds) + "," +
+         number(run.image_angle_mean) + "\n";
   return s;
 }
 
 std::string means_csv(const SpeedStudyResult& r) {
-  std::string s = "speed,runs,angle_mean,angle_std,angle_min,angle_max\n";
+  std::string s = "speed,runs,angle_mean,angle_std,angle_min,angle_max,image_angle_mean\n";
   for (const auto& m : r.speeds)
     s += number(m.speed) + "," + std::to_string(m.runs) + "," + number(m.angle_mean) + "," +
-         number(m.angle_std) + "," + number(m.angle_min) + "," + number(m.angle_max) + "\n";
+         number(m.angle_std) + "," + number(m.angle_min) + "," + number(m.angle_max) + "," +
+         number(m.image_angle_mean) + "\n";
   return s;
 }
 
@@ -78,7 +80,9 @@ std::string plot_script(const std::string& title, const SpeedStudyOptions& o) {
          "plot 'speed.csv' skip 1 using 1:3 with points pt 7 ps 0.8 lc rgb '#888888' "
          "title 'runs (seeds)', \\\n"
          "     'speed-mean.csv' skip 1 using 1:3:4 with yerrorlines lw 2 pt 5 lc rgb '#1f4e9c' "
-         "title 'mean +- std over seeds'\n";
+         "title 'profile method: mean +- std over seeds', \\\n"
+         "     'speed-mean.csv' skip 1 using 1:7 with linespoints lw 2 pt 9 lc rgb '#c0392b' "
+         "title 'silhouettes: mean over seeds'\n";
 }
 
 void run_speed_study_command(const SpeedStudyArgs& a) {
@@ -135,14 +139,19 @@ void run_speed_study_command(const SpeedStudyArgs& a) {
   j["seeds"] = o.seeds;
   j["band"] = {o.band_low, o.band_high};
   j["spread"] = std::isfinite(r.spread) ? nlohmann::json(r.spread) : nlohmann::json(nullptr);
+  j["image_spread"] =
+      std::isfinite(r.image_spread) ? nlohmann::json(r.image_spread) : nlohmann::json(nullptr);
   j["speeds_in_band"] = r.speeds_in_band;
   for (const auto& m : r.speeds)
-    j["speeds"].push_back({{"speed", m.speed},
-                           {"runs", m.runs},
-                           {"angle_mean", std::isfinite(m.angle_mean) ? nlohmann::json(m.angle_mean)
-                                                                      : nlohmann::json(nullptr)},
-                           {"angle_std", std::isfinite(m.angle_std) ? nlohmann::json(m.angle_std)
-                                                                    : nlohmann::json(nullptr)}});
+    j["speeds"].push_back(
+        {{"speed", m.speed},
+         {"runs", m.runs},
+         {"angle_mean",
+          std::isfinite(m.angle_mean) ? nlohmann::json(m.angle_mean) : nlohmann::json(nullptr)},
+         {"angle_std",
+          std::isfinite(m.angle_std) ? nlohmann::json(m.angle_std) : nlohmann::json(nullptr)},
+         {"image_angle_mean", std::isfinite(m.image_angle_mean) ? nlohmann::json(m.image_angle_mean)
+                                                                : nlohmann::json(nullptr)}});
   for (const auto& run : r.runs) {
     nlohmann::json row = {{"speed", run.speed}, {"seed", run.seed}, {"ok", run.ok}};
     if (run.ok) {
@@ -161,12 +170,15 @@ void run_speed_study_command(const SpeedStudyArgs& a) {
   const PlotOutcome plot = render_gnuplot(folder.path(), "speed",
                                           plot_script(base.name + ": angle against lift speed", o));
 
-  std::printf("\n  speed (m/s)  runs  mean (deg)  std over seeds  min     max\n");
+  std::printf(
+      "\n  speed (m/s)  runs  mean (deg)  std over seeds  min     max     silhouettes (deg)\n");
   for (const auto& m : r.speeds)
-    std::printf("  %10.3f  %4d  %10.2f  %14.2f  %6.2f  %6.2f\n", m.speed, m.runs, m.angle_mean,
-                m.angle_std, m.angle_min, m.angle_max);
-  std::printf("spread (max - min of the means, %.2f-%.2f m/s, %d speeds): %.2f deg\n", o.band_low,
-              o.band_high, r.speeds_in_band, r.spread);
+    std::printf("  %10.3f  %4d  %10.2f  %14.2f  %6.2f  %6.2f  %8.2f\n", m.speed, m.runs,
+                m.angle_mean, m.angle_std, m.angle_min, m.angle_max, m.image_angle_mean);
+  std::printf(
+      "spread (max - min of the means, %.2f-%.2f m/s, %d speeds): %.2f deg (silhouettes %.2f "
+      "deg)\n",
+      o.band_low, o.band_high, r.speeds_in_band, r.spread, r.image_spread);
   int failed = 0;
   for (const auto& run : r.runs) failed += !run.ok;
   if (failed) std::printf("warning: %d runs failed (see study.json)\n", failed);

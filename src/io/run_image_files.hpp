@@ -1,7 +1,7 @@
-// The image measurement of a finished run: the four silhouettes of the final pile (moving
-// particles only, above the base the profile method used, around its axis) measured like lab
-// photos, written as silhouette-<dir>.png and silhouette-<dir>-overlay.png into the run
-// folder; returns the `image` object of result.json.
+// The image files of a finished run: the four silhouettes of the final pile that
+// run_pile_test measured like lab photos (moving particles only, above the base the profile
+// method used, around its axis), written as silhouette-<dir>.png and
+// silhouette-<dir>-overlay.png into the run folder; returns the `image` object of result.json.
 #pragma once
 
 #include <string>
@@ -12,8 +12,8 @@
 
 namespace repose {
 
-// A pile the pipeline cannot measure (e.g. spread into a single layer) does not fail the
-// run: the object then holds {"error": message} and the message is added to `warnings`.
+// A pile the pipeline could not measure (e.g. spread into a single layer) did not fail the
+// run: the object then holds {"error": message} (already among the run's warnings).
 nlohmann::json write_run_images(const PileResult& r, const std::string& dir,
                                 std::vector<std::string>& warnings);
 

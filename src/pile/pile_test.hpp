@@ -1,7 +1,8 @@
 // One virtual lifting-cylinder test as a plain function call: scenario in, PileResult out.
 // Phases: base (a particle layer settles, then is glued), fill + settle (the sample inside
 // the cylinder), lift (the cylinder rises at the protocol speed), final (the pile comes to
-// rest); then the angle is measured in four directions. Each phase ends on the rest
+// rest); then the angle is measured in four directions, by the surface profile and by the
+// pile's silhouettes. Each phase ends on the rest
 // criterion (translational motion only) or its maximum time, reported as a warning.
 #pragma once
 
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "dem/world.hpp"
+#include "measure/image/run_silhouettes.hpp"
 #include "measure/profile_angle.hpp"
 #include "pile/scenario.hpp"
 
@@ -47,6 +49,10 @@ struct PileResult {
   Scenario scenario;
   PileMeasurement measurement;
   ProfileOptions measurement_options;
+  // The image measurement of the same pile (docs/image.md): its four silhouettes, measured
+  // like lab photos; empty with silhouette_error set when the pile cannot be measured so.
+  std::vector<SilhouetteView> silhouettes;
+  std::string silhouette_error;
   int particles = 0;       // of the sample
   int base_particles = 0;  // glued layer
   long steps = 0;

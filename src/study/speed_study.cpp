@@ -78,8 +78,14 @@ SpeedStudyResult summarise_speed_runs(std::vector<SpeedRun> runs, const SpeedStu
     SpeedMean m;
     m.speed = v;
     std::vector<double> a;
-    for (const auto& run : r.runs)
-      if (run.speed == v && run.ok && std::isfinite(run.angle_mean)) a.push_back(run.angle_mean);
+    double image_sum = 0;
+    int image_n = 0;
+    for (const auto& run : r.runs) {
+      if (run.speed != v || !run.ok) continue;
+      if (std::isfinite(run.angle_mean)) a.push_back(run.angle_mean);
+      if (std::isfinite(run.image_angle_mean)) image_sum += run.image_angle_mean, ++image_n;
+    }
+    m.image_angle_mean = image_n > 0 ? image_sum / image_n : NAN;
     m.runs = static_cast<int>(a.size());
     if (a.empty()) {
       m.angle_mean = m.angle_std = m.angle_min = m.angle_max = NAN;
@@ -95,14 +101,23 @@ SpeedStudyResult summarise_speed_runs(std::vector<SpeedRun> runs, const SpeedStu
     }
     r.speeds.push_back(m);
   }
-  double lo = INFINITY, hi = -INFINITY;
-  for (const auto& m : r.speeds)
-    if (m.speed >= o.band_low - 1e-9 && m.speed <= o.band_high + 1e-9 && m.runs > 0) {
+  double lo = INFINITY, hi = -INFINITY, ilo = INFINITY, ihi = -INFINITY;
+  int image_in_band = 0;
+  for (const auto& m : r.speeds) {
+    if (m.speed < o.band_low - 1e-9 || m.speed > o.band_high + 1e-9) continue;
+    if (m.runs > 0) {
       lo = std::min(lo, m.angle_mean);
       hi = std::max(hi, m.angle_mean);
       ++r.speeds_in_band;
     }
+    if (std::isfinite(m.image_angle_mean)) {
+      ilo = std::min(ilo, m.image_angle_mean);
+      ihi = std::max(ihi, m.image_angle_mean);
+      ++image_in_band;
+    }
+  }
   r.spread = r.speeds_in_band >= 2 ? hi - lo : NAN;
+  r.image_spread = image_in_band >= 2 ? ihi - ilo : NAN;
   return r;
 }
 
@@ -116,6 +131,12 @@ SpeedStudyResult run_speed_study(const Scenario& base, const SpeedStudyOptions& 
     run.seed = scenarios[k].seed;
     run.ok = out.ok;
     run.error = out.error;
+    run.image_angle_mean = NAN;
+    if (out.ok && !out.result.silhouettes.empty()) {
+      const nlohmann::json image = silhouettes_to_json(out.result.silhouettes);
+      if (image["angle"]["mean"].is_number())
+        run.image_angle_mean = image["angle"]["mean"].get<double>();
+    }
     if (out.ok) {
       run.angle_mean = out.result.measurement.angle_mean;
       run.angle_std = out.result.measurement.angle_std;

@@ -1,8 +1,10 @@
 // The lifting-speed study (mission study 1): one scenario run at several lift speeds and
-// seeds, the angle per run, its mean over seeds per speed, and the spread (max - min of the
-// per-speed means) over a speed band, 0.2-0.7 m/s in the study.
+// seeds, the angle per run (profile method and silhouettes), its mean over seeds per speed,
+// and the spread (max - min of the per-speed means) over a speed band, 0.2-0.7 m/s in the
+// study.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -24,6 +26,7 @@ struct SpeedRun {
   double speed = 0;  // m/s
   std::uint64_t seed = 0;
   double angle_mean = 0, angle_std = 0;  // degrees, the run's four directions
+  double image_angle_mean = NAN;         // degrees, its silhouettes (NaN if not measured)
   double wall_seconds = 0;
   bool ok = false;
   std::string error;
@@ -36,12 +39,14 @@ struct SpeedMean {
   double angle_mean = 0;  // degrees, mean over the seeds
   double angle_std = 0;   // degrees, standard deviation over the seeds (NaN for one)
   double angle_min = 0, angle_max = 0;
+  double image_angle_mean = 0;  // degrees, mean over the seeds of the silhouette angle
 };
 
 struct SpeedStudyResult {
   std::vector<SpeedRun> runs;     // speed-major, then seed
   std::vector<SpeedMean> speeds;  // one per speed, in the order given
   double spread = 0;  // degrees, max - min of the per-speed means inside the band (NaN if < 2)
+  double image_spread = 0;  // the same for the silhouette angle
   int speeds_in_band = 0;
 };
 

@@ -19,7 +19,7 @@ grep -q -- "--speeds" "$dir/err" || { echo "message does not name the flag:"; ca
   --set sample.count=120 --set container.kind=cylinder --set container.inner_diameter=0.08 \
   --set container.height=0.12 --set protocol.final_time=0.8 --set output.vtk=false \
   --out "$dir/study" > "$dir/log"
-[ "$(head -1 "$dir/study/speed.csv")" = "speed,seed,angle_mean,angle_std,wall_seconds" ] ||
+[ "$(head -1 "$dir/study/speed.csv")" = "speed,seed,angle_mean,angle_std,wall_seconds,image_angle_mean" ] ||
   { echo "speed.csv header:"; head -1 "$dir/study/speed.csv"; exit 1; }
 [ "$(tail -n +2 "$dir/study/speed.csv" | wc -l)" -eq 4 ] || { echo "speed.csv rows"; exit 1; }
 [ "$(tail -n +2 "$dir/study/speed-mean.csv" | wc -l)" -eq 2 ] || { echo "speed-mean.csv rows"; exit 1; }

@@ -50,6 +50,7 @@ TEST(SpeedStudy, SummaryMeansOverSeedsAndSpreadInTheBand) {
     r.speed = v;
     r.seed = seed;
     r.angle_mean = angle;
+    r.image_angle_mean = angle + (seed == 1 ? 1.0 : 0.0);  // silhouettes: seed 1 one degree up
     r.ok = ok;
     runs.push_back(r);
   };
@@ -70,6 +71,8 @@ TEST(SpeedStudy, SummaryMeansOverSeedsAndSpreadInTheBand) {
   EXPECT_TRUE(std::isnan(r.speeds[2].angle_std));
   EXPECT_EQ(r.speeds_in_band, 3);
   EXPECT_DOUBLE_EQ(r.spread, 31.0 - 30.5);  // means 31, 30.5, 30.5
+  EXPECT_DOUBLE_EQ(r.speeds[1].image_angle_mean, 31.5);
+  EXPECT_DOUBLE_EQ(r.image_spread, 31.5 - 31.0);  // image means 31.5, 31.5 (seed 1 only), 31
 }
 
 }  // namespace
