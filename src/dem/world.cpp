@@ -173,7 +173,12 @@ void World::report_bad_particle(int bad) const {
     << v.y << ", " << v.z
     << ") m/s. Largest overlap in the last step: " << stats_.max_overlap_ratio * 100
     << " % of a radius. Likely cause: ";
-  if (steps_ < 100 || stats_.max_overlap_ratio > 0.05)
+  const bool finite = is_finite(x) && is_finite(v) && is_finite(particles_.omega[bad]);
+  if (finite && steps_ >= 100 && stats_.max_overlap_ratio <= 0.05 && norm(v) < 50.0)
+    m << "not a blow-up (small overlaps, a speed of " << norm(v)
+      << " m/s): a particle thrown or rolled out of the domain, e.g. after a fall from a "
+         "height; a larger domain or a gentler protocol keeps it";
+  else if (steps_ < 100 || stats_.max_overlap_ratio > 0.05)
     m << "particles overlapping at insertion (insert them without overlap) or a time step too "
          "large for the contact stiffness";
   else

@@ -64,6 +64,20 @@ TEST(World, ParticleLeavingTheDomainStopsTheRunWithAClearMessage) {
   EXPECT_NE(msg.find("step 5"), std::string::npos) << msg;  // 0.5 m at 1 mm per step
 }
 
+TEST(World, ASlowParticleRollingOutIsNotCalledABlowUp) {
+  WorldSettings s;
+  s.time_step = 1e-5;
+  s.gravity = {0, 0, 0};
+  s.domain_min = {-1, -1, -1};
+  s.domain_max = {1, 1, 1};
+  World w(study::table(), s);
+  w.particles().add({0.99, 0, 0}, 0.005, 2284.0, 0, false, {1.0, 0, 0});  // out after 1000 steps
+  const std::string msg = error_of([&] { w.run(2000); });
+  EXPECT_NE(msg.find("left the domain"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("not a blow-up"), std::string::npos) << msg;
+  EXPECT_EQ(msg.find("time step"), std::string::npos) << msg;
+}
+
 TEST(World, BlowUpIsReportedWithParticleStepAndLikelyCause) {
   // Two sinter spheres overlapping by 60 % of a radius: the contact force throws them
   // out at absurd speed; with a tight domain the guard names the insertion overlap.

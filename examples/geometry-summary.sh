@@ -1,0 +1,103 @@
+#!/usr/bin/env bash
+# Tables and plot of a container study made by examples/geometry-study.sh (docs/geometry.md).
+# For every run: the profile-method angle, the silhouette angle (re-measured from final.csv
+# with `repose measure` where the study predates the speed-study's image column), the scatter
+# between the four directions, the pile's toe radius and height, and the wall time.
+#
+# usage: examples/geometry-summary.sh OUT_DIR    writes OUT_DIR/runs.csv, OUT_DIR/geometry.csv,
+#        OUT_DIR/geometry.png/.svg (+ geometry.gp) and prints markdown tables
+set -euo pipefail
+cd "$(dirname "$0")/.."
+out=$1
+repose=${REPOSE:-build/repose}
+runs="$out/runs.csv"
+echo "friction,container,speed,seed,angle,angle_std,image_angle,wall_seconds,toe_radius,height" > "$runs"
+for unit in "$out"/*/; do
+  unit=${unit%/}
+  name=$(basename "$unit")
+  [ -f "$unit/speed.csv" ] || continue
+  friction=${name%%-*}; container=${name#*-}
+  for r in "$unit"/runs/*/; do
+    r=${r%/}
+    res="$r/result.json"
+    speed=$(jq -r '.scenario.protocol.lift_speed' "$res")
+    seed=$(jq -r '.scenario.seed' "$res")
+    if [ ! -f "$r/measure.json" ]; then
+      "$repose" measure "$r/final.csv" --axis 0,0 --base-z 0 --out "$r" > /dev/null
+    fi
+    image=$(jq -r '.image.angle.mean // "nan"' "$r/measure.json")
+    jq -r --arg f "$friction" --arg c "$container" --arg i "$image" \
+      '[$f, $c, .scenario.protocol.lift_speed, .scenario.seed, .angle.mean, .angle.std, $i,
+        .wall_seconds, .pile.base_radius, .pile.height] | map(tostring) | join(",")' "$res" >> "$runs"
+  done
+done
+
+# Per friction, container and speed: means over the seeds.
+awk -F, 'NR > 1 {
+    k = $1 "," $2 "," $3
+    if (!(k in n)) order[++m] = k
+    n[k]++; a[k] += $5; a2[k] += $5 * $5; s[k] += $6; im[k] += $7; w[k] += $8; toe[k] += $9; h[k] += $10
+  }
+  END {
+    print "friction,container,speed,runs,angle_mean,angle_std_over_seeds,direction_std_mean,image_angle_mean,wall_seconds_mean,toe_radius_mean,height_mean"
+    for (i = 1; i <= m; ++i) {
+      k = order[i]; c = n[k]; mean = a[k] / c
+      var = c > 1 ? (a2[k] - c * mean * mean) / (c - 1) : 0; if (var < 0) var = 0
+      printf "%s,%d,%.3f,%.3f,%.3f,%.3f,%.1f,%.4f,%.4f\n", k, c, mean, sqrt(var), s[k] / c, im[k] / c, w[k] / c, toe[k] / c, h[k] / c
+    }
+  }' "$runs" > "$out/geometry.tmp"
+{ head -1 "$out/geometry.tmp"; tail -n +2 "$out/geometry.tmp" | sort -t, -k1,1r -k2,2 -k3,3n; } > "$out/geometry.csv"
+rm "$out/geometry.tmp"
+
+speeds=$(tail -n +2 "$out/geometry.csv" | cut -d, -f3 | sort -n -u | tr '\n' ' ')
+for what in profile image; do
+  col=$([ $what = profile ] && echo 5 || echo 8)
+  echo
+  echo "Angle ($what method, mean over seeds, deg) against lift speed (m/s):"
+  echo
+  printf "| friction | container |"; for v in $speeds; do printf " %s |" "$v"; done; echo " spread 0.2-0.7 |"
+  printf "|---|---|"; for v in $speeds; do printf -- "---|"; done; echo "---|"
+  awk -F, -v col=$col 'NR > 1 {
+      k = $1 " | " $2
+      if (!(k in seen)) { seen[k] = 1; keys[++n] = k }
+      cell[k] = cell[k] sprintf(" %.2f |", $col)
+      if ($3 >= 0.2 - 1e-9 && $3 <= 0.7 + 1e-9) {
+        if (!(k in lo) || $col < lo[k]) lo[k] = $col
+        if (!(k in hi) || $col > hi[k]) hi[k] = $col
+      }
+    }
+    END { for (i = 1; i <= n; ++i) printf "| %s |%s %.2f |\n", keys[i], cell[keys[i]], hi[keys[i]] - lo[keys[i]] }' "$out/geometry.csv"
+done
+echo
+echo "Per container (all speeds and seeds): scatter of the angle between the four directions of one pile, toe radius, height, wall time of one run (two runs at a time on 2 cores):"
+echo
+echo "| friction | container | direction std (deg) | toe radius (m) | height (m) | wall s per run |"
+echo "|---|---|---|---|---|---|"
+awk -F, 'NR > 1 { k = $1 " | " $2; if (!(k in n)) keys[++m] = k; n[k]++; s[k] += $6; t[k] += $9; h[k] += $10; w[k] += $8 }
+  END { for (i = 1; i <= m; ++i) { k = keys[i]; printf "| %s | %.2f | %.3f | %.3f | %.0f |\n", k, s[k] / n[k], t[k] / n[k], h[k] / n[k], w[k] / n[k] } }' "$runs"
+
+{
+  echo "set datafile separator ','"
+  echo "set xlabel 'lift speed (m/s)'; set ylabel 'angle of repose (deg)'; set grid"
+  echo "set key outside right; set key noenhanced"
+  echo "set multiplot layout 2,2"
+  for f in study low; do
+    for what in profile image; do
+      col=$([ $what = profile ] && echo 5 || echo 8)
+      echo "set title '$f friction, $what method (mean over seeds)' noenhanced"
+      plot="plot"
+      for c in $(tail -n +2 "$out/geometry.csv" | grep "^$f," | cut -d, -f2 | awk '!s[$0]++'); do
+        plot="$plot '< grep \"^$f,$c,\" geometry.csv' using 3:$col with linespoints lw 2 title '$c',"
+      done
+      [ "$plot" = plot ] && plot="plot NaN notitle"  # this friction setting not run (yet)
+      echo "${plot%,}"
+    done
+  done
+  echo "unset multiplot"
+} > "$out/geometry.gp"
+if command -v gnuplot >/dev/null; then
+  (cd "$out" && gnuplot -e "set terminal pngcairo size 1500,900 font 'sans,10'; set output 'geometry.png'" geometry.gp \
+     && gnuplot -e "set terminal svg size 1500,900 font 'sans,10'; set output 'geometry.svg'" geometry.gp)
+fi
+echo
+echo "wrote $runs, $out/geometry.csv, $out/geometry.gp$( [ -f "$out/geometry.png" ] && echo ', geometry.png, geometry.svg')"
