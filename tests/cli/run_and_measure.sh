@@ -15,7 +15,7 @@ set -e
 grep -q "sample.count" "$dir/err" || { echo "message does not name the key:"; cat "$dir/err"; exit 1; }
 [ ! -e "$dir/bad" ] && [ ! -e "$dir/bad.partial" ] || { echo "bad input left files"; exit 1; }
 
-"$repose" run P-Steel --set sample.count=150 --threads 1 --quiet --out "$dir/ok" > "$dir/log"
+"$repose" run P-Steel --set sample.count=150 --set container.inner_diameter=0.08 --threads 1 --quiet --out "$dir/ok" > "$dir/log"
 for f in result.json profile.csv final.csv particles.pvd walls.pvd particles_00000.vtp; do
   [ -s "$dir/ok/$f" ] || { echo "missing $f"; exit 1; }
 done
@@ -26,7 +26,7 @@ done
 grep -q "mean" "$dir/log" || { echo "no summary printed"; exit 1; }
 
 set +e
-"$repose" run P-Steel --set sample.count=150 --out "$dir/ok" 2> "$dir/err2"
+"$repose" run P-Steel --set sample.count=150 --set container.inner_diameter=0.08 --out "$dir/ok" 2> "$dir/err2"
 rc=$?
 set -e
 [ "$rc" -eq 2 ] && [ -s "$dir/ok/result.json" ] || { echo "existing output not protected"; exit 1; }

@@ -10,7 +10,7 @@ photo="$src/docs/image/lab-pile.jpg"
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 
-"$repose" run P-Steel --set sample.count=150 --threads 1 --quiet --out "$dir/run" > "$dir/log"
+"$repose" run P-Steel --set sample.count=150 --set container.inner_diameter=0.08 --threads 1 --quiet --out "$dir/run" > "$dir/log"
 for d in +x -x +y -y; do
   for f in "silhouette-$d.png" "silhouette-$d-overlay.png"; do
     [ -s "$dir/run/$f" ] || { echo "run: missing $f"; exit 1; }
