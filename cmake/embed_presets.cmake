@@ -1,10 +1,12 @@
 # Writes a C++ source holding every presets/*.toml as a string, so the program carries its
-# presets. Called at configure time; re-runs when a preset changes.
+# presets. Called at configure time; a preset added, removed or changed re-runs it.
 function(repose_embed_presets out_file)
   file(GLOB preset_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/presets/*.toml)
   list(SORT preset_files)
   set(body "")
   foreach(f ${preset_files})
+    # A changed preset re-runs the configure step, and with it this embedding.
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${f})
     get_filename_component(name ${f} NAME_WE)
     file(READ ${f} text)
     string(REGEX MATCH "^# ([^\n]*)" _ "${text}")
