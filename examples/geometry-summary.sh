@@ -11,12 +11,15 @@ cd "$(dirname "$0")/.."
 out=$1
 repose=${REPOSE:-build/repose}
 runs="$out/runs.csv"
-echo "friction,container,speed,seed,angle,angle_std,image_angle,wall_seconds,toe_radius,height" > "$runs"
+echo "friction,container,speed,seed,angle,angle_std,image_angle,wall_seconds,toe_radius,height,simulated_seconds" > "$runs"
+failed="$out/failed.csv"
+echo "friction,container,failed" > "$failed"
 for unit in "$out"/*/; do
   unit=${unit%/}
   name=$(basename "$unit")
   [ -f "$unit/speed.csv" ] || continue
   friction=${name%%-*}; container=${name#*-}
+  echo "$friction,$container,$(jq '[.runs[] | select(.ok == false)] | length' "$unit/study.json")" >> "$failed"
   for r in "$unit"/runs/*/; do
     r=${r%/}
     res="$r/result.json"
@@ -28,7 +31,7 @@ for unit in "$out"/*/; do
     image=$(jq -r '.image.angle.mean // "nan"' "$r/measure.json")
     jq -r --arg f "$friction" --arg c "$container" --arg i "$image" \
       '[$f, $c, .scenario.protocol.lift_speed, .scenario.seed, .angle.mean, .angle.std, $i,
-        .wall_seconds, .pile.base_radius, .pile.height] | map(tostring) | join(",")' "$res" >> "$runs"
+        .wall_seconds, .pile.base_radius, .pile.height, .simulated_seconds] | map(tostring) | join(",")' "$res" >> "$runs"
   done
 done
 
@@ -55,27 +58,48 @@ for what in profile image; do
   echo
   echo "Angle ($what method, mean over seeds, deg) against lift speed (m/s):"
   echo
-  printf "| friction | container |"; for v in $speeds; do printf " %s |" "$v"; done; echo " spread 0.2-0.7 |"
-  printf "|---|---|"; for v in $speeds; do printf -- "---|"; done; echo "---|"
-  awk -F, -v col=$col 'NR > 1 {
+  printf "| friction | container |"; for v in $speeds; do printf " %s |" "$v"; done; echo " spread 0.2-0.7 | trend 0.2-0.7 |"
+  printf "|---|---|"; for v in $speeds; do printf -- "---|"; done; echo "---|---|"
+  # The trend: a least-squares line through every run in 0.2-0.7 m/s, its change over the
+  # band +- the standard error (seed noise averages out in it).
+  rcol=$([ $what = profile ] && echo 5 || echo 7)
+  awk -F, -v col=$rcol 'NR > 1 && $3 >= 0.2 - 1e-9 && $3 <= 0.7 + 1e-9 && $col == $col + 0 {
+      k = $1 " | " $2; n[k]++; sx[k] += $3; sy[k] += $col; sxx[k] += $3 * $3; sxy[k] += $3 * $col; syy[k] += $col * $col }
+    END { for (k in n) if (n[k] >= 3) {
+        mx = sx[k] / n[k]; my = sy[k] / n[k]; vxx = sxx[k] - n[k] * mx * mx; vxy = sxy[k] - n[k] * mx * my
+        vyy = syy[k] - n[k] * my * my; b = vxy / vxx; ss = vyy - b * vxy; if (ss < 0) ss = 0
+        printf "%s\t%+.2f +- %.2f\n", k, 0.5 * b, 0.5 * sqrt(ss / (n[k] - 2) / vxx) } }' "$runs" > "$out/trend-$what.tsv"
+  awk -F, -v col=$col -v speeds="$speeds" 'FILENAME ~ /trend-/ { split($0, t, "\t"); trend[t[1]] = t[2]; next }
+    FNR > 1 {
       k = $1 " | " $2
       if (!(k in seen)) { seen[k] = 1; keys[++n] = k }
-      cell[k] = cell[k] sprintf(" %.2f |", $col)
+      val[k, $3 + 0] = $col
       if ($3 >= 0.2 - 1e-9 && $3 <= 0.7 + 1e-9) {
         if (!(k in lo) || $col < lo[k]) lo[k] = $col
         if (!(k in hi) || $col > hi[k]) hi[k] = $col
       }
     }
-    END { for (i = 1; i <= n; ++i) printf "| %s |%s %.2f |\n", keys[i], cell[keys[i]], hi[keys[i]] - lo[keys[i]] }' "$out/geometry.csv"
+    END {
+      ns = split(speeds, v, " ")
+      for (i = 1; i <= n; ++i) {
+        k = keys[i]; line = "| " k " |"
+        for (j = 1; j <= ns; ++j) line = line (((k, v[j] + 0) in val) ? sprintf(" %.2f |", val[k, v[j] + 0]) : " – |")
+        printf "%s %.2f | %s |\n", line, hi[k] - lo[k], (k in trend) ? trend[k] : "–"
+      }
+    }' "$out/trend-$what.tsv" "$out/geometry.csv"
 done
 echo
-echo "Per container (all speeds and seeds): scatter of the angle between the four directions of one pile, toe radius, height, wall time of one run (two runs at a time on 2 cores):"
+echo "Per container (all speeds and seeds): scatter of the angle between the four directions of one pile, toe radius, height, simulated time and wall time of one run (two runs at a time on 2 cores), failed runs:"
 echo
-echo "| friction | container | direction std (deg) | toe radius (m) | height (m) | wall s per run |"
-echo "|---|---|---|---|---|---|"
-awk -F, 'NR > 1 { k = $1 " | " $2; if (!(k in n)) keys[++m] = k; n[k]++; s[k] += $6; t[k] += $9; h[k] += $10; w[k] += $8 }
-  END { for (i = 1; i <= m; ++i) { k = keys[i]; printf "| %s | %.2f | %.3f | %.3f | %.0f |\n", k, s[k] / n[k], t[k] / n[k], h[k] / n[k], w[k] / n[k] } }' "$runs"
+echo "| friction | container | direction std (deg) | toe radius (m) | height (m) | simulated s per run | wall s per run | failed runs |"
+echo "|---|---|---|---|---|---|---|---|"
+awk -F, 'FNR == NR { if (FNR > 1) bad[$1 " | " $2] = $3; next }
+  FNR > 1 { k = $1 " | " $2; if (!(k in n)) keys[++m] = k; n[k]++; s[k] += $6; t[k] += $9; h[k] += $10; w[k] += $8; sim[k] += $11 }
+  END { for (i = 1; i <= m; ++i) { k = keys[i]; printf "| %s | %.2f | %.3f | %.3f | %.2f | %.0f | %d |\n", k, s[k] / n[k], t[k] / n[k], h[k] / n[k], sim[k] / n[k], w[k] / n[k], bad[k] } }' "$failed" "$runs"
 
+# One colour per container in every panel.
+declare -A colour=([tall-cylinder]='#d55e00' [medium-cylinder]='#9467bd' [squat-cylinder]='#009e73'
+                   [wide-funnel]='#e6ab02' [neck-funnel]='#0072b2')
 {
   echo "set datafile separator ','"
   echo "set xlabel 'lift speed (m/s)'; set ylabel 'angle of repose (deg)'; set grid"
@@ -87,7 +111,7 @@ awk -F, 'NR > 1 { k = $1 " | " $2; if (!(k in n)) keys[++m] = k; n[k]++; s[k] +=
       echo "set title '$f friction, $what method (mean over seeds)' noenhanced"
       plot="plot"
       for c in $(tail -n +2 "$out/geometry.csv" | grep "^$f," | cut -d, -f2 | awk '!s[$0]++'); do
-        plot="$plot '< grep \"^$f,$c,\" geometry.csv' using 3:$col with linespoints lw 2 title '$c',"
+        plot="$plot '< grep \"^$f,$c,\" geometry.csv' using 3:$col with linespoints lw 2 lc rgb '${colour[$c]:-#555555}' title '$c',"
       done
       [ "$plot" = plot ] && plot="plot NaN notitle"  # this friction setting not run (yet)
       echo "${plot%,}"

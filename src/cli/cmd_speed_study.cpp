@@ -142,6 +142,11 @@ void run_speed_study_command(const SpeedStudyArgs& a) {
   j["image_spread"] =
       std::isfinite(r.image_spread) ? nlohmann::json(r.image_spread) : nlohmann::json(nullptr);
   j["speeds_in_band"] = r.speeds_in_band;
+  auto num = [](double v) {
+    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+  };
+  j["trend"] = {{"change", num(r.trend)}, {"standard_error", num(r.trend_se)}};
+  j["image_trend"] = {{"change", num(r.image_trend)}, {"standard_error", num(r.image_trend_se)}};
   for (const auto& m : r.speeds)
     j["speeds"].push_back(
         {{"speed", m.speed},
@@ -179,6 +184,10 @@ void run_speed_study_command(const SpeedStudyArgs& a) {
       "spread (max - min of the means, %.2f-%.2f m/s, %d speeds): %.2f deg (silhouettes %.2f "
       "deg)\n",
       o.band_low, o.band_high, r.speeds_in_band, r.spread, r.image_spread);
+  std::printf(
+      "trend (least-squares line through the runs, change over %.2f-%.2f m/s): %+.2f +- %.2f "
+      "deg (silhouettes %+.2f +- %.2f deg)\n",
+      o.band_low, o.band_high, r.trend, r.trend_se, r.image_trend, r.image_trend_se);
   int failed = 0;
   for (const auto& run : r.runs) failed += !run.ok;
   if (failed) std::printf("warning: %d runs failed (see study.json)\n", failed);

@@ -5,6 +5,8 @@
 #include <charconv>
 #include <cmath>
 #include <sstream>
+#include <tuple>
+#include <utility>
 
 #include "dem/errors.hpp"
 
@@ -30,6 +32,25 @@ std::vector<std::string> split(const std::string& s, char c) {
   while (std::getline(in, item, c)) out.push_back(item);
   if (!s.empty() && s.back() == c) out.push_back("");
   return out;
+}
+
+// Least-squares line y = a + b x: the change b * (x1 - x0) over [x0, x1] and its standard
+// error; NaN for fewer than 3 points or a single x.
+std::pair<double, double> band_change(const std::vector<double>& x, const std::vector<double>& y,
+                                      double x0, double x1) {
+  const std::size_t n = x.size();
+  if (n < 3) return {NAN, NAN};
+  double mx = 0, my = 0;
+  for (std::size_t k = 0; k < n; ++k) mx += x[k] / n, my += y[k] / n;
+  double sxx = 0, sxy = 0;
+  for (std::size_t k = 0; k < n; ++k)
+    sxx += (x[k] - mx) * (x[k] - mx), sxy += (x[k] - mx) * (y[k] - my);
+  if (!(sxx > 0)) return {NAN, NAN};
+  const double b = sxy / sxx, a = my - b * mx;
+  double ss = 0;
+  for (std::size_t k = 0; k < n; ++k) ss += (y[k] - a - b * x[k]) * (y[k] - a - b * x[k]);
+  const double se = std::sqrt(ss / (n - 2) / sxx);
+  return {b * (x1 - x0), se * (x1 - x0)};
 }
 
 }  // namespace
@@ -118,6 +139,15 @@ SpeedStudyResult summarise_speed_runs(std::vector<SpeedRun> runs, const SpeedStu
   }
   r.spread = r.speeds_in_band >= 2 ? hi - lo : NAN;
   r.image_spread = image_in_band >= 2 ? ihi - ilo : NAN;
+  std::vector<double> x, y, ix, iy;
+  for (const auto& run : r.runs) {
+    if (!run.ok || run.speed < o.band_low - 1e-9 || run.speed > o.band_high + 1e-9) continue;
+    if (std::isfinite(run.angle_mean)) x.push_back(run.speed), y.push_back(run.angle_mean);
+    if (std::isfinite(run.image_angle_mean))
+      ix.push_back(run.speed), iy.push_back(run.image_angle_mean);
+  }
+  std::tie(r.trend, r.trend_se) = band_change(x, y, o.band_low, o.band_high);
+  std::tie(r.image_trend, r.image_trend_se) = band_change(ix, iy, o.band_low, o.band_high);
   return r;
 }
 

@@ -48,6 +48,11 @@ struct SpeedStudyResult {
   double spread = 0;  // degrees, max - min of the per-speed means inside the band (NaN if < 2)
   double image_spread = 0;  // the same for the silhouette angle
   int speeds_in_band = 0;
+  // The change across the band from a least-squares line through every run in it (angle
+  // against speed), with its standard error: seed noise averages out here, where the spread
+  // of a few seeds' means mostly measures that noise. NaN without 3 runs at 2 speeds.
+  double trend = 0, trend_se = 0;
+  double image_trend = 0, image_trend_se = 0;
 };
 
 // Parses "START:STOP:STEP" (inclusive, e.g. 0.1:0.7:0.1) or "A,B,C". Throws InputError

@@ -75,5 +75,26 @@ TEST(SpeedStudy, SummaryMeansOverSeedsAndSpreadInTheBand) {
   EXPECT_DOUBLE_EQ(r.image_spread, 31.5 - 31.0);  // image means 31.5, 31.5 (seed 1 only), 31
 }
 
+TEST(SpeedStudy, TrendIsTheLeastSquaresChangeAcrossTheBand) {
+  SpeedStudyOptions o;
+  o.speeds = {0.2, 0.45, 0.7};
+  std::vector<SpeedRun> runs;
+  // angle = 30 - 4 v, plus +-0.5 that cancels within each speed: slope exactly -4, so the
+  // change over 0.2-0.7 is -2 with a standard error from the residuals.
+  for (double v : o.speeds)
+    for (double e : {-0.5, 0.5}) {
+      SpeedRun r;
+      r.speed = v;
+      r.ok = true;
+      r.angle_mean = 30 - 4 * v + e;
+      runs.push_back(r);
+    }
+  const SpeedStudyResult r = summarise_speed_runs(runs, o);
+  EXPECT_NEAR(r.trend, -2.0, 1e-12);
+  // Residuals +-0.5 (6 runs, 4 degrees of freedom), sxx = 2 (0.25^2 * 4) = 0.25.
+  EXPECT_NEAR(r.trend_se, std::sqrt(6 * 0.25 / 4 / 0.25) * 0.5, 1e-12);
+  EXPECT_TRUE(std::isnan(r.image_trend));  // no silhouette angles given
+}
+
 }  // namespace
 }  // namespace repose
