@@ -272,7 +272,7 @@ PileResult run_pile_test(const Scenario& s, const RunOptions& o) {
   for (int c : container) w.wall(c).velocity = {};
   if (auto_lift && lift.simulated_seconds >= p.lift_max_time - w.dt())
     r.warnings.push_back(
-        "phase 'lift' reached protocol.lift_max_time before the cylinder cleared "
+        "phase 'lift' reached protocol.lift_max_time before the container cleared "
         "the apex");
 
   const PhaseReport fin = run.phase("final", p.final_time, p.rest_detection, [] { return false; });
