@@ -81,13 +81,7 @@ void run_measure(const MeasureArgs& a) {
   // The image measurement of the same pile: its four silhouettes (docs/image.md).
   nlohmann::json image;
   try {
-    SilhouetteSetOptions so;
-    so.axis_x = o.axis_x;
-    so.axis_y = o.axis_y;
-    so.base_z = o.base_z;
-    so.band_low = o.band_low;
-    so.band_high = o.band_high;
-    image = silhouettes_to_json(measure_silhouettes(pile, so));
+    image = silhouettes_to_json(measure_silhouettes(pile, silhouette_options_for(o)));
     std::printf("image (silhouettes): line fit %.2f deg, bell inflection %.2f deg\n",
                 image["angle"]["mean"].is_number() ? image["angle"]["mean"].get<double>() : NAN,
                 image["angle"]["gaussian"]["mean"].is_number()

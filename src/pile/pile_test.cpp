@@ -296,14 +296,8 @@ PileResult run_pile_test(const Scenario& s, const RunOptions& o) {
   mo.diagonals = s.measure.diagonals;
   r.measurement = measure_pile(sample, r.measurement_options);
   for (const auto& warn : r.measurement.warnings) r.warnings.push_back(warn);
-  SilhouetteSetOptions so;
-  so.axis_x = mo.axis_x;
-  so.axis_y = mo.axis_y;
-  so.base_z = mo.base_z;
-  so.band_low = mo.band_low;
-  so.band_high = mo.band_high;
   try {
-    r.silhouettes = measure_silhouettes(sample, so);
+    r.silhouettes = measure_silhouettes(sample, silhouette_options_for(mo));
   } catch (const InputError& e) {  // e.g. a pile spread into one layer: the run still counts
     r.silhouette_error = std::string("image measurement: ") + e.what();
     r.warnings.push_back(r.silhouette_error);

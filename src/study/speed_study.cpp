@@ -161,12 +161,9 @@ SpeedStudyResult run_speed_study(const Scenario& base, const SpeedStudyOptions& 
     run.seed = scenarios[k].seed;
     run.ok = out.ok;
     run.error = out.error;
-    run.image_angle_mean = NAN;
-    if (out.ok && !out.result.silhouettes.empty()) {
-      const nlohmann::json image = silhouettes_to_json(out.result.silhouettes);
-      if (image["angle"]["mean"].is_number())
-        run.image_angle_mean = image["angle"]["mean"].get<double>();
-    }
+    // The headline silhouette angle (NaN when no view had a valid one).
+    if (out.ok && !out.result.silhouettes.empty())
+      run.image_angle_mean = summarize_silhouettes(out.result.silhouettes).headline.mean;
     if (out.ok) {
       run.angle_mean = out.result.measurement.angle_mean;
       run.angle_std = out.result.measurement.angle_std;

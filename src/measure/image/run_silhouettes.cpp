@@ -3,7 +3,6 @@
 
 #include <cmath>
 
-#include "measure/image/image_summary.hpp"
 #include "measure/image/photo_json.hpp"
 
 namespace repose {
@@ -33,11 +32,25 @@ std::vector<SilhouetteView> measure_silhouettes(const PileSample& pile,
   return out;
 }
 
-nlohmann::json silhouettes_to_json(const std::vector<SilhouetteView>& views) {
-  auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); };
+SilhouetteSetOptions silhouette_options_for(const ProfileOptions& profile) {
+  SilhouetteSetOptions o;
+  o.axis_x = profile.axis_x;
+  o.axis_y = profile.axis_y;
+  o.base_z = profile.base_z;
+  o.band_low = profile.band_low;
+  o.band_high = profile.band_high;
+  return o;
+}
+
+ImageSummary summarize_silhouettes(const std::vector<SilhouetteView>& views) {
   std::vector<PileImageMeasurement> ms;
   for (const auto& v : views) ms.push_back(v.measurement);
-  const ImageSummary s = summarize_views(ms);
+  return summarize_views(ms);
+}
+
+nlohmann::json silhouettes_to_json(const std::vector<SilhouetteView>& views) {
+  auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); };
+  const ImageSummary s = summarize_silhouettes(views);
   nlohmann::json directions = nlohmann::json::object(), bells = nlohmann::json::object();
   std::vector<std::string> warnings;
   for (const auto& v : views) {

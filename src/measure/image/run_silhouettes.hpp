@@ -7,8 +7,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "measure/image/image_summary.hpp"
 #include "measure/image/pile_image.hpp"
 #include "measure/image/silhouette_render.hpp"
+#include "measure/profile_angle.hpp"
 
 namespace repose {
 
@@ -24,9 +26,16 @@ struct SilhouetteSetOptions {
   double band_low = 0.2, band_high = 0.8;
 };
 
+// The silhouettes of the pile the profile method measured with these options: the same axis,
+// base and height band (the render's own default scale).
+SilhouetteSetOptions silhouette_options_for(const ProfileOptions& profile);
+
 // Throws InputError for an empty sample or a pile the pipeline cannot measure.
 std::vector<SilhouetteView> measure_silhouettes(const PileSample& pile,
                                                 const SilhouetteSetOptions& options);
+
+// The four views averaged (the `angle` of the JSON below). Throws InputError for no views.
+ImageSummary summarize_silhouettes(const std::vector<SilhouetteView>& views);
 
 // {"angle": {...averaged, as in photo.json}, "directions": {"+x": {"left", "right", "mean",
 // "left_dir", "right_dir", "gaussian_angle"}, ...}, "gaussian": {"+x": {"a", "b", "c", "d",
