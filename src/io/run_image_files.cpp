@@ -1,7 +1,6 @@
-// Silhouettes of a run's final pile and their measurement (see run_image_files.hpp).
+// The image files of a finished run: its silhouettes as PNGs (see run_image_files.hpp).
 #include "io/run_image_files.hpp"
 
-#include "dem/errors.hpp"
 #include "io/atomic_file.hpp"
 #include "measure/image/overlay.hpp"
 #include "measure/image/run_silhouettes.hpp"
