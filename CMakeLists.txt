@@ -8,6 +8,12 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 add_compile_options(-Wall -Wextra)
+# No fused multiply-add contraction anywhere: the same scenario gives the same numbers
+# whichever instruction set a function was compiled for (see src/dem/contact/contact_batch.cpp).
+add_compile_options(-ffp-contract=off)
+# f64x4 (dem/lanes.hpp) is only passed between always-inlined functions: the note that its
+# by-value ABI differs without AVX does not apply.
+add_compile_options(-Wno-psabi)
 
 find_package(OpenMP REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -30,6 +36,10 @@ target_link_libraries(repose_lib PUBLIC OpenMP::OpenMP_CXX nlohmann_json::nlohma
   tomlplusplus::tomlplusplus Eigen3::Eigen ${OpenCV_LIBS})
 target_include_directories(repose_lib SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 set_target_properties(repose_lib PROPERTIES OUTPUT_NAME repose)
+# The vectorised contact kernel: no errno from sqrt and no floating-point traps, so that every
+# branch of the contact law can become a select (values are unchanged by either flag).
+set_source_files_properties(src/dem/contact/contact_batch.cpp PROPERTIES
+  COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 
 file(GLOB REPOSE_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(repose ${REPOSE_CLI_SOURCES})

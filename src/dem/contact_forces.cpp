@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dem/contact/contact_batch.hpp"
 #include "dem/walls/mesh_contacts.hpp"
 #include "dem/world.hpp"
 
@@ -26,14 +27,12 @@ int thread_id() {
 
 // Runs inside the parallel region of compute_forces, on every thread: thread t takes the
 // rows pair_row_split_[t] .. [t+1] and writes into its own force and torque buffers.
-template <class Rolling>
+// Three stages per batch of contacts: a branch-free filter collects the touching pairs of
+// the list, their data is gathered into a ContactBatch and evaluated in one vectorised
+// loop, then forces, torques and history are scattered back in list order.
 void World::compute_pair_forces(int t, ThreadTotals& acc) {
   const Particles& p = particles_;
   const int n = p.size();
-  const ContactOptions opt = settings_.contact;
-  const double dt = dt_;
-  // Local restrict pointers: the force stores below cannot alias the inputs, which lets the
-  // compiler keep the particle arrays' addresses in registers.
   const Vec3* __restrict x = p.position.data();
   const Vec3* __restrict v = p.velocity.data();
   const Vec3* __restrict w = p.omega.data();
@@ -53,84 +52,125 @@ void World::compute_pair_forces(int t, ThreadTotals& acc) {
   std::fill(T, T + n, Vec3{});
   long contacts = 0;
   double max_ratio = 0.0;
+
+  constexpr int kBatch = ContactBatch::kSize;
+  ContactBatch b;
+  int lane_pair[kBatch], lane_row[kBatch];
+  // Forces on the current row's particle are summed here and stored once per row.
+  int row_open = -1;
+  Vec3 Fi, Ti;
+  auto flush_row = [&] {
+    if (row_open >= 0) {
+      F[row_open] += Fi;
+      T[row_open] += Ti;
+    }
+    Fi = Ti = Vec3{};
+  };
+
   // Rows split so that each thread gets the same number of listed pairs (a settled pile
   // has its contacts at the bottom, where the low indices often are).
-  const int row_lo = pair_row_split_[t], row_hi = pair_row_split_[t + 1];
-  for (int i = row_lo; i < row_hi; ++i) {
-    const Vec3 xi = x[i], vi = v[i], wi = w[i];
-    const double Ri = radius[i];
-    const PairParams* pair_row = pair + material[i] * nmat;
-    Vec3 Fi, Ti;  // accumulated here, stored once per row
-    for (int k = offset[i]; k < offset[i + 1]; ++k) {
-      const int j = partner[k];
-      const Vec3 d = x[j] - xi;
-      const double Rj = radius[j];
-      const double rsum = Ri + Rj;
-      const double dist2 = norm2(d);
-      if (dist2 >= rsum * rsum) {
-        if (touching[k]) {  // the contact has just opened: it forgets its history
-          history[k] = ContactHistory{};
-          touching[k] = 0;
-        }
-        continue;
+  const int row_hi = pair_row_split_[t + 1];
+  int i = pair_row_split_[t];
+  int k = i < row_hi ? offset[i] : 0;
+  while (i < row_hi) {
+    // Filter: the next touching pairs, up to a batch. A pair that has just opened forgets
+    // its history (once, not every step while it stays open).
+    // Filter: the next touching pairs, up to a batch (no unpredictable branch: every pair
+    // takes the next free lane, which only a touching pair keeps). A pair that has just
+    // opened forgets its history (once, not every step while it stays open).
+    int lanes = 0;
+    for (; i < row_hi && lanes < kBatch; ++i, k = offset[i]) {
+      const Vec3 xi = x[i];
+      const double Ri = radius[i];
+      const int k_end = offset[i + 1];
+      for (; k < k_end && lanes < kBatch; ++k) {
+        const int j = partner[k];
+        const double rsum = Ri + radius[j];
+        const std::uint8_t now = norm2(x[j] - xi) < rsum * rsum;
+        if (touching[k] > now) history[k] = ContactHistory{};
+        touching[k] = now;
+        lane_pair[lanes] = k;
+        lane_row[lanes] = i;
+        lanes += now;
       }
-      touching[k] = 1;
-      const double dist = std::sqrt(dist2);
-      // One division gives the four quotients of the contact: 1/dist, R* (E3), m* (E4) and
-      // the rolling inertia, from 1/(dist rsum sm si) (divisions dominate the scalar cost).
-      const double sm = inv_mass[i] + inv_mass[j], si = inv_roll[i] + inv_roll[j];
-      const double rs_sm = rsum * sm, rs_si = rsum * si;
-      ContactFrame c;
-      if (dist > 0.0) {
-        const double q = 1.0 / (dist * rs_sm * si);
-        c.n = d * (rs_sm * si * q);
-        const double dq = dist * q;
-        c.R_eff = Ri * Rj * sm * si * dq;
-        c.m_eff = rs_si * dq;
-        c.I_roll = rs_sm * dq;
-      } else {  // coincident centres: any normal; the quotients the slow way
-        c.n = Vec3{0.0, 0.0, 1.0};
-        c.R_eff = Ri * Rj / rsum;
-        c.m_eff = 1.0 / sm;
-        c.I_roll = 1.0 / si;
-      }
-      c.overlap = rsum - dist;
-      const double arm_i = Ri - 0.5 * c.overlap, arm_j = Rj - 0.5 * c.overlap;
-      const Vec3 wj = w[j];
-      // (E0) with r_i = arm_i n, r_j = -arm_j n.
-      c.v_rel = vi - v[j] + cross(wi * arm_i + wj * arm_j, c.n);
-      c.omega_rel = wi - wj;
-      const ContactResult r = ContactLaw<Rolling>::evaluate(c, arm_i, arm_j, pair_row[material[j]],
-                                                            opt, dt, history[k]);
-      Fi += r.force_i;
-      F[j] -= r.force_i;
-      Ti += r.torque_i;
-      T[j] += r.torque_j;
-      ++contacts;
-      // The largest overlap ratio, divided only when it grows (rare after the first steps).
-      const double Rmin = std::min(Ri, Rj);
-      if (c.overlap > max_ratio * Rmin) max_ratio = c.overlap / Rmin;
+      if (k < k_end) break;  // the batch is full inside this row: resume here
     }
-    F[i] += Fi;
-    T[i] += Ti;
+    if (lanes == 0) continue;
+
+    // Gather.
+    for (int m = 0; m < lanes; ++m) {
+      const int kk = lane_pair[m], ii = lane_row[m], j = partner[kk];
+      const Vec3 d = x[j] - x[ii], dv = v[ii] - v[j];
+      b.dx[m] = d.x;
+      b.dy[m] = d.y;
+      b.dz[m] = d.z;
+      b.vx[m] = dv.x;
+      b.vy[m] = dv.y;
+      b.vz[m] = dv.z;
+      b.wix[m] = w[ii].x;
+      b.wiy[m] = w[ii].y;
+      b.wiz[m] = w[ii].z;
+      b.wjx[m] = w[j].x;
+      b.wjy[m] = w[j].y;
+      b.wjz[m] = w[j].z;
+      b.Ri[m] = radius[ii];
+      b.Rj[m] = radius[j];
+      b.inv_mass_sum[m] = inv_mass[ii] + inv_mass[j];
+      b.inv_roll_sum[m] = inv_roll[ii] + inv_roll[j];
+      const PairParams& pp = pair[material[ii] * nmat + material[j]];
+      b.E_eff[m] = pp.E_eff;
+      b.G_eff[m] = pp.G_eff;
+      b.beta[m] = pp.beta;
+      b.mu_s[m] = pp.mu_s;
+      b.mu_r[m] = pp.mu_r;
+      b.sqrt_st_over_sn[m] = pp.sqrt_st_over_sn;
+      const ContactHistory& h = history[kk];
+      b.tx[m] = h.tangential.x;
+      b.ty[m] = h.tangential.y;
+      b.tz[m] = h.tangential.z;
+      b.mx[m] = h.rolling.x;
+      b.my[m] = h.rolling.y;
+      b.mz[m] = h.rolling.z;
+    }
+
+    evaluate_contact_batch(settings_.contact.rolling, b, lanes, settings_.contact, dt_);
+
+    // Scatter, in list order: the same sums in the same order as one contact at a time.
+    for (int m = 0; m < lanes; ++m) {
+      const int kk = lane_pair[m], ii = lane_row[m], j = partner[kk];
+      if (ii != row_open) {
+        flush_row();
+        row_open = ii;
+      }
+      history[kk] = ContactHistory{{b.tx[m], b.ty[m], b.tz[m]}, {b.mx[m], b.my[m], b.mz[m]}};
+      const Vec3 f{b.fx[m], b.fy[m], b.fz[m]};
+      Fi += f;
+      F[j] -= f;
+      Ti += Vec3{b.tix[m], b.tiy[m], b.tiz[m]};
+      T[j] += Vec3{b.tjx[m], b.tjy[m], b.tjz[m]};
+      // The largest overlap ratio, divided only when it grows (rare after the first steps).
+      const double Rmin = std::min(b.Ri[m], b.Rj[m]);
+      if (b.overlap[m] > max_ratio * Rmin) max_ratio = b.overlap[m] / Rmin;
+    }
+    contacts += lanes;
   }
+  flush_row();
   acc.contacts += contacts;
   acc.max_overlap_ratio = std::max(acc.max_overlap_ratio, max_ratio);
 }
 
 // Runs inside the parallel region of compute_forces, on every thread: thread t takes its
 // static share of the wall's candidates and adds into its own buffers (no barrier needed
-// between walls, and the sum of the buffers stays in thread order).
-template <class Rolling>
+// between walls, and the sum of the buffers stays in thread order). The geometry gives each
+// touching contact its normal and overlap; the contacts are then evaluated in batches.
 void World::compute_wall_forces(int w, int t, ThreadTotals& acc) {
   const Particles& p = particles_;
   Vec3* __restrict F = force_buffers_[t].data();
   Vec3* __restrict T = torque_buffers_[t].data();
   Wall& wall = walls_[w];
   WallCandidates& wl = wall_lists_[w];
-  const ContactOptions& opt = settings_.contact;
   const int ncand = static_cast<int>(wl.particle.size());
-  const Vec3 disp = wall.displacement, vw = wall.velocity;
+  const Vec3 disp = wall.displacement;
   const TriangleMesh* mesh = nullptr;
   if (auto* m = std::get_if<std::shared_ptr<const TriangleMesh>>(&wall.geometry)) mesh = m->get();
 
@@ -138,25 +178,58 @@ void World::compute_wall_forces(int w, int t, ThreadTotals& acc) {
   Vec3 wall_force;
   long contacts = 0;
   std::vector<MeshHit> hits;
+  WallContactBatch b;
+  b.wall_velocity = wall.velocity;
+  int lane_particle[WallContactBatch::kSize];
+  ContactHistory* lane_history[WallContactBatch::kSize];
+  int lanes = 0;
+  // Evaluates the batch and adds its forces in contact order.
+  auto flush = [&] {
+    evaluate_contact_batch(settings_.contact.rolling, b, lanes, settings_.contact, dt_);
+    for (int m = 0; m < lanes; ++m) {
+      const int i = lane_particle[m];
+      const Vec3 f{b.fx[m], b.fy[m], b.fz[m]};
+      F[i] += f;
+      T[i] += Vec3{b.tix[m], b.tiy[m], b.tiz[m]};
+      wall_force -= f;
+      *lane_history[m] = ContactHistory{{b.tx[m], b.ty[m], b.tz[m]}, {b.mx[m], b.my[m], b.mz[m]}};
+    }
+    contacts += lanes;
+    lanes = 0;
+  };
   // One contact of particle i with the wall: unit normal n towards the wall, overlap.
-  auto apply = [&](int i, const Vec3& n, double overlap, ContactHistory& hist) {
-    const int mi = p.material[i];
-    ContactFrame c;
-    c.n = n;
-    c.overlap = overlap;
-    c.R_eff = p.radius[i];
-    c.m_eff = p.mass[i];
-    c.I_roll = 1.0 / p.inv_roll_inertia[i];
-    const double arm = p.radius[i] - overlap;  // contact point on the wall surface
-    c.v_rel = p.velocity[i] + cross(p.omega[i], n * arm) - vw;
-    c.omega_rel = p.omega[i];
-    const ContactResult r =
-        ContactLaw<Rolling>::evaluate(c, arm, 0.0, params(mi, wall.material), opt, dt_, hist);
-    F[i] += r.force_i;
-    T[i] += r.torque_i;
-    wall_force -= r.force_i;
-    ++contacts;
+  auto add = [&](int i, const Vec3& n, double overlap, ContactHistory& hist) {
+    const int m = lanes++;
+    lane_particle[m] = i;
+    lane_history[m] = &hist;
+    b.nx[m] = n.x;
+    b.ny[m] = n.y;
+    b.nz[m] = n.z;
+    b.overlap[m] = overlap;
+    b.vx[m] = p.velocity[i].x;
+    b.vy[m] = p.velocity[i].y;
+    b.vz[m] = p.velocity[i].z;
+    b.wx[m] = p.omega[i].x;
+    b.wy[m] = p.omega[i].y;
+    b.wz[m] = p.omega[i].z;
+    b.R[m] = p.radius[i];
+    b.mass[m] = p.mass[i];
+    b.inv_roll[m] = p.inv_roll_inertia[i];
+    const PairParams& pp = params(p.material[i], wall.material);
+    b.E_eff[m] = pp.E_eff;
+    b.G_eff[m] = pp.G_eff;
+    b.beta[m] = pp.beta;
+    b.mu_s[m] = pp.mu_s;
+    b.mu_r[m] = pp.mu_r;
+    b.sqrt_st_over_sn[m] = pp.sqrt_st_over_sn;
+    b.tx[m] = hist.tangential.x;
+    b.ty[m] = hist.tangential.y;
+    b.tz[m] = hist.tangential.z;
+    b.mx[m] = hist.rolling.x;
+    b.my[m] = hist.rolling.y;
+    b.mz[m] = hist.rolling.z;
     max_ratio = std::max(max_ratio, overlap / p.radius[i]);
+    if (lanes == WallContactBatch::kSize) flush();
   };
   const int k_lo = static_cast<int>(static_cast<long>(ncand) * t / threads_);
   const int k_hi = static_cast<int>(static_cast<long>(ncand) * (t + 1) / threads_);
@@ -168,13 +241,13 @@ void World::compute_wall_forces(int w, int t, ThreadTotals& acc) {
     if (const auto* plane = std::get_if<PlaneGeometry>(&wall.geometry)) {
       const double d = plane->signed_distance(x);
       if (d < R)
-        apply(i, -plane->normal, R - d, wl.history[f0]);
+        add(i, -plane->normal, R - d, wl.history[f0]);
       else
         wl.history[f0] = ContactHistory{};
     } else if (const auto* shell = std::get_if<ShellGeometry>(&wall.geometry)) {
       const ShellGeometry::Closest cp = shell->closest(x);
       if (cp.distance < R)
-        apply(i, cp.normal, R - cp.distance, wl.history[f0]);
+        add(i, cp.normal, R - cp.distance, wl.history[f0]);
       else
         wl.history[f0] = ContactHistory{};
     } else {
@@ -204,12 +277,13 @@ void World::compute_wall_forces(int w, int t, ThreadTotals& acc) {
           n = cross(mesh->vertex(tv[1]) - mesh->vertex(tv[0]),
                     mesh->vertex(tv[2]) - mesh->vertex(tv[0]));
           n *= 1.0 / norm(n);
-          if (dot(p.velocity[i] - vw, n) < 0.0) n = -n;
+          if (dot(p.velocity[i] - wall.velocity, n) < 0.0) n = -n;
         }
-        apply(i, n, R - h.distance, wl.history[f]);
+        add(i, n, R - h.distance, wl.history[f]);
       }
     }
   }
+  if (lanes > 0) flush();
   acc.wall_force[w] += wall_force;
   acc.wall_contacts += contacts;
   acc.max_overlap_ratio = std::max(acc.max_overlap_ratio, max_ratio);
@@ -218,8 +292,8 @@ void World::compute_wall_forces(int w, int t, ThreadTotals& acc) {
 // One parallel region per step for all contact work: pair and wall contacts into per-thread
 // buffers, one barrier, then the ordered sum of the buffers plus gravity, fused with the
 // closing half kick of the step when kick_h > 0 (two synchronisations per force pass).
-template <class Rolling>
-void World::compute_forces_with(double kick_h) {
+void World::compute_forces(double kick_h) {
+  if (static_cast<int>(thread_totals_.size()) != threads_) thread_totals_.resize(threads_);
   Particles& p = particles_;
   const int n = p.size();
   const Vec3 g = settings_.gravity;
@@ -228,8 +302,8 @@ void World::compute_forces_with(double kick_h) {
   {
     const int t = thread_id();
     ThreadTotals& acc = thread_totals_[t];
-    compute_pair_forces<Rolling>(t, acc);
-    for (int w = 0; w < wall_count(); ++w) compute_wall_forces<Rolling>(w, t, acc);
+    compute_pair_forces(t, acc);
+    for (int w = 0; w < wall_count(); ++w) compute_wall_forces(w, t, acc);
 #pragma omp barrier
 #pragma omp for schedule(static)
     for (int i = 0; i < n; ++i) {
@@ -255,12 +329,6 @@ void World::compute_forces_with(double kick_h) {
     stats_.max_overlap_ratio = std::max(stats_.max_overlap_ratio, acc.max_overlap_ratio);
     for (int w = 0; w < wall_count(); ++w) walls_[w].contact_force += acc.wall_force[w];
   }
-}
-
-void World::compute_forces(double kick_h) {
-  if (static_cast<int>(thread_totals_.size()) != threads_) thread_totals_.resize(threads_);
-  dispatch_rolling(settings_.contact.rolling,
-                   [&]<class Rolling>() { compute_forces_with<Rolling>(kick_h); });
 }
 
 }  // namespace repose

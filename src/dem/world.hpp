@@ -143,11 +143,7 @@ class World {
   long builds_at_last_sort_ = 0;
   // Forces and torques of the current state; with kick_h > 0 also the half kick by them.
   void compute_forces(double kick_h = 0.0);
-  template <class Rolling>
-  void compute_forces_with(double kick_h);
-  template <class Rolling>
   void compute_pair_forces(int thread, ThreadTotals& acc);
-  template <class Rolling>
   void compute_wall_forces(int w, int thread, ThreadTotals& acc);
   void report_bad_particle(int i) const;
 };

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <type_traits>
 
 #include "dem/contact/contact_state.hpp"
 #include "dem/contact/damping_viscous.hpp"
@@ -40,31 +41,35 @@ struct ContactOptions {
   RollingOptions rolling_options;
 };
 
-struct ContactResult {
-  Vec3 force_i;   // on i; j gets -force_i
-  Vec3 torque_i;  // tangential + rolling torque on i
-  Vec3 torque_j;  // on j (ignored for walls)
-  double fn = 0;  // total normal force (E9)
+template <class T>
+struct ContactResultT {
+  Vec3T<T> force_i;   // on i; j gets -force_i
+  Vec3T<T> torque_i;  // tangential + rolling torque on i
+  Vec3T<T> torque_j;  // on j (ignored for walls)
+  T fn{};             // total normal force (E9)
 };
+using ContactResult = ContactResultT<double>;
 
 template <class Rolling>
 struct ContactLaw {
   // arm_i, arm_j: distances from the centres to the contact point along n and -n.
-  static ContactResult evaluate(const ContactFrame& c, double arm_i, double arm_j,
-                                const PairParams& p, const ContactOptions& o, double dt,
-                                ContactHistory& h) {
-    NormalForce fn;
+  // T = double evaluates one contact, T = f64x4 four (lane by lane the same numbers).
+  template <class T>
+  static ContactResultT<T> evaluate(const ContactFrameT<T>& c, std::type_identity_t<T> arm_i,
+                                    std::type_identity_t<T> arm_j, const PairParamsT<T>& p,
+                                    const ContactOptions& o, double dt, ContactHistoryT<T>& h) {
+    NormalForceT<T> fn;
     HertzNormal::apply(c, p, fn);
     // The "none" variants are cheap, perfectly predicted branches; the rolling model is the
     // only axis compiled per variant, because it is the one that differs in cost.
     ViscousDamping::apply(c, p, o.damping == DampingModel::viscous, o.limit_normal_force, fn);
-    const Vec3 ft = o.tangential_model == TangentialModel::mindlin
-                        ? MindlinTangential::apply(c, p, fn, o.tangential, dt, h)
-                        : Vec3{};
-    const Vec3 tr = Rolling::apply(c, p, fn, o.rolling_options, dt, h);
+    const Vec3T<T> ft = o.tangential_model == TangentialModel::mindlin
+                            ? MindlinTangential::apply(c, p, fn, o.tangential, dt, h)
+                            : Vec3T<T>{};
+    const Vec3T<T> tr = Rolling::apply(c, p, fn, o.rolling_options, dt, h);
     // tau_i = r_i x F_t with r_i = arm_i n; tau_j = r_j x (-F_t) with r_j = -arm_j n.
-    const Vec3 nxf = cross(c.n, ft);
-    ContactResult r;
+    const Vec3T<T> nxf = cross(c.n, ft);
+    ContactResultT<T> r;
     r.force_i = ft - fn.total * c.n;
     r.torque_i = nxf * arm_i + tr;
     r.torque_j = nxf * arm_j - tr;

@@ -12,13 +12,14 @@ namespace repose {
 struct ViscousDamping {
   static constexpr double kTwoSqrtFiveSixths = 1.8257418583505538;  // 2 sqrt(5/6)
 
-  static void apply(const ContactFrame& c, const PairParams& p, bool enabled,
-                    bool limit_normal_force, NormalForce& f) {
-    const double vn = dot(c.v_rel, c.n);  // > 0 while approaching
-    f.damp_coef = enabled ? -kTwoSqrtFiveSixths * p.beta * std::sqrt(f.Sn * c.m_eff) : 0.0;
+  template <class T>
+  static void apply(const ContactFrameT<T>& c, const PairParamsT<T>& p, bool enabled,
+                    bool limit_normal_force, NormalForceT<T>& f) {
+    const T vn = dot(c.v_rel, c.n);  // > 0 while approaching
+    f.damp_coef = enabled ? -kTwoSqrtFiveSixths * p.beta * lane_sqrt(f.Sn * c.m_eff) : T{};
     f.damping = f.damp_coef * vn;  // (E8)
     f.total = f.elastic + f.damping;
-    if (limit_normal_force && f.total < 0.0) f.total = 0.0;
+    if (limit_normal_force) f.total = lane_select(f.total < 0.0, T{}, f.total);
   }
 };
 

@@ -27,14 +27,16 @@ inline double damping_beta(double restitution) {
 }
 
 // Everything about a material pair that the contact law needs, precomputed once.
-struct PairParams {
-  double E_eff = 0.0;          // E* (Pa)
-  double G_eff = 0.0;          // G* (Pa)
-  double beta = 0.0;           // (E5)
-  double mu_s = 0.0;           // Coulomb coefficient
-  double mu_r = 0.0;           // rolling coefficient
-  double sqrt_st_over_sn = 0;  // sqrt(St/Sn) = sqrt(4 G*/E*): tangential damping from normal
+template <class T>
+struct PairParamsT {
+  T E_eff{};            // E* (Pa)
+  T G_eff{};            // G* (Pa)
+  T beta{};             // (E5)
+  T mu_s{};             // Coulomb coefficient
+  T mu_r{};             // rolling coefficient
+  T sqrt_st_over_sn{};  // sqrt(St/Sn) = sqrt(4 G*/E*): tangential damping from normal
 };
+using PairParams = PairParamsT<double>;
 
 inline PairParams make_pair_params(const Material& a, const Material& b,
                                    const PairCoefficients& c) {

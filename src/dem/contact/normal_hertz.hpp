@@ -9,8 +9,9 @@
 namespace repose {
 
 struct HertzNormal {
-  static void apply(const ContactFrame& c, const PairParams& p, NormalForce& f) {
-    f.sqrt_Rd = std::sqrt(c.R_eff * c.overlap);
+  template <class T>
+  static void apply(const ContactFrameT<T>& c, const PairParamsT<T>& p, NormalForceT<T>& f) {
+    f.sqrt_Rd = lane_sqrt(c.R_eff * c.overlap);
     f.Sn = 2.0 * p.E_eff * f.sqrt_Rd;            // (E7)
     f.elastic = (2.0 / 3.0) * f.Sn * c.overlap;  // (E6) = 4/3 E* sqrt(R*) delta^1.5
   }

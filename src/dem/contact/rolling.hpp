@@ -20,14 +20,18 @@ struct RollingOptions {
   bool epsd_project_history = true;  // keep M_k in the tangent plane (LAMMPS does; LIGGGHTS not)
 };
 
-inline double rolling_fn(const NormalForce& fn, const RollingOptions& o) {
-  return o.use_total_fn ? std::fabs(fn.total) : fn.elastic;
+template <class T>
+inline T rolling_fn(const NormalForceT<T>& fn, const RollingOptions& o) {
+  return o.use_total_fn ? lane_abs(fn.total) : fn.elastic;
 }
 
+// Each model: apply() returns the rolling torque on i. Written without data-dependent
+// branches (lane_select), so that it also evaluates four contacts at once.
 struct RollingNone {
   static constexpr const char* name = "none";
-  static Vec3 apply(const ContactFrame&, const PairParams&, const NormalForce&,
-                    const RollingOptions&, double, ContactHistory&) {
+  template <class T>
+  static Vec3T<T> apply(const ContactFrameT<T>&, const PairParamsT<T>&, const NormalForceT<T>&,
+                        const RollingOptions&, double, ContactHistoryT<T>&) {
     return {};
   }
 };
@@ -35,12 +39,14 @@ struct RollingNone {
 struct RollingCdt {
   static constexpr const char* name = "cdt";
   static constexpr double kEpsilon = 1e-12;  // rad/s, guards the unit vector
-  static Vec3 apply(const ContactFrame& c, const PairParams& p, const NormalForce& fn,
-                    const RollingOptions& o, double, ContactHistory&) {
-    const Vec3 w = tangential_part(c.omega_rel, c.n);  // (E20) torsion removed
-    const double wn = norm(w);
-    if (wn < kEpsilon) return {};
-    return w * (-p.mu_r * rolling_fn(fn, o) * c.R_eff / wn);
+  template <class T>
+  static Vec3T<T> apply(const ContactFrameT<T>& c, const PairParamsT<T>& p,
+                        const NormalForceT<T>& fn, const RollingOptions& o, double,
+                        ContactHistoryT<T>&) {
+    const Vec3T<T> w = tangential_part(c.omega_rel, c.n);  // (E20) torsion removed
+    const T wn = norm(w);
+    const Vec3T<T> torque = w * (-p.mu_r * rolling_fn(fn, o) * c.R_eff / wn);
+    return lane_select(wn < kEpsilon, Vec3T<T>{}, torque);
   }
 };
 
@@ -48,31 +54,31 @@ struct RollingCdt {
 template <bool kEpsd2>
 struct RollingSpringDashpot {
   static constexpr const char* name = kEpsd2 ? "epsd2" : "epsd";
-  static Vec3 apply(const ContactFrame& c, const PairParams& p, const NormalForce& fn,
-                    const RollingOptions& o, double dt, ContactHistory& h) {
-    const Vec3 w = tangential_part(c.omega_rel, c.n);  // (E21)
-    const double R2 = c.R_eff * c.R_eff;
-    double kr;
+  template <class T>
+  static Vec3T<T> apply(const ContactFrameT<T>& c, const PairParamsT<T>& p,
+                        const NormalForceT<T>& fn, const RollingOptions& o, double dt,
+                        ContactHistoryT<T>& h) {
+    const Vec3T<T> w = tangential_part(c.omega_rel, c.n);  // (E21)
+    const T R2 = c.R_eff * c.R_eff;
+    T kr;
     if constexpr (kEpsd2) {
       kr = 8.0 * p.G_eff * fn.sqrt_Rd * R2;  // St R*^2
     } else {
-      const double kn = fn.elastic / c.overlap;  // secant stiffness (E21a)
+      const T kn = fn.elastic / c.overlap;  // secant stiffness (E21a)
       kr = 2.25 * kn * p.mu_r * p.mu_r * R2;
     }
-    Vec3& M = h.rolling;
+    Vec3T<T>& M = h.rolling;
     if (o.epsd_project_history) M = tangential_part(M, c.n);
-    M += w * (kr * dt);                                        // (E21b)
-    const double Mmax = p.mu_r * c.R_eff * rolling_fn(fn, o);  // (E21c)
-    const double M2 = norm2(M);
-    if (M2 > Mmax * Mmax) {
-      M *= Mmax / std::sqrt(M2);
-      return -M;
-    }
+    M += w * (kr * dt);                                   // (E21b)
+    const T Mmax = p.mu_r * c.R_eff * rolling_fn(fn, o);  // (E21c)
+    const T M2 = norm2(M);
+    const auto at_limit = M2 > Mmax * Mmax;
+    if (lane_any(at_limit)) M = lane_select(at_limit, M * (Mmax / lane_sqrt(M2)), M);
     if constexpr (kEpsd2) {
       return -M;
     } else {
-      const double Cr = 2.0 * o.epsd_viscosity * std::sqrt(c.I_roll * kr);  // (E21d)
-      return -(M + w * Cr);                                                 // (E21e)
+      const T Cr = 2.0 * o.epsd_viscosity * lane_sqrt(c.I_roll * kr);  // (E21d)
+      return lane_select(at_limit, -M, -(M + w * Cr));                 // (E21e)
     }
   }
 };

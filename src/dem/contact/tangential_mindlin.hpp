@@ -18,43 +18,50 @@ struct TangentialOptions {
 };
 
 struct MindlinTangential {
-  // Returns the tangential force on i; updates h.tangential.
-  static Vec3 apply(const ContactFrame& c, const PairParams& p, const NormalForce& fn,
-                    const TangentialOptions& o, double dt, ContactHistory& h) {
-    Vec3& delta = h.tangential;
-    // (E12) the normal has turned since the last step: bring the spring into the new plane.
-    const double old2 = norm2(delta);
-    if (old2 > 0.0) {
-      const double dn = dot(delta, c.n);
-      delta -= dn * c.n;
-      if (o.rescale_history) {
-        // Keep the length: scale by sqrt(old2 / new2), new2 = old2 - dn^2. The normal turns
-        // by a tiny angle per step, so the series 1 + q/2 + 3q^2/8 (q = dn^2/old2, error
-        // below 1e-16 for q < 1e-6) saves a square root and a division in the hot loop.
-        const double q = dn * dn / old2;
-        if (q < 1e-6)
-          delta *= 1.0 + q * (0.5 + 0.375 * q);
-        else if (q < 1.0)
-          delta *= std::sqrt(1.0 / (1.0 - q));
-      }
+  // Returns the tangential force on i; updates h.tangential. Written without data-dependent
+  // branches (lane_select), so that it also evaluates four contacts at once.
+  template <class T>
+  static Vec3T<T> apply(const ContactFrameT<T>& c, const PairParamsT<T>& p,
+                        const NormalForceT<T>& fn, const TangentialOptions& o, double dt,
+                        ContactHistoryT<T>& h) {
+    Vec3T<T>& delta = h.tangential;
+    // (E12) the normal has turned since the last step: bring the spring into the new plane
+    // (a zero spring stays zero).
+    const T old2 = norm2(delta);
+    const T dn = dot(delta, c.n);
+    delta -= dn * c.n;
+    if (o.rescale_history) {
+      // Keep the length: scale by sqrt(old2 / new2), new2 = old2 - dn^2. The normal turns
+      // by a tiny angle per step, so the series 1 + q/2 + 3q^2/8 (q = dn^2/old2, error
+      // below 1e-16 for q < 1e-6) stands in for the square root and the division. A zero
+      // spring gives q = NaN, which selects no scaling, as does q >= 1.
+      const T q = dn * dn / old2;
+      T scale = lane_select(q < 1e-6, 1.0 + q * (0.5 + 0.375 * q), lane_splat<T>(1.0));
+      const auto turned = (q >= 1e-6) & (q < 1.0);  // rare: a sharp turn
+      if (lane_any(turned)) scale = lane_select(turned, lane_sqrt(1.0 / (1.0 - q)), scale);
+      delta *= scale;
     }
-    const Vec3 vt = tangential_part(c.v_rel, c.n);
+    const Vec3T<T> vt = tangential_part(c.v_rel, c.n);
     delta += vt * dt;  // (E13)
 
-    const double St = 8.0 * p.G_eff * fn.sqrt_Rd;  // (E10)
-    const Vec3 spring = -St * delta;               // (E14)
-    const double limit = p.mu_s * (o.coulomb_uses_elastic_fn ? fn.elastic : std::fabs(fn.total));
-    const double spring2 = norm2(spring);
-    if (spring2 > limit * limit) {
-      // (E15) gross sliding: force at the Coulomb limit, spring stretched exactly to it.
-      const Vec3 force = spring * (limit / std::sqrt(spring2));
-      delta = force * (-1.0 / St);
-      return force;
+    const T St = 8.0 * p.G_eff * fn.sqrt_Rd;  // (E10)
+    const Vec3T<T> spring = -St * delta;      // (E14)
+    const T limit = p.mu_s * (o.coulomb_uses_elastic_fn ? fn.elastic : lane_abs(fn.total));
+    const T spring2 = norm2(spring);
+    Vec3T<T> force = spring;
+    if (o.damping) {
+      // (E11) eta_t = 2 sqrt(5/6) (-beta) sqrt(St m*) = damp_coef * sqrt(St/Sn)
+      const T eta_t = fn.damp_coef * p.sqrt_st_over_sn;
+      force = spring - eta_t * vt;
     }
-    if (!o.damping) return spring;
-    // (E11) eta_t = 2 sqrt(5/6) (-beta) sqrt(St m*) = damp_coef * sqrt(St/Sn)
-    const double eta_t = fn.damp_coef * p.sqrt_st_over_sn;
-    return spring - eta_t * vt;
+    // (E15) gross sliding: force at the Coulomb limit, spring stretched exactly to it.
+    const auto sliding = spring2 > limit * limit;
+    if (lane_any(sliding)) {
+      const Vec3T<T> at_limit = spring * (limit / lane_sqrt(spring2));
+      delta = lane_select(sliding, at_limit * (-1.0 / St), delta);
+      force = lane_select(sliding, at_limit, force);
+    }
+    return force;
   }
 };
 

@@ -1,0 +1,244 @@
+// Vectorised evaluation of a contact batch: the contact frame (E0, E3, E4) and the contact
+// law on four contacts at a time (f64x4 lanes; the sub-models' branches are lane selects).
+// Built without floating-point contraction (see CMakeLists.txt), so the AVX2 clone, the
+// baseline clone and the scalar law all give bit-identical numbers.
+#include "dem/contact/contact_batch.hpp"
+
+#include <cmath>
+#include <initializer_list>
+
+namespace repose {
+namespace {
+
+constexpr int kLanes = 4;  // f64x4
+
+f64x4 load(const double* p) {
+  f64x4 v;
+  __builtin_memcpy(&v, p, sizeof v);
+  return v;
+}
+void store(double* p, f64x4 v) {
+  __builtin_memcpy(p, &v, sizeof v);
+}
+
+template <class Batch>
+PairParamsT<f64x4> load_params(const Batch& b, int m) {
+  PairParamsT<f64x4> p;
+  p.E_eff = load(b.E_eff + m);
+  p.G_eff = load(b.G_eff + m);
+  p.beta = load(b.beta + m);
+  p.mu_s = load(b.mu_s + m);
+  p.mu_r = load(b.mu_r + m);
+  p.sqrt_st_over_sn = load(b.sqrt_st_over_sn + m);
+  return p;
+}
+
+// Lanes past the last contact of a partial group repeat the last contact, so that every
+// lane computes finite, ordinary numbers (their results are not read).
+void pad_inputs(std::initializer_list<double*> inputs, int count) {
+  const int end = (count + kLanes - 1) / kLanes * kLanes;
+  for (double* a : inputs)
+    for (int m = count; m < end; ++m) a[m] = a[count - 1];
+}
+void pad_last_group(ContactBatch& b, int count) {
+  pad_inputs({b.dx,           b.dy,
+              b.dz,           b.vx,
+              b.vy,           b.vz,
+              b.wix,          b.wiy,
+              b.wiz,          b.wjx,
+              b.wjy,          b.wjz,
+              b.Ri,           b.Rj,
+              b.inv_mass_sum, b.inv_roll_sum,
+              b.E_eff,        b.G_eff,
+              b.beta,         b.mu_s,
+              b.mu_r,         b.sqrt_st_over_sn,
+              b.tx,           b.ty,
+              b.tz,           b.mx,
+              b.my,           b.mz},
+             count);
+}
+void pad_last_group(WallContactBatch& b, int count) {
+  pad_inputs({b.nx,
+              b.ny,
+              b.nz,
+              b.overlap,
+              b.vx,
+              b.vy,
+              b.vz,
+              b.wx,
+              b.wy,
+              b.wz,
+              b.R,
+              b.mass,
+              b.inv_roll,
+              b.E_eff,
+              b.G_eff,
+              b.beta,
+              b.mu_s,
+              b.mu_r,
+              b.sqrt_st_over_sn,
+              b.tx,
+              b.ty,
+              b.tz,
+              b.mx,
+              b.my,
+              b.mz},
+             count);
+}
+
+template <class Rolling>
+[[gnu::always_inline]] inline void evaluate_groups(ContactBatch& b, int count,
+                                                   const ContactOptions& o, double dt) {
+  using T = f64x4;
+  for (int m = 0; m < count; m += kLanes) {
+    const Vec3T<T> d{load(b.dx + m), load(b.dy + m), load(b.dz + m)};
+    const T Ri = load(b.Ri + m), Rj = load(b.Rj + m);
+    const T rsum = Ri + Rj;
+    const T dist = lane_sqrt(norm2(d));
+    // One division gives the four quotients of the contact: 1/dist, R* (E3), m* (E4) and
+    // the rolling inertia, from 1/(dist rsum sm si). Coincident centres take any normal;
+    // their quotients are the same expressions with dist = 1.
+    const T sm = load(b.inv_mass_sum + m), si = load(b.inv_roll_sum + m);
+    const T rs_sm = rsum * sm, rs_si = rsum * si;
+    const auto apart = dist > 0.0;
+    const T dist_q = lane_select(apart, dist, lane_splat<T>(1.0));
+    const T q = 1.0 / (dist_q * rs_sm * si);
+    ContactFrameT<T> c;
+    c.n = lane_select(apart, d * (rs_sm * si * q), Vec3T<T>{T{}, T{}, lane_splat<T>(1.0)});
+    const T dq = dist_q * q;
+    c.R_eff = Ri * Rj * sm * si * dq;
+    c.m_eff = rs_si * dq;
+    c.I_roll = rs_sm * dq;
+    c.overlap = rsum - dist;
+    const T arm_i = Ri - 0.5 * c.overlap, arm_j = Rj - 0.5 * c.overlap;
+    const Vec3T<T> wi{load(b.wix + m), load(b.wiy + m), load(b.wiz + m)};
+    const Vec3T<T> wj{load(b.wjx + m), load(b.wjy + m), load(b.wjz + m)};
+    // (E0) with r_i = arm_i n, r_j = -arm_j n.
+    c.v_rel = Vec3T<T>{load(b.vx + m), load(b.vy + m), load(b.vz + m)} +
+              cross(wi * arm_i + wj * arm_j, c.n);
+    c.omega_rel = wi - wj;
+
+    const PairParamsT<T> p = load_params(b, m);
+    ContactHistoryT<T> h{{load(b.tx + m), load(b.ty + m), load(b.tz + m)},
+                         {load(b.mx + m), load(b.my + m), load(b.mz + m)}};
+    const ContactResultT<T> r = ContactLaw<Rolling>::evaluate(c, arm_i, arm_j, p, o, dt, h);
+
+    store(b.tx + m, h.tangential.x);
+    store(b.ty + m, h.tangential.y);
+    store(b.tz + m, h.tangential.z);
+    store(b.mx + m, h.rolling.x);
+    store(b.my + m, h.rolling.y);
+    store(b.mz + m, h.rolling.z);
+    store(b.fx + m, r.force_i.x);
+    store(b.fy + m, r.force_i.y);
+    store(b.fz + m, r.force_i.z);
+    store(b.tix + m, r.torque_i.x);
+    store(b.tiy + m, r.torque_i.y);
+    store(b.tiz + m, r.torque_i.z);
+    store(b.tjx + m, r.torque_j.x);
+    store(b.tjy + m, r.torque_j.y);
+    store(b.tjz + m, r.torque_j.z);
+    store(b.overlap + m, c.overlap);
+  }
+}
+
+// flatten: everything the law calls is inlined into each clone and compiled for its target.
+
+template <class Rolling>
+[[gnu::always_inline]] inline void evaluate_groups(WallContactBatch& b, int count,
+                                                   const ContactOptions& o, double dt) {
+  using T = f64x4;
+  for (int m = 0; m < count; m += kLanes) {
+    ContactFrameT<T> c;
+    c.n = Vec3T<T>{load(b.nx + m), load(b.ny + m), load(b.nz + m)};
+    c.overlap = load(b.overlap + m);
+    c.R_eff = load(b.R + m);
+    c.m_eff = load(b.mass + m);
+    c.I_roll = 1.0 / load(b.inv_roll + m);
+    const T arm = c.R_eff - c.overlap;  // contact point on the wall surface
+    const Vec3T<T> w{load(b.wx + m), load(b.wy + m), load(b.wz + m)};
+    const Vec3T<T> vw{lane_splat<T>(b.wall_velocity.x), lane_splat<T>(b.wall_velocity.y),
+                      lane_splat<T>(b.wall_velocity.z)};
+    c.v_rel = Vec3T<T>{load(b.vx + m), load(b.vy + m), load(b.vz + m)} + cross(w, c.n * arm) - vw;
+    c.omega_rel = w;
+    const PairParamsT<T> p = load_params(b, m);
+    ContactHistoryT<T> h{{load(b.tx + m), load(b.ty + m), load(b.tz + m)},
+                         {load(b.mx + m), load(b.my + m), load(b.mz + m)}};
+    const ContactResultT<T> r =
+        ContactLaw<Rolling>::evaluate(c, arm, lane_splat<T>(0.0), p, o, dt, h);
+    store(b.tx + m, h.tangential.x);
+    store(b.ty + m, h.tangential.y);
+    store(b.tz + m, h.tangential.z);
+    store(b.mx + m, h.rolling.x);
+    store(b.my + m, h.rolling.y);
+    store(b.mz + m, h.rolling.z);
+    store(b.fx + m, r.force_i.x);
+    store(b.fy + m, r.force_i.y);
+    store(b.fz + m, r.force_i.z);
+    store(b.tix + m, r.torque_i.x);
+    store(b.tiy + m, r.torque_i.y);
+    store(b.tiz + m, r.torque_i.z);
+  }
+}
+
+#define REPOSE_BATCH_CLONES __attribute__((target_clones("avx2", "default"), flatten))
+
+REPOSE_BATCH_CLONES void evaluate_none(ContactBatch& b, int n, const ContactOptions& o, double dt) {
+  evaluate_groups<RollingNone>(b, n, o, dt);
+}
+REPOSE_BATCH_CLONES void evaluate_none(WallContactBatch& b, int n, const ContactOptions& o,
+                                       double dt) {
+  evaluate_groups<RollingNone>(b, n, o, dt);
+}
+REPOSE_BATCH_CLONES void evaluate_cdt(ContactBatch& b, int n, const ContactOptions& o, double dt) {
+  evaluate_groups<RollingCdt>(b, n, o, dt);
+}
+REPOSE_BATCH_CLONES void evaluate_cdt(WallContactBatch& b, int n, const ContactOptions& o,
+                                      double dt) {
+  evaluate_groups<RollingCdt>(b, n, o, dt);
+}
+REPOSE_BATCH_CLONES void evaluate_epsd(ContactBatch& b, int n, const ContactOptions& o, double dt) {
+  evaluate_groups<RollingEpsd>(b, n, o, dt);
+}
+REPOSE_BATCH_CLONES void evaluate_epsd(WallContactBatch& b, int n, const ContactOptions& o,
+                                       double dt) {
+  evaluate_groups<RollingEpsd>(b, n, o, dt);
+}
+REPOSE_BATCH_CLONES void evaluate_epsd2(ContactBatch& b, int n, const ContactOptions& o,
+                                        double dt) {
+  evaluate_groups<RollingEpsd2>(b, n, o, dt);
+}
+REPOSE_BATCH_CLONES void evaluate_epsd2(WallContactBatch& b, int n, const ContactOptions& o,
+                                        double dt) {
+  evaluate_groups<RollingEpsd2>(b, n, o, dt);
+}
+
+template <class Batch>
+void evaluate_any(RollingModel rolling, Batch& b, int count, const ContactOptions& o, double dt) {
+  if (count <= 0) return;
+  pad_last_group(b, count);
+  switch (rolling) {
+    case RollingModel::none:
+      return evaluate_none(b, count, o, dt);
+    case RollingModel::cdt:
+      return evaluate_cdt(b, count, o, dt);
+    case RollingModel::epsd2:
+      return evaluate_epsd2(b, count, o, dt);
+    case RollingModel::epsd:
+    default:
+      return evaluate_epsd(b, count, o, dt);
+  }
+}
+
+}  // namespace
+
+void evaluate_contact_batch(RollingModel rolling, ContactBatch& b, int count,
+                            const ContactOptions& o, double dt) {
+  evaluate_any(rolling, b, count, o, dt);
+}
+void evaluate_contact_batch(RollingModel rolling, WallContactBatch& b, int count,
+                            const ContactOptions& o, double dt) {
+  evaluate_any(rolling, b, count, o, dt);
+}
+
+}  // namespace repose
