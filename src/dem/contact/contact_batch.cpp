@@ -92,32 +92,13 @@ template <class Rolling>
   using T = f64x4;
   for (int m = 0; m < count; m += kLanes) {
     const Vec3T<T> d{load(b.dx + m), load(b.dy + m), load(b.dz + m)};
-    const T Ri = load(b.Ri + m), Rj = load(b.Rj + m);
-    const T rsum = Ri + Rj;
-    const T dist = lane_sqrt(norm2(d));
-    // One division gives the four quotients of the contact: 1/dist, R* (E3), m* (E4) and
-    // the rolling inertia, from 1/(dist rsum sm si). Coincident centres take any normal;
-    // their quotients are the same expressions with dist = 1.
-    const T sm = load(b.inv_mass_sum + m), si = load(b.inv_roll_sum + m);
-    const T rs_sm = rsum * sm, rs_si = rsum * si;
-    const auto apart = dist > 0.0;
-    const T dist_q = lane_select(apart, dist, lane_splat<T>(1.0));
-    const T q = 1.0 / (dist_q * rs_sm * si);
-    ContactFrameT<T> c;
-    c.n = lane_select(apart, d * (rs_sm * si * q), Vec3T<T>{T{}, T{}, lane_splat<T>(1.0)});
-    const T dq = dist_q * q;
-    c.R_eff = Ri * Rj * sm * si * dq;
-    c.m_eff = rs_si * dq;
-    c.I_roll = rs_sm * dq;
-    c.overlap = rsum - dist;
-    const T arm_i = Ri - 0.5 * c.overlap, arm_j = Rj - 0.5 * c.overlap;
+    const Vec3T<T> dv{load(b.vx + m), load(b.vy + m), load(b.vz + m)};
     const Vec3T<T> wi{load(b.wix + m), load(b.wiy + m), load(b.wiz + m)};
     const Vec3T<T> wj{load(b.wjx + m), load(b.wjy + m), load(b.wjz + m)};
-    // (E0) with r_i = arm_i n, r_j = -arm_j n.
-    c.v_rel = Vec3T<T>{load(b.vx + m), load(b.vy + m), load(b.vz + m)} +
-              cross(wi * arm_i + wj * arm_j, c.n);
-    c.omega_rel = wi - wj;
-
+    T arm_i, arm_j;
+    const ContactFrameT<T> c =
+        pair_contact_frame(d, dv, wi, wj, load(b.Ri + m), load(b.Rj + m), load(b.inv_mass_sum + m),
+                           load(b.inv_roll_sum + m), arm_i, arm_j);
     const PairParamsT<T> p = load_params(b, m);
     ContactHistoryT<T> h{{load(b.tx + m), load(b.ty + m), load(b.tz + m)},
                          {load(b.mx + m), load(b.my + m), load(b.mz + m)}};
@@ -149,18 +130,14 @@ template <class Rolling>
                                                    const ContactOptions& o, double dt) {
   using T = f64x4;
   for (int m = 0; m < count; m += kLanes) {
-    ContactFrameT<T> c;
-    c.n = Vec3T<T>{load(b.nx + m), load(b.ny + m), load(b.nz + m)};
-    c.overlap = load(b.overlap + m);
-    c.R_eff = load(b.R + m);
-    c.m_eff = load(b.mass + m);
-    c.I_roll = 1.0 / load(b.inv_roll + m);
-    const T arm = c.R_eff - c.overlap;  // contact point on the wall surface
+    const Vec3T<T> n{load(b.nx + m), load(b.ny + m), load(b.nz + m)};
+    const Vec3T<T> v{load(b.vx + m), load(b.vy + m), load(b.vz + m)};
     const Vec3T<T> w{load(b.wx + m), load(b.wy + m), load(b.wz + m)};
     const Vec3T<T> vw{lane_splat<T>(b.wall_velocity.x), lane_splat<T>(b.wall_velocity.y),
                       lane_splat<T>(b.wall_velocity.z)};
-    c.v_rel = Vec3T<T>{load(b.vx + m), load(b.vy + m), load(b.vz + m)} + cross(w, c.n * arm) - vw;
-    c.omega_rel = w;
+    T arm;
+    const ContactFrameT<T> c = wall_contact_frame(n, load(b.overlap + m), v, w, vw, load(b.R + m),
+                                                  load(b.mass + m), load(b.inv_roll + m), arm);
     const PairParamsT<T> p = load_params(b, m);
     ContactHistoryT<T> h{{load(b.tx + m), load(b.ty + m), load(b.tz + m)},
                          {load(b.mx + m), load(b.my + m), load(b.mz + m)}};

@@ -49,6 +49,54 @@ struct WallContactBatch {
   alignas(64) double tix[kSize], tiy[kSize], tiz[kSize];
 };
 
+// The frame of a particle-particle contact (E0, E3, E4) from d = x_j - x_i, dv = v_i - v_j,
+// the spins, radii and sums of inverse masses and rolling inertias; also the arms (centre
+// to contact point). One division gives 1/dist, R*, m* and the rolling inertia, from
+// 1/(dist rsum sm si); coincident centres take any normal and the same expressions with
+// dist = 1.
+template <class T>
+inline ContactFrameT<T> pair_contact_frame(const Vec3T<T>& d, const Vec3T<T>& dv,
+                                           const Vec3T<T>& wi, const Vec3T<T>& wj, T Ri, T Rj, T sm,
+                                           T si, T& arm_i, T& arm_j) {
+  const T rsum = Ri + Rj;
+  const T dist = lane_sqrt(norm2(d));
+  const T rs_sm = rsum * sm, rs_si = rsum * si;
+  const auto apart = dist > 0.0;
+  const T dist_q = lane_select(apart, dist, lane_splat<T>(1.0));
+  const T q = 1.0 / (dist_q * rs_sm * si);
+  ContactFrameT<T> c;
+  c.n = lane_select(apart, d * (rs_sm * si * q), Vec3T<T>{T{}, T{}, lane_splat<T>(1.0)});
+  const T dq = dist_q * q;
+  c.R_eff = Ri * Rj * sm * si * dq;
+  c.m_eff = rs_si * dq;
+  c.I_roll = rs_sm * dq;
+  c.overlap = rsum - dist;
+  arm_i = Ri - 0.5 * c.overlap;
+  arm_j = Rj - 0.5 * c.overlap;
+  // (E0) with r_i = arm_i n, r_j = -arm_j n.
+  c.v_rel = dv + cross(wi * arm_i + wj * arm_j, c.n);
+  c.omega_rel = wi - wj;
+  return c;
+}
+
+// The frame of a particle-wall contact: normal n towards the wall, overlap, the particle's
+// velocity v and spin w, the wall's velocity; arm = R - overlap (to the wall surface).
+template <class T>
+inline ContactFrameT<T> wall_contact_frame(const Vec3T<T>& n, T overlap, const Vec3T<T>& v,
+                                           const Vec3T<T>& w, const Vec3T<T>& v_wall, T R, T mass,
+                                           T inv_roll, T& arm) {
+  ContactFrameT<T> c;
+  c.n = n;
+  c.overlap = overlap;
+  c.R_eff = R;
+  c.m_eff = mass;
+  c.I_roll = 1.0 / inv_roll;
+  arm = R - overlap;
+  c.v_rel = v + cross(w, n * arm) - v_wall;
+  c.omega_rel = w;
+  return c;
+}
+
 // Evaluates lanes [0, count) of the batch. The rolling model is chosen per call; each model
 // is compiled for AVX2 and for the baseline instruction set, picked at run time.
 void evaluate_contact_batch(RollingModel rolling, ContactBatch& b, int count,
