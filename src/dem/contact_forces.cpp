@@ -32,7 +32,6 @@ int thread_id() {
 // loop, then forces, torques and history are scattered back in list order.
 void World::compute_pair_forces(int t, ThreadTotals& acc) {
   const Particles& p = particles_;
-  const int n = p.size();
   const Vec3* __restrict x = p.position.data();
   const Vec3* __restrict v = p.velocity.data();
   const Vec3* __restrict w = p.omega.data();
@@ -48,8 +47,6 @@ void World::compute_pair_forces(int t, ThreadTotals& acc) {
   const int nmat = materials_.size();
   Vec3* __restrict F = force_buffers_[t].data();
   Vec3* __restrict T = torque_buffers_[t].data();
-  std::fill(F, F + n, Vec3{});
-  std::fill(T, T + n, Vec3{});
   long contacts = 0;
   double max_ratio = 0.0;
 
@@ -312,6 +309,10 @@ void World::compute_forces(double kick_h) {
       for (int b = 0; b < threads_; ++b) {
         f += force_buffers_[b][i];
         tq += torque_buffers_[b][i];
+        // Zeroed here, where the row is in the cache anyway: the buffers are zero at the
+        // start of every force pass without a pass of their own.
+        force_buffers_[b][i] = Vec3{};
+        torque_buffers_[b][i] = Vec3{};
       }
       p.force[i] = f;
       p.torque[i] = tq;

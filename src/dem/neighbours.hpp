@@ -46,6 +46,7 @@ class NeighbourList {
   ContactHistory* histories() { return history_.data(); }
   // 1 while the pair touches: an open pair's history is cleared once, not every step.
   std::uint8_t* touching() { return touching_.data(); }
+  const std::uint8_t* touching() const { return touching_.data(); }
   int pair_count() const { return static_cast<int>(partner_.size()); }
   long builds() const { return builds_; }
   // Heap bytes held (list, history, reference positions, grid scratch).

@@ -6,6 +6,7 @@
 #include <limits>
 #include <set>
 #include <sstream>
+#include <utility>
 
 #include "dem/errors.hpp"
 #include "dem/spatial_sort.hpp"
@@ -146,14 +147,24 @@ void World::sort_particles() {
 }
 
 void World::split_pair_rows() {
+  // Work of a row: every listed pair is tested, a touching one also gathered, evaluated and
+  // scattered (about three times the test's cost, measured on a resting pile).
+  constexpr long kTouchingWeight = 3;
   const int n = particles_.size();
-  const long pairs = neighbours_.pair_count();
+  const std::uint8_t* touching = std::as_const(neighbours_).touching();
+  std::vector<long> work(n + 1, 0);
+  for (int i = 0; i < n; ++i) {
+    long w = 0;
+    for (int k = neighbours_.row_begin(i); k < neighbours_.row_end(i); ++k)
+      w += 1 + kTouchingWeight * touching[k];
+    work[i + 1] = work[i] + w;
+  }
   pair_row_split_.assign(threads_ + 1, n);
   pair_row_split_[0] = 0;
   int i = 0;
   for (int t = 1; t < threads_; ++t) {
-    const long target = pairs * t / threads_;
-    while (i < n && neighbours_.row_begin(i) < target) ++i;
+    const long target = work[n] * t / threads_;
+    while (i < n && work[i] < target) ++i;
     pair_row_split_[t] = i;
   }
 }

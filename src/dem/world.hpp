@@ -115,7 +115,8 @@ class World {
   TimeStepLimits limits_;
   std::vector<std::string> warnings_;
   StepStats stats_;
-  // Per-thread force and torque buffers, summed in thread order (deterministic).
+  // Per-thread force and torque buffers, summed in thread order (deterministic); zero
+  // between force passes (the sum clears them).
   std::vector<std::vector<Vec3>> force_buffers_, torque_buffers_;
   // Per-thread tallies of one force computation, summed in thread order.
   struct ThreadTotals {
