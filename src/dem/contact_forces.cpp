@@ -64,8 +64,8 @@ void World::compute_pair_forces(int t, ThreadTotals& acc) {
     Fi = Ti = Vec3{};
   };
 
-  // Rows split so that each thread gets the same number of listed pairs (a settled pile
-  // has its contacts at the bottom, where the low indices often are).
+  // Rows split so that each thread gets the same work (split_pair_rows; a settled pile has
+  // its contacts at the bottom, where the low indices often are).
   const int row_hi = pair_row_split_[t + 1];
   int i = pair_row_split_[t];
   int k = i < row_hi ? offset[i] : 0;
@@ -114,20 +114,8 @@ void World::compute_pair_forces(int t, ThreadTotals& acc) {
       b.Rj[m] = radius[j];
       b.inv_mass_sum[m] = inv_mass[ii] + inv_mass[j];
       b.inv_roll_sum[m] = inv_roll[ii] + inv_roll[j];
-      const PairParams& pp = pair[material[ii] * nmat + material[j]];
-      b.E_eff[m] = pp.E_eff;
-      b.G_eff[m] = pp.G_eff;
-      b.beta[m] = pp.beta;
-      b.mu_s[m] = pp.mu_s;
-      b.mu_r[m] = pp.mu_r;
-      b.sqrt_st_over_sn[m] = pp.sqrt_st_over_sn;
-      const ContactHistory& h = history[kk];
-      b.tx[m] = h.tangential.x;
-      b.ty[m] = h.tangential.y;
-      b.tz[m] = h.tangential.z;
-      b.mx[m] = h.rolling.x;
-      b.my[m] = h.rolling.y;
-      b.mz[m] = h.rolling.z;
+      b.set_params(m, pair[material[ii] * nmat + material[j]]);
+      b.set_history(m, history[kk]);
     }
 
     evaluate_contact_batch(settings_.contact.rolling, b, lanes, settings_.contact, dt_);
@@ -139,12 +127,12 @@ void World::compute_pair_forces(int t, ThreadTotals& acc) {
         flush_row();
         row_open = ii;
       }
-      history[kk] = ContactHistory{{b.tx[m], b.ty[m], b.tz[m]}, {b.mx[m], b.my[m], b.mz[m]}};
-      const Vec3 f{b.fx[m], b.fy[m], b.fz[m]};
+      history[kk] = b.history(m);
+      const Vec3 f = b.force_i(m);
       Fi += f;
       F[j] -= f;
-      Ti += Vec3{b.tix[m], b.tiy[m], b.tiz[m]};
-      T[j] += Vec3{b.tjx[m], b.tjy[m], b.tjz[m]};
+      Ti += b.torque_i(m);
+      T[j] += b.torque_j(m);
       // The largest overlap ratio, divided only when it grows (rare after the first steps).
       const double Rmin = std::min(b.Ri[m], b.Rj[m]);
       if (b.overlap[m] > max_ratio * Rmin) max_ratio = b.overlap[m] / Rmin;
@@ -185,11 +173,11 @@ void World::compute_wall_forces(int w, int t, ThreadTotals& acc) {
     evaluate_contact_batch(settings_.contact.rolling, b, lanes, settings_.contact, dt_);
     for (int m = 0; m < lanes; ++m) {
       const int i = lane_particle[m];
-      const Vec3 f{b.fx[m], b.fy[m], b.fz[m]};
+      const Vec3 f = b.force_i(m);
       F[i] += f;
-      T[i] += Vec3{b.tix[m], b.tiy[m], b.tiz[m]};
+      T[i] += b.torque_i(m);
       wall_force -= f;
-      *lane_history[m] = ContactHistory{{b.tx[m], b.ty[m], b.tz[m]}, {b.mx[m], b.my[m], b.mz[m]}};
+      *lane_history[m] = b.history(m);
     }
     contacts += lanes;
     lanes = 0;
@@ -212,19 +200,8 @@ void World::compute_wall_forces(int w, int t, ThreadTotals& acc) {
     b.R[m] = p.radius[i];
     b.mass[m] = p.mass[i];
     b.inv_roll[m] = p.inv_roll_inertia[i];
-    const PairParams& pp = params(p.material[i], wall.material);
-    b.E_eff[m] = pp.E_eff;
-    b.G_eff[m] = pp.G_eff;
-    b.beta[m] = pp.beta;
-    b.mu_s[m] = pp.mu_s;
-    b.mu_r[m] = pp.mu_r;
-    b.sqrt_st_over_sn[m] = pp.sqrt_st_over_sn;
-    b.tx[m] = hist.tangential.x;
-    b.ty[m] = hist.tangential.y;
-    b.tz[m] = hist.tangential.z;
-    b.mx[m] = hist.rolling.x;
-    b.my[m] = hist.rolling.y;
-    b.mz[m] = hist.rolling.z;
+    b.set_params(m, params(p.material[i], wall.material));
+    b.set_history(m, hist);
     max_ratio = std::max(max_ratio, overlap / p.radius[i]);
     if (lanes == WallContactBatch::kSize) flush();
   };

@@ -28,6 +28,25 @@ struct Rng {
   return ::testing::AssertionFailure() << a << " vs " << b;
 }
 
+// The lanes both batches share: force and torque on i, the updated history.
+void expect_same_force_torque_history(const ContactLanes& b, int m, const ContactResult& res,
+                                      const ContactHistory& h) {
+  const Vec3 f = b.force_i(m), t = b.torque_i(m);
+  const ContactHistory bh = b.history(m);
+  EXPECT_TRUE(same_bits(f.x, res.force_i.x));
+  EXPECT_TRUE(same_bits(f.y, res.force_i.y));
+  EXPECT_TRUE(same_bits(f.z, res.force_i.z));
+  EXPECT_TRUE(same_bits(t.x, res.torque_i.x));
+  EXPECT_TRUE(same_bits(t.y, res.torque_i.y));
+  EXPECT_TRUE(same_bits(t.z, res.torque_i.z));
+  EXPECT_TRUE(same_bits(bh.tangential.x, h.tangential.x));
+  EXPECT_TRUE(same_bits(bh.tangential.y, h.tangential.y));
+  EXPECT_TRUE(same_bits(bh.tangential.z, h.tangential.z));
+  EXPECT_TRUE(same_bits(bh.rolling.x, h.rolling.x));
+  EXPECT_TRUE(same_bits(bh.rolling.y, h.rolling.y));
+  EXPECT_TRUE(same_bits(bh.rolling.z, h.rolling.z));
+}
+
 PairParams random_params(Rng& r) {
   PairParams p;
   p.E_eff = r.u(1e7, 1e9);
@@ -92,10 +111,8 @@ void fill_lane(ContactBatch& b, int m, const PairInput& c) {
   b.wix[m] = c.wi.x, b.wiy[m] = c.wi.y, b.wiz[m] = c.wi.z;
   b.wjx[m] = c.wj.x, b.wjy[m] = c.wj.y, b.wjz[m] = c.wj.z;
   b.Ri[m] = c.Ri, b.Rj[m] = c.Rj, b.inv_mass_sum[m] = c.sm, b.inv_roll_sum[m] = c.si;
-  b.E_eff[m] = c.p.E_eff, b.G_eff[m] = c.p.G_eff, b.beta[m] = c.p.beta;
-  b.mu_s[m] = c.p.mu_s, b.mu_r[m] = c.p.mu_r, b.sqrt_st_over_sn[m] = c.p.sqrt_st_over_sn;
-  b.tx[m] = c.h.tangential.x, b.ty[m] = c.h.tangential.y, b.tz[m] = c.h.tangential.z;
-  b.mx[m] = c.h.rolling.x, b.my[m] = c.h.rolling.y, b.mz[m] = c.h.rolling.z;
+  b.set_params(m, c.p);
+  b.set_history(m, c.h);
 }
 
 // The option sets every test runs through (each flag away from its default once).
@@ -141,21 +158,10 @@ TEST(ContactBatch, PairLanesMatchTheScalarLawBitForBit) {
           });
           SCOPED_TRACE(::testing::Message() << "model " << rolling_model_name(model) << ", count "
                                             << count << ", lane " << m);
-          EXPECT_TRUE(same_bits(b.fx[m], res.force_i.x));
-          EXPECT_TRUE(same_bits(b.fy[m], res.force_i.y));
-          EXPECT_TRUE(same_bits(b.fz[m], res.force_i.z));
-          EXPECT_TRUE(same_bits(b.tix[m], res.torque_i.x));
-          EXPECT_TRUE(same_bits(b.tiy[m], res.torque_i.y));
-          EXPECT_TRUE(same_bits(b.tiz[m], res.torque_i.z));
+          expect_same_force_torque_history(b, m, res, h);
           EXPECT_TRUE(same_bits(b.tjx[m], res.torque_j.x));
           EXPECT_TRUE(same_bits(b.tjy[m], res.torque_j.y));
           EXPECT_TRUE(same_bits(b.tjz[m], res.torque_j.z));
-          EXPECT_TRUE(same_bits(b.tx[m], h.tangential.x));
-          EXPECT_TRUE(same_bits(b.ty[m], h.tangential.y));
-          EXPECT_TRUE(same_bits(b.tz[m], h.tangential.z));
-          EXPECT_TRUE(same_bits(b.mx[m], h.rolling.x));
-          EXPECT_TRUE(same_bits(b.my[m], h.rolling.y));
-          EXPECT_TRUE(same_bits(b.mz[m], h.rolling.z));
           EXPECT_TRUE(same_bits(b.overlap[m], f.overlap));
           EXPECT_TRUE(std::isfinite(res.force_i.x) && std::isfinite(res.torque_i.x));
           ++compared;
@@ -210,10 +216,8 @@ TEST(ContactBatch, WallLanesMatchTheScalarLawBitForBit) {
         b.vx[m] = c.v.x, b.vy[m] = c.v.y, b.vz[m] = c.v.z;
         b.wx[m] = c.w.x, b.wy[m] = c.w.y, b.wz[m] = c.w.z;
         b.R[m] = c.R, b.mass[m] = c.mass, b.inv_roll[m] = c.inv_roll;
-        b.E_eff[m] = c.p.E_eff, b.G_eff[m] = c.p.G_eff, b.beta[m] = c.p.beta;
-        b.mu_s[m] = c.p.mu_s, b.mu_r[m] = c.p.mu_r, b.sqrt_st_over_sn[m] = c.p.sqrt_st_over_sn;
-        b.tx[m] = c.h.tangential.x, b.ty[m] = c.h.tangential.y, b.tz[m] = c.h.tangential.z;
-        b.mx[m] = c.h.rolling.x, b.my[m] = c.h.rolling.y, b.mz[m] = c.h.rolling.z;
+        b.set_params(m, c.p);
+        b.set_history(m, c.h);
       }
       evaluate_contact_batch(model, b, count, o, dt);
       for (int m = 0; m < count; ++m) {
@@ -226,18 +230,7 @@ TEST(ContactBatch, WallLanesMatchTheScalarLawBitForBit) {
             model, [&]<class R>() { return ContactLaw<R>::evaluate(f, arm, 0.0, c.p, o, dt, h); });
         SCOPED_TRACE(::testing::Message()
                      << "model " << rolling_model_name(model) << ", lane " << m);
-        EXPECT_TRUE(same_bits(b.fx[m], res.force_i.x));
-        EXPECT_TRUE(same_bits(b.fy[m], res.force_i.y));
-        EXPECT_TRUE(same_bits(b.fz[m], res.force_i.z));
-        EXPECT_TRUE(same_bits(b.tix[m], res.torque_i.x));
-        EXPECT_TRUE(same_bits(b.tiy[m], res.torque_i.y));
-        EXPECT_TRUE(same_bits(b.tiz[m], res.torque_i.z));
-        EXPECT_TRUE(same_bits(b.tx[m], h.tangential.x));
-        EXPECT_TRUE(same_bits(b.ty[m], h.tangential.y));
-        EXPECT_TRUE(same_bits(b.tz[m], h.tangential.z));
-        EXPECT_TRUE(same_bits(b.mx[m], h.rolling.x));
-        EXPECT_TRUE(same_bits(b.my[m], h.rolling.y));
-        EXPECT_TRUE(same_bits(b.mz[m], h.rolling.z));
+        expect_same_force_torque_history(b, m, res, h);
       }
     }
   }

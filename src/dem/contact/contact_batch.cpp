@@ -12,17 +12,16 @@ namespace {
 
 constexpr int kLanes = 4;  // f64x4
 
-f64x4 load(const double* p) {
+[[gnu::always_inline]] inline f64x4 load(const double* p) {
   f64x4 v;
   __builtin_memcpy(&v, p, sizeof v);
   return v;
 }
-void store(double* p, f64x4 v) {
+[[gnu::always_inline]] inline void store(double* p, f64x4 v) {
   __builtin_memcpy(p, &v, sizeof v);
 }
 
-template <class Batch>
-PairParamsT<f64x4> load_params(const Batch& b, int m) {
+[[gnu::always_inline]] inline PairParamsT<f64x4> load_params(const ContactLanes& b, int m) {
   PairParamsT<f64x4> p;
   p.E_eff = load(b.E_eff + m);
   p.G_eff = load(b.G_eff + m);
@@ -32,6 +31,27 @@ PairParamsT<f64x4> load_params(const Batch& b, int m) {
   p.sqrt_st_over_sn = load(b.sqrt_st_over_sn + m);
   return p;
 }
+[[gnu::always_inline]] inline ContactHistoryT<f64x4> load_history(const ContactLanes& b, int m) {
+  return {{load(b.tx + m), load(b.ty + m), load(b.tz + m)},
+          {load(b.mx + m), load(b.my + m), load(b.mz + m)}};
+}
+// The new history and the force and torque on i.
+[[gnu::always_inline]] inline void store_common(ContactLanes& b, int m,
+                                                const ContactHistoryT<f64x4>& h,
+                                                const ContactResultT<f64x4>& r) {
+  store(b.tx + m, h.tangential.x);
+  store(b.ty + m, h.tangential.y);
+  store(b.tz + m, h.tangential.z);
+  store(b.mx + m, h.rolling.x);
+  store(b.my + m, h.rolling.y);
+  store(b.mz + m, h.rolling.z);
+  store(b.fx + m, r.force_i.x);
+  store(b.fy + m, r.force_i.y);
+  store(b.fz + m, r.force_i.z);
+  store(b.tix + m, r.torque_i.x);
+  store(b.tiy + m, r.torque_i.y);
+  store(b.tiz + m, r.torque_i.z);
+}
 
 // Lanes past the last contact of a partial group repeat the last contact, so that every
 // lane computes finite, ordinary numbers (their results are not read).
@@ -40,50 +60,22 @@ void pad_inputs(std::initializer_list<double*> inputs, int count) {
   for (double* a : inputs)
     for (int m = count; m < end; ++m) a[m] = a[count - 1];
 }
+void pad_common(ContactLanes& b, int count) {
+  pad_inputs({b.E_eff, b.G_eff, b.beta, b.mu_s, b.mu_r, b.sqrt_st_over_sn, b.tx, b.ty, b.tz, b.mx,
+              b.my, b.mz},
+             count);
+}
 void pad_last_group(ContactBatch& b, int count) {
-  pad_inputs({b.dx,           b.dy,
-              b.dz,           b.vx,
-              b.vy,           b.vz,
-              b.wix,          b.wiy,
-              b.wiz,          b.wjx,
-              b.wjy,          b.wjz,
-              b.Ri,           b.Rj,
-              b.inv_mass_sum, b.inv_roll_sum,
-              b.E_eff,        b.G_eff,
-              b.beta,         b.mu_s,
-              b.mu_r,         b.sqrt_st_over_sn,
-              b.tx,           b.ty,
-              b.tz,           b.mx,
-              b.my,           b.mz},
+  pad_common(b, count);
+  pad_inputs({b.dx, b.dy, b.dz, b.vx, b.vy, b.vz, b.wix, b.wiy, b.wiz, b.wjx, b.wjy, b.wjz, b.Ri,
+              b.Rj, b.inv_mass_sum, b.inv_roll_sum},
              count);
 }
 void pad_last_group(WallContactBatch& b, int count) {
-  pad_inputs({b.nx,
-              b.ny,
-              b.nz,
-              b.overlap,
-              b.vx,
-              b.vy,
-              b.vz,
-              b.wx,
-              b.wy,
-              b.wz,
-              b.R,
-              b.mass,
-              b.inv_roll,
-              b.E_eff,
-              b.G_eff,
-              b.beta,
-              b.mu_s,
-              b.mu_r,
-              b.sqrt_st_over_sn,
-              b.tx,
-              b.ty,
-              b.tz,
-              b.mx,
-              b.my,
-              b.mz},
-             count);
+  pad_common(b, count);
+  pad_inputs(
+      {b.nx, b.ny, b.nz, b.overlap, b.vx, b.vy, b.vz, b.wx, b.wy, b.wz, b.R, b.mass, b.inv_roll},
+      count);
 }
 
 template <class Rolling>
@@ -100,30 +92,15 @@ template <class Rolling>
         pair_contact_frame(d, dv, wi, wj, load(b.Ri + m), load(b.Rj + m), load(b.inv_mass_sum + m),
                            load(b.inv_roll_sum + m), arm_i, arm_j);
     const PairParamsT<T> p = load_params(b, m);
-    ContactHistoryT<T> h{{load(b.tx + m), load(b.ty + m), load(b.tz + m)},
-                         {load(b.mx + m), load(b.my + m), load(b.mz + m)}};
+    ContactHistoryT<T> h = load_history(b, m);
     const ContactResultT<T> r = ContactLaw<Rolling>::evaluate(c, arm_i, arm_j, p, o, dt, h);
-
-    store(b.tx + m, h.tangential.x);
-    store(b.ty + m, h.tangential.y);
-    store(b.tz + m, h.tangential.z);
-    store(b.mx + m, h.rolling.x);
-    store(b.my + m, h.rolling.y);
-    store(b.mz + m, h.rolling.z);
-    store(b.fx + m, r.force_i.x);
-    store(b.fy + m, r.force_i.y);
-    store(b.fz + m, r.force_i.z);
-    store(b.tix + m, r.torque_i.x);
-    store(b.tiy + m, r.torque_i.y);
-    store(b.tiz + m, r.torque_i.z);
+    store_common(b, m, h, r);
     store(b.tjx + m, r.torque_j.x);
     store(b.tjy + m, r.torque_j.y);
     store(b.tjz + m, r.torque_j.z);
     store(b.overlap + m, c.overlap);
   }
 }
-
-// flatten: everything the law calls is inlined into each clone and compiled for its target.
 
 template <class Rolling>
 [[gnu::always_inline]] inline void evaluate_groups(WallContactBatch& b, int count,
@@ -139,22 +116,10 @@ template <class Rolling>
     const ContactFrameT<T> c = wall_contact_frame(n, load(b.overlap + m), v, w, vw, load(b.R + m),
                                                   load(b.mass + m), load(b.inv_roll + m), arm);
     const PairParamsT<T> p = load_params(b, m);
-    ContactHistoryT<T> h{{load(b.tx + m), load(b.ty + m), load(b.tz + m)},
-                         {load(b.mx + m), load(b.my + m), load(b.mz + m)}};
+    ContactHistoryT<T> h = load_history(b, m);
     const ContactResultT<T> r =
         ContactLaw<Rolling>::evaluate(c, arm, lane_splat<T>(0.0), p, o, dt, h);
-    store(b.tx + m, h.tangential.x);
-    store(b.ty + m, h.tangential.y);
-    store(b.tz + m, h.tangential.z);
-    store(b.mx + m, h.rolling.x);
-    store(b.my + m, h.rolling.y);
-    store(b.mz + m, h.rolling.z);
-    store(b.fx + m, r.force_i.x);
-    store(b.fy + m, r.force_i.y);
-    store(b.fz + m, r.force_i.z);
-    store(b.tix + m, r.torque_i.x);
-    store(b.tiy + m, r.torque_i.y);
-    store(b.tiz + m, r.torque_i.z);
+    store_common(b, m, h, r);
   }
 }
 

@@ -1,52 +1,70 @@
 // Batches of contacts in structure-of-arrays form (particle-particle, particle-wall),
 // evaluated four lanes at a time by the same contact law as a single contact (ContactLaw).
 // The force loops gather the touching contacts into a batch, evaluate it, and scatter the
-// forces and the new history back. Lanes are independent, so the
-// vectorised evaluation gives exactly the numbers of the scalar one (no reassociation, no
-// fused multiply-add: see evaluate_contact_batch).
+// forces and the new history back. Lanes are independent, so the vectorised evaluation
+// gives exactly the numbers of the scalar one (no reassociation, no fused multiply-add).
 #pragma once
 
 #include "dem/contact/contact_law.hpp"
 
 namespace repose {
 
-struct ContactBatch {
+// The lanes both kinds of batch have: the pair's parameters, the history (read on entry,
+// updated in place) and the force and torque on particle i.
+struct ContactLanes {
   static constexpr int kSize = 64;
-  // Inputs, one lane per contact of particle i with particle j (i < j).
+  alignas(64) double E_eff[kSize], G_eff[kSize], beta[kSize], mu_s[kSize], mu_r[kSize],
+      sqrt_st_over_sn[kSize];
+  alignas(64) double tx[kSize], ty[kSize], tz[kSize];     // delta_t
+  alignas(64) double mx[kSize], my[kSize], mz[kSize];     // M_k
+  alignas(64) double fx[kSize], fy[kSize], fz[kSize];     // force on i
+  alignas(64) double tix[kSize], tiy[kSize], tiz[kSize];  // torque on i
+
+  void set_params(int m, const PairParams& p) {
+    E_eff[m] = p.E_eff;
+    G_eff[m] = p.G_eff;
+    beta[m] = p.beta;
+    mu_s[m] = p.mu_s;
+    mu_r[m] = p.mu_r;
+    sqrt_st_over_sn[m] = p.sqrt_st_over_sn;
+  }
+  void set_history(int m, const ContactHistory& h) {
+    tx[m] = h.tangential.x;
+    ty[m] = h.tangential.y;
+    tz[m] = h.tangential.z;
+    mx[m] = h.rolling.x;
+    my[m] = h.rolling.y;
+    mz[m] = h.rolling.z;
+  }
+  ContactHistory history(int m) const { return {{tx[m], ty[m], tz[m]}, {mx[m], my[m], mz[m]}}; }
+  Vec3 force_i(int m) const { return {fx[m], fy[m], fz[m]}; }
+  Vec3 torque_i(int m) const { return {tix[m], tiy[m], tiz[m]}; }
+};
+
+// Particle-particle contacts, one lane per contact of particle i with particle j (i < j).
+struct ContactBatch : ContactLanes {
   alignas(64) double dx[kSize], dy[kSize], dz[kSize];  // x_j - x_i
   alignas(64) double vx[kSize], vy[kSize], vz[kSize];  // v_i - v_j
   alignas(64) double wix[kSize], wiy[kSize], wiz[kSize];
   alignas(64) double wjx[kSize], wjy[kSize], wjz[kSize];
   alignas(64) double Ri[kSize], Rj[kSize];
   alignas(64) double inv_mass_sum[kSize], inv_roll_sum[kSize];  // 1/m_i + 1/m_j, 1/I_ri + 1/I_rj
-  alignas(64) double E_eff[kSize], G_eff[kSize], beta[kSize], mu_s[kSize], mu_r[kSize],
-      sqrt_st_over_sn[kSize];
-  // History: read on entry, updated in place.
-  alignas(64) double tx[kSize], ty[kSize], tz[kSize];  // delta_t
-  alignas(64) double mx[kSize], my[kSize], mz[kSize];  // M_k
-  // Outputs: force on i (j gets the negative), torques on i and on j, overlap.
-  alignas(64) double fx[kSize], fy[kSize], fz[kSize];
-  alignas(64) double tix[kSize], tiy[kSize], tiz[kSize];
+  // Outputs besides force and torque on i: torque on j (j gets -force_i), overlap.
   alignas(64) double tjx[kSize], tjy[kSize], tjz[kSize];
   alignas(64) double overlap[kSize];
+
+  Vec3 torque_j(int m) const { return {tjx[m], tjy[m], tjz[m]}; }
 };
 
-// A batch of particle-wall contacts: the wall's geometry has given each contact its normal
-// and overlap; the law is the same.
-struct WallContactBatch {
-  static constexpr int kSize = 64;
+// Particle-wall contacts: the wall's geometry has given each contact its normal and overlap;
+// the law is the same.
+struct WallContactBatch : ContactLanes {
+  Vec3 wall_velocity;                                  // one wall per batch
   alignas(64) double nx[kSize], ny[kSize], nz[kSize];  // unit normal towards the wall
   alignas(64) double overlap[kSize];
-  Vec3 wall_velocity;                                  // one wall per batch
   alignas(64) double vx[kSize], vy[kSize], vz[kSize];  // v_i
   alignas(64) double wx[kSize], wy[kSize], wz[kSize];  // omega_i
   alignas(64) double R[kSize], mass[kSize], inv_roll[kSize];
-  alignas(64) double E_eff[kSize], G_eff[kSize], beta[kSize], mu_s[kSize], mu_r[kSize],
-      sqrt_st_over_sn[kSize];
-  alignas(64) double tx[kSize], ty[kSize], tz[kSize];  // delta_t, updated in place
-  alignas(64) double mx[kSize], my[kSize], mz[kSize];  // M_k, updated in place
-  alignas(64) double fx[kSize], fy[kSize], fz[kSize];  // force on the particle
-  alignas(64) double tix[kSize], tiy[kSize], tiz[kSize];
 };
 
 // The frame of a particle-particle contact (E0, E3, E4) from d = x_j - x_i, dv = v_i - v_j,
