@@ -32,6 +32,8 @@ int thread_id() {
 // loop, then forces, torques and history are scattered back in list order.
 void World::compute_pair_forces(int t, ThreadTotals& acc) {
   const Particles& p = particles_;
+  // Local restrict pointers: the stores below cannot alias the inputs, which lets the
+  // compiler keep the arrays' addresses in registers.
   const Vec3* __restrict x = p.position.data();
   const Vec3* __restrict v = p.velocity.data();
   const Vec3* __restrict w = p.omega.data();
