@@ -91,6 +91,11 @@ if(BUILD_TESTING)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/run_image_compare.sh
     $<TARGET_FILE:repose> ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(cli_photo_errors cli_run_image_compare PROPERTIES LABELS cli)
+  # docs/verification.md must be what the verification tests measure now.
+  add_test(NAME verification_table_current
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/verification-table.sh --check)
+  set_tests_properties(verification_table_current PROPERTIES LABELS verification
+    ENVIRONMENT "VERIFICATION_TESTS=$<TARGET_FILE:verification_tests>")
   add_test(NAME cli_presets COMMAND repose presets)
   set_tests_properties(cli_presets PROPERTIES PASS_REGULAR_EXPRESSION "P-Steel")
   add_test(NAME cli_demo_bad_rolling COMMAND repose demo --rolling spinning)
