@@ -21,6 +21,18 @@ constexpr int kLanes = 4;  // f64x4
   __builtin_memcpy(p, &v, sizeof v);
 }
 
+// Four lanes of each of three component arrays, at lane m.
+[[gnu::always_inline]] inline Vec3T<f64x4> load3(const double* x, const double* y, const double* z,
+                                                 int m) {
+  return {load(x + m), load(y + m), load(z + m)};
+}
+[[gnu::always_inline]] inline void store3(double* x, double* y, double* z, int m,
+                                          const Vec3T<f64x4>& v) {
+  store(x + m, v.x);
+  store(y + m, v.y);
+  store(z + m, v.z);
+}
+
 [[gnu::always_inline]] inline PairParamsT<f64x4> load_params(const ContactLanes& b, int m) {
   PairParamsT<f64x4> p;
   p.E_eff = load(b.E_eff + m);
@@ -32,25 +44,16 @@ constexpr int kLanes = 4;  // f64x4
   return p;
 }
 [[gnu::always_inline]] inline ContactHistoryT<f64x4> load_history(const ContactLanes& b, int m) {
-  return {{load(b.tx + m), load(b.ty + m), load(b.tz + m)},
-          {load(b.mx + m), load(b.my + m), load(b.mz + m)}};
+  return {load3(b.tx, b.ty, b.tz, m), load3(b.mx, b.my, b.mz, m)};
 }
 // The new history and the force and torque on i.
 [[gnu::always_inline]] inline void store_common(ContactLanes& b, int m,
                                                 const ContactHistoryT<f64x4>& h,
                                                 const ContactResultT<f64x4>& r) {
-  store(b.tx + m, h.tangential.x);
-  store(b.ty + m, h.tangential.y);
-  store(b.tz + m, h.tangential.z);
-  store(b.mx + m, h.rolling.x);
-  store(b.my + m, h.rolling.y);
-  store(b.mz + m, h.rolling.z);
-  store(b.fx + m, r.force_i.x);
-  store(b.fy + m, r.force_i.y);
-  store(b.fz + m, r.force_i.z);
-  store(b.tix + m, r.torque_i.x);
-  store(b.tiy + m, r.torque_i.y);
-  store(b.tiz + m, r.torque_i.z);
+  store3(b.tx, b.ty, b.tz, m, h.tangential);
+  store3(b.mx, b.my, b.mz, m, h.rolling);
+  store3(b.fx, b.fy, b.fz, m, r.force_i);
+  store3(b.tix, b.tiy, b.tiz, m, r.torque_i);
 }
 
 // Lanes past the last contact of a partial group repeat the last contact, so that every
@@ -83,21 +86,16 @@ template <class Rolling>
                                                    const ContactOptions& o, double dt) {
   using T = f64x4;
   for (int m = 0; m < count; m += kLanes) {
-    const Vec3T<T> d{load(b.dx + m), load(b.dy + m), load(b.dz + m)};
-    const Vec3T<T> dv{load(b.vx + m), load(b.vy + m), load(b.vz + m)};
-    const Vec3T<T> wi{load(b.wix + m), load(b.wiy + m), load(b.wiz + m)};
-    const Vec3T<T> wj{load(b.wjx + m), load(b.wjy + m), load(b.wjz + m)};
     T arm_i, arm_j;
-    const ContactFrameT<T> c =
-        pair_contact_frame(d, dv, wi, wj, load(b.Ri + m), load(b.Rj + m), load(b.inv_mass_sum + m),
-                           load(b.inv_roll_sum + m), arm_i, arm_j);
+    const ContactFrameT<T> c = pair_contact_frame(
+        load3(b.dx, b.dy, b.dz, m), load3(b.vx, b.vy, b.vz, m), load3(b.wix, b.wiy, b.wiz, m),
+        load3(b.wjx, b.wjy, b.wjz, m), load(b.Ri + m), load(b.Rj + m), load(b.inv_mass_sum + m),
+        load(b.inv_roll_sum + m), arm_i, arm_j);
     const PairParamsT<T> p = load_params(b, m);
     ContactHistoryT<T> h = load_history(b, m);
     const ContactResultT<T> r = ContactLaw<Rolling>::evaluate(c, arm_i, arm_j, p, o, dt, h);
     store_common(b, m, h, r);
-    store(b.tjx + m, r.torque_j.x);
-    store(b.tjy + m, r.torque_j.y);
-    store(b.tjz + m, r.torque_j.z);
+    store3(b.tjx, b.tjy, b.tjz, m, r.torque_j);
     store(b.overlap + m, c.overlap);
   }
 }
@@ -106,15 +104,13 @@ template <class Rolling>
 [[gnu::always_inline]] inline void evaluate_groups(WallContactBatch& b, int count,
                                                    const ContactOptions& o, double dt) {
   using T = f64x4;
+  const Vec3T<T> vw{lane_splat<T>(b.wall_velocity.x), lane_splat<T>(b.wall_velocity.y),
+                    lane_splat<T>(b.wall_velocity.z)};
   for (int m = 0; m < count; m += kLanes) {
-    const Vec3T<T> n{load(b.nx + m), load(b.ny + m), load(b.nz + m)};
-    const Vec3T<T> v{load(b.vx + m), load(b.vy + m), load(b.vz + m)};
-    const Vec3T<T> w{load(b.wx + m), load(b.wy + m), load(b.wz + m)};
-    const Vec3T<T> vw{lane_splat<T>(b.wall_velocity.x), lane_splat<T>(b.wall_velocity.y),
-                      lane_splat<T>(b.wall_velocity.z)};
     T arm;
-    const ContactFrameT<T> c = wall_contact_frame(n, load(b.overlap + m), v, w, vw, load(b.R + m),
-                                                  load(b.mass + m), load(b.inv_roll + m), arm);
+    const ContactFrameT<T> c = wall_contact_frame(
+        load3(b.nx, b.ny, b.nz, m), load(b.overlap + m), load3(b.vx, b.vy, b.vz, m),
+        load3(b.wx, b.wy, b.wz, m), vw, load(b.R + m), load(b.mass + m), load(b.inv_roll + m), arm);
     const PairParamsT<T> p = load_params(b, m);
     ContactHistoryT<T> h = load_history(b, m);
     const ContactResultT<T> r =
@@ -123,53 +119,18 @@ template <class Rolling>
   }
 }
 
-#define REPOSE_BATCH_CLONES __attribute__((target_clones("avx2", "default"), flatten))
-
-REPOSE_BATCH_CLONES void evaluate_none(ContactBatch& b, int n, const ContactOptions& o, double dt) {
-  evaluate_groups<RollingNone>(b, n, o, dt);
-}
-REPOSE_BATCH_CLONES void evaluate_none(WallContactBatch& b, int n, const ContactOptions& o,
-                                       double dt) {
-  evaluate_groups<RollingNone>(b, n, o, dt);
-}
-REPOSE_BATCH_CLONES void evaluate_cdt(ContactBatch& b, int n, const ContactOptions& o, double dt) {
-  evaluate_groups<RollingCdt>(b, n, o, dt);
-}
-REPOSE_BATCH_CLONES void evaluate_cdt(WallContactBatch& b, int n, const ContactOptions& o,
-                                      double dt) {
-  evaluate_groups<RollingCdt>(b, n, o, dt);
-}
-REPOSE_BATCH_CLONES void evaluate_epsd(ContactBatch& b, int n, const ContactOptions& o, double dt) {
-  evaluate_groups<RollingEpsd>(b, n, o, dt);
-}
-REPOSE_BATCH_CLONES void evaluate_epsd(WallContactBatch& b, int n, const ContactOptions& o,
-                                       double dt) {
-  evaluate_groups<RollingEpsd>(b, n, o, dt);
-}
-REPOSE_BATCH_CLONES void evaluate_epsd2(ContactBatch& b, int n, const ContactOptions& o,
-                                        double dt) {
-  evaluate_groups<RollingEpsd2>(b, n, o, dt);
-}
-REPOSE_BATCH_CLONES void evaluate_epsd2(WallContactBatch& b, int n, const ContactOptions& o,
-                                        double dt) {
-  evaluate_groups<RollingEpsd2>(b, n, o, dt);
+// flatten: everything the law calls is inlined into each clone and compiled for its target.
+template <class Rolling, class Batch>
+__attribute__((target_clones("avx2", "default"), flatten)) void evaluate_clones(
+    Batch& b, int count, const ContactOptions& o, double dt) {
+  evaluate_groups<Rolling>(b, count, o, dt);
 }
 
 template <class Batch>
 void evaluate_any(RollingModel rolling, Batch& b, int count, const ContactOptions& o, double dt) {
   if (count <= 0) return;
   pad_last_group(b, count);
-  switch (rolling) {
-    case RollingModel::none:
-      return evaluate_none(b, count, o, dt);
-    case RollingModel::cdt:
-      return evaluate_cdt(b, count, o, dt);
-    case RollingModel::epsd2:
-      return evaluate_epsd2(b, count, o, dt);
-    case RollingModel::epsd:
-    default:
-      return evaluate_epsd(b, count, o, dt);
-  }
+  dispatch_rolling(rolling, [&]<class R>() { evaluate_clones<R>(b, count, o, dt); });
 }
 
 }  // namespace
