@@ -99,23 +99,8 @@ void World::compute_pair_forces(int t, ThreadTotals& acc) {
     // Gather.
     for (int m = 0; m < lanes; ++m) {
       const int kk = lane_pair[m], ii = lane_row[m], j = partner[kk];
-      const Vec3 d = x[j] - x[ii], dv = v[ii] - v[j];
-      b.dx[m] = d.x;
-      b.dy[m] = d.y;
-      b.dz[m] = d.z;
-      b.vx[m] = dv.x;
-      b.vy[m] = dv.y;
-      b.vz[m] = dv.z;
-      b.wix[m] = w[ii].x;
-      b.wiy[m] = w[ii].y;
-      b.wiz[m] = w[ii].z;
-      b.wjx[m] = w[j].x;
-      b.wjy[m] = w[j].y;
-      b.wjz[m] = w[j].z;
-      b.Ri[m] = radius[ii];
-      b.Rj[m] = radius[j];
-      b.inv_mass_sum[m] = inv_mass[ii] + inv_mass[j];
-      b.inv_roll_sum[m] = inv_roll[ii] + inv_roll[j];
+      b.set_pair(m, x[j] - x[ii], v[ii] - v[j], w[ii], w[j], radius[ii], radius[j],
+                 inv_mass[ii] + inv_mass[j], inv_roll[ii] + inv_roll[j]);
       b.set_params(m, pair[material[ii] * nmat + material[j]]);
       b.set_history(m, history[kk]);
     }
@@ -189,19 +174,8 @@ void World::compute_wall_forces(int w, int t, ThreadTotals& acc) {
     const int m = lanes++;
     lane_particle[m] = i;
     lane_history[m] = &hist;
-    b.nx[m] = n.x;
-    b.ny[m] = n.y;
-    b.nz[m] = n.z;
-    b.overlap[m] = overlap;
-    b.vx[m] = p.velocity[i].x;
-    b.vy[m] = p.velocity[i].y;
-    b.vz[m] = p.velocity[i].z;
-    b.wx[m] = p.omega[i].x;
-    b.wy[m] = p.omega[i].y;
-    b.wz[m] = p.omega[i].z;
-    b.R[m] = p.radius[i];
-    b.mass[m] = p.mass[i];
-    b.inv_roll[m] = p.inv_roll_inertia[i];
+    b.set_contact(m, n, overlap, p.velocity[i], p.omega[i], p.radius[i], p.mass[i],
+                  p.inv_roll_inertia[i]);
     b.set_params(m, params(p.material[i], wall.material));
     b.set_history(m, hist);
     max_ratio = std::max(max_ratio, overlap / p.radius[i]);

@@ -106,11 +106,7 @@ PairInput random_pair(Rng& r, int m) {
 }
 
 void fill_lane(ContactBatch& b, int m, const PairInput& c) {
-  b.dx[m] = c.d.x, b.dy[m] = c.d.y, b.dz[m] = c.d.z;
-  b.vx[m] = c.dv.x, b.vy[m] = c.dv.y, b.vz[m] = c.dv.z;
-  b.wix[m] = c.wi.x, b.wiy[m] = c.wi.y, b.wiz[m] = c.wi.z;
-  b.wjx[m] = c.wj.x, b.wjy[m] = c.wj.y, b.wjz[m] = c.wj.z;
-  b.Ri[m] = c.Ri, b.Rj[m] = c.Rj, b.inv_mass_sum[m] = c.sm, b.inv_roll_sum[m] = c.si;
+  b.set_pair(m, c.d, c.dv, c.wi, c.wj, c.Ri, c.Rj, c.sm, c.si);
   b.set_params(m, c.p);
   b.set_history(m, c.h);
 }
@@ -212,10 +208,7 @@ TEST(ContactBatch, WallLanesMatchTheScalarLawBitForBit) {
         c.inv_roll = 1.0 / (1.4 * c.mass * c.R * c.R);
         c.p = random_params(r);
         c.h = random_history(r, m);
-        b.nx[m] = c.n.x, b.ny[m] = c.n.y, b.nz[m] = c.n.z, b.overlap[m] = c.overlap;
-        b.vx[m] = c.v.x, b.vy[m] = c.v.y, b.vz[m] = c.v.z;
-        b.wx[m] = c.w.x, b.wy[m] = c.w.y, b.wz[m] = c.w.z;
-        b.R[m] = c.R, b.mass[m] = c.mass, b.inv_roll[m] = c.inv_roll;
+        b.set_contact(m, c.n, c.overlap, c.v, c.w, c.R, c.mass, c.inv_roll);
         b.set_params(m, c.p);
         b.set_history(m, c.h);
       }

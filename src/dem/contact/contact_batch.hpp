@@ -29,16 +29,20 @@ struct ContactLanes {
     sqrt_st_over_sn[m] = p.sqrt_st_over_sn;
   }
   void set_history(int m, const ContactHistory& h) {
-    tx[m] = h.tangential.x;
-    ty[m] = h.tangential.y;
-    tz[m] = h.tangential.z;
-    mx[m] = h.rolling.x;
-    my[m] = h.rolling.y;
-    mz[m] = h.rolling.z;
+    set3(tx, ty, tz, m, h.tangential);
+    set3(mx, my, mz, m, h.rolling);
   }
   ContactHistory history(int m) const { return {{tx[m], ty[m], tz[m]}, {mx[m], my[m], mz[m]}}; }
   Vec3 force_i(int m) const { return {fx[m], fy[m], fz[m]}; }
   Vec3 torque_i(int m) const { return {tix[m], tiy[m], tiz[m]}; }
+
+ protected:
+  // Lane m of three component arrays.
+  static void set3(double* x, double* y, double* z, int m, const Vec3& v) {
+    x[m] = v.x;
+    y[m] = v.y;
+    z[m] = v.z;
+  }
 };
 
 // Particle-particle contacts, one lane per contact of particle i with particle j (i < j).
@@ -53,6 +57,19 @@ struct ContactBatch : ContactLanes {
   alignas(64) double tjx[kSize], tjy[kSize], tjz[kSize];
   alignas(64) double overlap[kSize];
 
+  // The inputs of lane m: d = x_j - x_i, dv = v_i - v_j, the spins, radii, and the sums of
+  // inverse masses and of inverse rolling inertias.
+  void set_pair(int m, const Vec3& d, const Vec3& dv, const Vec3& wi, const Vec3& wj, double R_i,
+                double R_j, double inv_mass_i_plus_j, double inv_roll_i_plus_j) {
+    set3(dx, dy, dz, m, d);
+    set3(vx, vy, vz, m, dv);
+    set3(wix, wiy, wiz, m, wi);
+    set3(wjx, wjy, wjz, m, wj);
+    Ri[m] = R_i;
+    Rj[m] = R_j;
+    inv_mass_sum[m] = inv_mass_i_plus_j;
+    inv_roll_sum[m] = inv_roll_i_plus_j;
+  }
   Vec3 torque_j(int m) const { return {tjx[m], tjy[m], tjz[m]}; }
 };
 
@@ -65,6 +82,19 @@ struct WallContactBatch : ContactLanes {
   alignas(64) double vx[kSize], vy[kSize], vz[kSize];  // v_i
   alignas(64) double wx[kSize], wy[kSize], wz[kSize];  // omega_i
   alignas(64) double R[kSize], mass[kSize], inv_roll[kSize];
+
+  // The inputs of lane m: normal towards the wall, overlap, the particle's velocity, spin,
+  // radius, mass and inverse rolling inertia.
+  void set_contact(int m, const Vec3& n, double overlap_, const Vec3& v, const Vec3& w,
+                   double radius, double mass_, double inv_roll_) {
+    set3(nx, ny, nz, m, n);
+    overlap[m] = overlap_;
+    set3(vx, vy, vz, m, v);
+    set3(wx, wy, wz, m, w);
+    R[m] = radius;
+    mass[m] = mass_;
+    inv_roll[m] = inv_roll_;
+  }
 };
 
 // The frame of a particle-particle contact (E0, E3, E4) from d = x_j - x_i, dv = v_i - v_j,
