@@ -5,28 +5,14 @@
 #include <cmath>
 
 #include "dem/contact/contact_batch.hpp"
+#include "dem/thread_id.hpp"
 #include "dem/walls/mesh_contacts.hpp"
 #include "dem/world.hpp"
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
-
 namespace repose {
-namespace {
-
-int thread_id() {
-#ifdef _OPENMP
-  return omp_get_thread_num();
-#else
-  return 0;
-#endif
-}
-
-}  // namespace
 
 // Runs inside the parallel region of compute_forces, on every thread: thread t takes the
-// rows pair_row_split_[t] .. [t+1] and writes into its own force and torque buffers.
+// rows particle_split_[t] .. [t+1] and writes into its own force and torque buffers.
 // Three stages per batch of contacts: a branch-free filter collects the touching pairs of
 // the list, their data is gathered into a ContactBatch and evaluated in one vectorised
 // loop, then forces, torques and history are scattered back in list order.
@@ -66,14 +52,13 @@ void World::compute_pair_forces(int t, ThreadTotals& acc) {
     Fi = Ti = Vec3{};
   };
 
-  // Rows split so that each thread gets the same work (split_pair_rows; a settled pile has
+  // Rows split so that each thread gets the same work (split_particles; a settled pile has
   // its contacts at the bottom, where the low indices often are).
-  const int row_hi = pair_row_split_[t + 1];
-  int i = pair_row_split_[t];
+  const int row_hi = particle_split_[t + 1];
+  int i = particle_split_[t];
+  int last_partner = row_hi - 1;
   int k = i < row_hi ? offset[i] : 0;
   while (i < row_hi) {
-    // Filter: the next touching pairs, up to a batch. A pair that has just opened forgets
-    // its history (once, not every step while it stays open).
     // Filter: the next touching pairs, up to a batch (no unpredictable branch: every pair
     // takes the next free lane, which only a touching pair keeps). A pair that has just
     // opened forgets its history (once, not every step while it stays open).
@@ -120,6 +105,7 @@ void World::compute_pair_forces(int t, ThreadTotals& acc) {
       F[j] -= f;
       Ti += b.torque_i(m);
       T[j] += b.torque_j(m);
+      last_partner = std::max(last_partner, j);
       // The largest overlap ratio, divided only when it grows (rare after the first steps).
       const double Rmin = std::min(b.Ri[m], b.Rj[m]);
       if (b.overlap[m] > max_ratio * Rmin) max_ratio = b.overlap[m] / Rmin;
@@ -127,13 +113,14 @@ void World::compute_pair_forces(int t, ThreadTotals& acc) {
     contacts += lanes;
   }
   flush_row();
+  buffer_end_[t] = last_partner + 1;
   acc.contacts += contacts;
   acc.max_overlap_ratio = std::max(acc.max_overlap_ratio, max_ratio);
 }
 
-// Runs inside the parallel region of compute_forces, on every thread: thread t takes its
-// static share of the wall's candidates and adds into its own buffers (no barrier needed
-// between walls, and the sum of the buffers stays in thread order). The geometry gives each
+// Runs inside the parallel region of compute_forces, on every thread: thread t takes the
+// wall's candidates among its own particle rows and adds into its own buffers (no barrier
+// needed between walls, and the sum of the buffers stays in thread order). The geometry gives each
 // touching contact its normal and overlap; the contacts are then evaluated in batches.
 void World::compute_wall_forces(int w, int t, ThreadTotals& acc) {
   const Particles& p = particles_;
@@ -141,7 +128,6 @@ void World::compute_wall_forces(int w, int t, ThreadTotals& acc) {
   Vec3* __restrict T = torque_buffers_[t].data();
   Wall& wall = walls_[w];
   WallCandidates& wl = wall_lists_[w];
-  const int ncand = static_cast<int>(wl.particle.size());
   const Vec3 disp = wall.displacement;
   const TriangleMesh* mesh = nullptr;
   if (auto* m = std::get_if<std::shared_ptr<const TriangleMesh>>(&wall.geometry)) mesh = m->get();
@@ -181,8 +167,10 @@ void World::compute_wall_forces(int w, int t, ThreadTotals& acc) {
     max_ratio = std::max(max_ratio, overlap / p.radius[i]);
     if (lanes == WallContactBatch::kSize) flush();
   };
-  const int k_lo = static_cast<int>(static_cast<long>(ncand) * t / threads_);
-  const int k_hi = static_cast<int>(static_cast<long>(ncand) * (t + 1) / threads_);
+  // Candidates are in ascending particle order.
+  const auto first = wl.particle.begin();
+  const int k_lo = std::lower_bound(first, wl.particle.end(), particle_split_[t]) - first;
+  const int k_hi = std::lower_bound(first, wl.particle.end(), particle_split_[t + 1]) - first;
   for (int k = k_lo; k < k_hi; ++k) {
     const int i = wl.particle[k];
     const double R = p.radius[i];
@@ -242,10 +230,12 @@ void World::compute_wall_forces(int w, int t, ThreadTotals& acc) {
 // One parallel region per step for all contact work: pair and wall contacts into per-thread
 // buffers, one barrier, then the ordered sum of the buffers plus gravity, fused with the
 // closing half kick of the step when kick_h > 0 (two synchronisations per force pass).
+// Each thread sums its own rows; buffer b can only hold forces on rows in
+// [particle_split_[b], buffer_end_[b]), and only those are read (adding a buffer's zeros
+// would change no bit: the running sum starts at +0 or a non-zero value).
 void World::compute_forces(double kick_h) {
   if (static_cast<int>(thread_totals_.size()) != threads_) thread_totals_.resize(threads_);
   Particles& p = particles_;
-  const int n = p.size();
   const Vec3 g = settings_.gravity;
   for (auto& acc : thread_totals_) acc.reset(wall_count());
 #pragma omp parallel num_threads(threads_)
@@ -255,11 +245,11 @@ void World::compute_forces(double kick_h) {
     compute_pair_forces(t, acc);
     for (int w = 0; w < wall_count(); ++w) compute_wall_forces(w, t, acc);
 #pragma omp barrier
-#pragma omp for schedule(static)
-    for (int i = 0; i < n; ++i) {
+    for (int i = particle_split_[t]; i < particle_split_[t + 1]; ++i) {
       Vec3 f = p.frozen[i] ? Vec3{} : g * p.mass[i];
       Vec3 tq;
-      for (int b = 0; b < threads_; ++b) {
+      for (int b = 0; b <= t; ++b) {
+        if (i >= buffer_end_[b]) continue;
         f += force_buffers_[b][i];
         tq += torque_buffers_[b][i];
         // Zeroed here, where the row is in the cache anyway: the buffers are zero at the

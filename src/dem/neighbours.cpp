@@ -4,9 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
+#include "dem/thread_id.hpp"
 
 namespace repose {
 
@@ -98,10 +96,7 @@ void NeighbourList::build(const Particles& p, int threads) {
 
 #pragma omp parallel num_threads(nthreads)
   {
-    int t = 0;
-#ifdef _OPENMP
-    t = omp_get_thread_num();
-#endif
+    const int t = thread_id();
     std::vector<int>& out = block_partner[t];
     std::vector<int>& counts = block_count[t];
     out.clear();

@@ -4,11 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "dem/thread_id.hpp"
 #include "dem/world.hpp"
-
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 namespace repose {
 
@@ -26,10 +23,7 @@ void World::rebuild_wall_candidates(int w) {
   std::vector<std::vector<int>> blk_particle(nt), blk_count(nt), blk_feature(nt);
 #pragma omp parallel num_threads(nt)
   {
-    int t = 0;
-#ifdef _OPENMP
-    t = omp_get_thread_num();
-#endif
+    const int t = thread_id();
     const int b0 = static_cast<int>(static_cast<long>(n) * t / nt);
     const int b1 = static_cast<int>(static_cast<long>(n) * (t + 1) / nt);
     for (int i = b0; i < b1; ++i) {

@@ -10,6 +10,7 @@
 
 #include "dem/errors.hpp"
 #include "dem/spatial_sort.hpp"
+#include "dem/thread_id.hpp"
 
 namespace repose {
 
@@ -24,7 +25,7 @@ void World::set_threads(int threads) {
                      " is out of range; allowed [1, 1024]");
   threads_ = settings_.threads = threads;
   if (prepared_) {
-    split_pair_rows();
+    split_particles();
     force_buffers_.assign(threads_, std::vector<Vec3>(particles_.size()));
     torque_buffers_.assign(threads_, std::vector<Vec3>(particles_.size()));
   }
@@ -125,7 +126,6 @@ void World::update_lists(bool force_rebuild, double max_displacement2) {
          neighbours_.builds() - builds_at_last_sort_ >= settings_.sort_interval))
       sort_particles();
     neighbours_.build(particles_, threads_);
-    split_pair_rows();
   }
   for (int w = 0; w < wall_count(); ++w) {
     const WallCandidates& wl = wall_lists_[w];
@@ -133,6 +133,7 @@ void World::update_lists(bool force_rebuild, double max_displacement2) {
         norm2(walls_[w].displacement - wl.displacement_at_build) > half_skin2)
       rebuild_wall_candidates(w);
   }
+  if (particles_moved) split_particles();
 }
 
 void World::sort_particles() {
@@ -146,27 +147,34 @@ void World::sort_particles() {
   for (int w = 0; w < wall_count(); ++w) renumber_wall_candidates(w, new_index);
 }
 
-void World::split_pair_rows() {
-  // Work of a row: every listed pair is tested, a touching one also gathered, evaluated and
-  // scattered (about three times the test's cost, measured on a resting pile).
-  constexpr long kTouchingWeight = 3;
+void World::split_particles() {
+  // Work of a row, in units of one listed pair's distance test: a touching pair is also
+  // gathered, evaluated and scattered, a wall candidate feature is located and evaluated
+  // when it touches, and each particle is drifted and summed (weights measured on a
+  // resting pile).
+  constexpr long kTouchingWeight = 3, kWallFeatureWeight = 4, kParticleWeight = 2;
   const int n = particles_.size();
   const std::uint8_t* touching = std::as_const(neighbours_).touching();
   std::vector<long> work(n + 1, 0);
   for (int i = 0; i < n; ++i) {
-    long w = 0;
+    long w = kParticleWeight;
     for (int k = neighbours_.row_begin(i); k < neighbours_.row_end(i); ++k)
       w += 1 + kTouchingWeight * touching[k];
-    work[i + 1] = work[i] + w;
+    work[i + 1] = w;
   }
-  pair_row_split_.assign(threads_ + 1, n);
-  pair_row_split_[0] = 0;
+  for (const WallCandidates& wl : wall_lists_)
+    for (std::size_t c = 0; c < wl.particle.size(); ++c)
+      work[wl.particle[c] + 1] += kWallFeatureWeight * (wl.offset[c + 1] - wl.offset[c]);
+  for (int i = 0; i < n; ++i) work[i + 1] += work[i];
+  particle_split_.assign(threads_ + 1, n);
+  particle_split_[0] = 0;
   int i = 0;
   for (int t = 1; t < threads_; ++t) {
     const long target = work[n] * t / threads_;
     while (i < n && work[i] < target) ++i;
-    pair_row_split_[t] = i;
+    particle_split_[t] = i;
   }
+  buffer_end_.assign(threads_, n);
 }
 
 void World::report_bad_particle(int bad) const {
@@ -213,10 +221,11 @@ void World::step() {
   const bool have_ref = static_cast<int>(ref.size()) == n;
   int bad = std::numeric_limits<int>::max();
   double max_d2 = have_ref ? 0.0 : INFINITY;
+  // Each thread drifts the rows it owns (split_particles), the same rows it sums.
   // clang-format off
-#pragma omp parallel for schedule(static) num_threads(threads_) reduction(min : bad) reduction(max : max_d2)
+#pragma omp parallel num_threads(threads_) reduction(min : bad) reduction(max : max_d2)
   // clang-format on
-  for (int i = 0; i < n; ++i) {
+  for (int t = thread_id(), i = particle_split_[t]; i < particle_split_[t + 1]; ++i) {
     p.velocity[i] += p.force[i] * (h * p.inv_mass[i]);
     p.omega[i] += p.torque[i] * (h * p.inv_inertia[i]);
     p.position[i] += p.velocity[i] * dt_;
@@ -241,7 +250,8 @@ std::size_t World::memory_bytes() const {
                   bytes(p.torque) + bytes(p.radius) + bytes(p.mass) + bytes(p.inv_mass) +
                   bytes(p.inv_inertia) + bytes(p.inv_roll_inertia) + bytes(p.material) +
                   bytes(p.frozen) + bytes(p.id);
-  b += neighbours_.memory_bytes() + bytes(pair_params_) + bytes(pair_row_split_);
+  b += neighbours_.memory_bytes() + bytes(pair_params_) + bytes(particle_split_) +
+       bytes(buffer_end_);
   for (const auto& wl : wall_lists_)
     b += bytes(wl.particle) + bytes(wl.offset) + bytes(wl.feature) + bytes(wl.history);
   for (const auto& f : force_buffers_) b += bytes(f);

@@ -130,8 +130,14 @@ class World {
     }
   };
   std::vector<ThreadTotals> thread_totals_;
-  std::vector<int> pair_row_split_;  // rows [split[t], split[t+1]) go to thread t
-  void split_pair_rows();
+  // Particle rows [split[t], split[t+1]) belong to thread t: their pair-list rows, their wall
+  // contacts, their drift and their force sum. One owner per row keeps a particle's state
+  // in one core's cache; the other core only reads the rows its pairs reach.
+  std::vector<int> particle_split_;
+  // One past the largest row thread t wrote into its buffers in this force pass (pair
+  // partners reach beyond its own rows): the sum reads the other buffers only below it.
+  std::vector<int> buffer_end_;
+  void split_particles();
 
   const PairParams& params(int mi, int mj) const {
     return pair_params_[mi * materials_.size() + mj];
