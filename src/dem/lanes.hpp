@@ -1,36 +1,54 @@
-// Numbers for code written once and run on one value (double) or on four lanes (f64x4, a
-// GCC/Clang vector of four doubles). Each lane of an f64x4 operation is the IEEE operation
-// on that lane, so four contacts evaluated together give exactly the numbers of four
-// evaluated one by one. Data-dependent branches become lane_select.
+// Numbers for code written once and run on one value (double) or on several lanes (f64x4
+// or f64x8, GCC/Clang vectors of four or eight doubles). Each lane of a vector operation is
+// the IEEE operation on that lane, so contacts evaluated together give exactly the numbers
+// of contacts evaluated one by one. Data-dependent branches become lane_select.
 #pragma once
 
 #include <cmath>
 #include <cstdint>
+#include <type_traits>
 
 namespace repose {
 
 using f64x4 = double __attribute__((vector_size(32)));
 using i64x4 = std::int64_t __attribute__((vector_size(32)));  // comparison result of f64x4
+using f64x8 = double __attribute__((vector_size(64)));
+using i64x8 = std::int64_t __attribute__((vector_size(64)));  // comparison result of f64x8
+
+template <class V>
+concept DoubleLanes = std::is_same_v<V, f64x4> || std::is_same_v<V, f64x8>;
+template <class M>
+concept MaskLanes = std::is_same_v<M, i64x4> || std::is_same_v<M, i64x8>;
+
+// Lanes in a number type: 1 for double.
+template <class T>
+constexpr int lane_count = sizeof(T) / sizeof(double);
 
 inline double lane_sqrt(double x) {
   return std::sqrt(x);
 }
-[[gnu::always_inline]] inline f64x4 lane_sqrt(f64x4 x) {
-  return f64x4{std::sqrt(x[0]), std::sqrt(x[1]), std::sqrt(x[2]), std::sqrt(x[3])};
+template <DoubleLanes V>
+[[gnu::always_inline]] inline V lane_sqrt(V x) {
+  V r;
+  for (int k = 0; k < lane_count<V>; ++k) r[k] = std::sqrt(x[k]);
+  return r;
 }
 
 inline double lane_abs(double x) {
   return std::fabs(x);
 }
-[[gnu::always_inline]] inline f64x4 lane_abs(f64x4 x) {  // clears the sign bit, as fabs does
-  return reinterpret_cast<f64x4>(reinterpret_cast<i64x4>(x) & INT64_MAX);
+template <DoubleLanes V>
+[[gnu::always_inline]] inline V lane_abs(V x) {  // clears the sign bit, as fabs does
+  using M = decltype(x < x);
+  return reinterpret_cast<V>(reinterpret_cast<M>(x) & INT64_MAX);
 }
 
 // Per lane: a where m is set (true, or all bits of a comparison result), else b.
 inline double lane_select(bool m, double a, double b) {
   return m ? a : b;
 }
-[[gnu::always_inline]] inline f64x4 lane_select(i64x4 m, f64x4 a, f64x4 b) {
+template <MaskLanes M, DoubleLanes V>
+[[gnu::always_inline]] inline V lane_select(M m, V a, V b) {
   return m ? a : b;
 }
 
@@ -39,8 +57,11 @@ inline double lane_select(bool m, double a, double b) {
 inline bool lane_any(bool m) {
   return m;
 }
-[[gnu::always_inline]] inline bool lane_any(i64x4 m) {
-  return (m[0] | m[1] | m[2] | m[3]) != 0;
+template <MaskLanes M>
+[[gnu::always_inline]] inline bool lane_any(M m) {
+  std::int64_t any = 0;
+  for (int k = 0; k < lane_count<M>; ++k) any |= m[k];
+  return any != 0;
 }
 
 // The value of a lane type with every lane equal to s.

@@ -1,6 +1,6 @@
 // Small 3-vector used throughout the engine (positions, velocities, forces). Vec3 holds
-// doubles; Vec3T<f64x4> holds four lanes per component, so that the contact law written
-// once for Vec3T<T> evaluates one contact or four at a time (see dem/lanes.hpp).
+// doubles; Vec3T<f64x4> holds four lanes per component (f64x8 eight), so that the contact
+// law written once for Vec3T<T> evaluates one contact or several at a time (dem/lanes.hpp).
 #pragma once
 
 #include <cmath>

@@ -1,7 +1,7 @@
-// A batch of contacts evaluated four lanes at a time gives, lane by lane, exactly the numbers
-// of the scalar contact law (same bits), for every rolling model and option, for sticking
-// and sliding contacts, springs at the rolling limit, sharply turned springs, coincident
-// centres, mixed material pairs and partial groups of lanes.
+// A batch of contacts evaluated four or eight lanes at a time (both widths the machine runs)
+// gives, lane by lane, exactly the numbers of the scalar contact law (same bits), for every rolling
+// model and option, for sticking and sliding contacts, springs at the rolling limit, sharply turned
+// springs, coincident centres, mixed material pairs and partial groups of lanes.
 #include <gtest/gtest.h>
 
 #include <bit>
@@ -129,6 +129,8 @@ std::vector<ContactOptions> option_sets(RollingModel rolling) {
 
 const RollingModel kModels[] = {RollingModel::none, RollingModel::cdt, RollingModel::epsd,
                                 RollingModel::epsd2};
+// On an AVX-512 machine `widest` is eight lanes; `four` is the AVX2 or baseline clone.
+const BatchLanes kWidths[] = {BatchLanes::widest, BatchLanes::four};
 
 }  // namespace
 
@@ -138,39 +140,43 @@ TEST(ContactBatch, PairLanesMatchTheScalarLawBitForBit) {
   for (RollingModel model : kModels) {
     for (const ContactOptions& o : option_sets(model)) {
       Rng r(17 + static_cast<int>(model));
-      for (int count : {1, 3, 4, 5, 31, ContactBatch::kSize}) {
-        std::vector<PairInput> in(count);
-        ContactBatch b;
-        for (int m = 0; m < count; ++m) fill_lane(b, m, in[m] = random_pair(r, m));
-        evaluate_contact_batch(model, b, count, o, dt);
-        for (int m = 0; m < count; ++m) {
-          const PairInput& c = in[m];
-          double arm_i, arm_j;
-          const ContactFrame f =
-              pair_contact_frame(c.d, c.dv, c.wi, c.wj, c.Ri, c.Rj, c.sm, c.si, arm_i, arm_j);
-          ContactHistory h = c.h;
-          const ContactResult res = dispatch_rolling(model, [&]<class R>() {
-            return ContactLaw<R>::evaluate(f, arm_i, arm_j, c.p, o, dt, h);
-          });
-          SCOPED_TRACE(::testing::Message() << "model " << rolling_model_name(model) << ", count "
-                                            << count << ", lane " << m);
-          expect_same_force_torque_history(b, m, res, h);
-          EXPECT_TRUE(same_bits(b.tjx[m], res.torque_j.x));
-          EXPECT_TRUE(same_bits(b.tjy[m], res.torque_j.y));
-          EXPECT_TRUE(same_bits(b.tjz[m], res.torque_j.z));
-          EXPECT_TRUE(same_bits(b.overlap[m], f.overlap));
-          EXPECT_TRUE(std::isfinite(res.force_i.x) && std::isfinite(res.torque_i.x));
-          ++compared;
-          // Count the branches taken, so the test shows it covers them.
-          const double ft2 = norm2(res.force_i + res.fn * f.n);
-          if (o.tangential_model == TangentialModel::mindlin &&
-              std::abs(std::sqrt(ft2) - c.p.mu_s * std::abs(res.fn)) < 1e-9 * std::abs(res.fn))
-            ++sliding;
-          if (model == RollingModel::epsd || model == RollingModel::epsd2) {
-            const double fn_el = 4.0 / 3.0 * c.p.E_eff * std::sqrt(f.R_eff * f.overlap) * f.overlap;
-            const double cap =
-                c.p.mu_r * f.R_eff * (o.rolling_options.use_total_fn ? std::abs(res.fn) : fn_el);
-            if (std::abs(norm(h.rolling) - cap) < 1e-9 * cap) ++rolling_limited;
+      for (BatchLanes lanes : kWidths) {
+        for (int count : {1, 3, 4, 5, 9, 31, ContactBatch::kSize}) {
+          std::vector<PairInput> in(count);
+          ContactBatch b;
+          for (int m = 0; m < count; ++m) fill_lane(b, m, in[m] = random_pair(r, m));
+          evaluate_contact_batch(model, b, count, o, dt, lanes);
+          for (int m = 0; m < count; ++m) {
+            const PairInput& c = in[m];
+            double arm_i, arm_j;
+            const ContactFrame f =
+                pair_contact_frame(c.d, c.dv, c.wi, c.wj, c.Ri, c.Rj, c.sm, c.si, arm_i, arm_j);
+            ContactHistory h = c.h;
+            const ContactResult res = dispatch_rolling(model, [&]<class R>() {
+              return ContactLaw<R>::evaluate(f, arm_i, arm_j, c.p, o, dt, h);
+            });
+            SCOPED_TRACE(::testing::Message()
+                         << "model " << rolling_model_name(model) << ", count " << count
+                         << ", lane " << m << ", widest " << (lanes == BatchLanes::widest));
+            expect_same_force_torque_history(b, m, res, h);
+            EXPECT_TRUE(same_bits(b.tjx[m], res.torque_j.x));
+            EXPECT_TRUE(same_bits(b.tjy[m], res.torque_j.y));
+            EXPECT_TRUE(same_bits(b.tjz[m], res.torque_j.z));
+            EXPECT_TRUE(same_bits(b.overlap[m], f.overlap));
+            EXPECT_TRUE(std::isfinite(res.force_i.x) && std::isfinite(res.torque_i.x));
+            ++compared;
+            // Count the branches taken, so the test shows it covers them.
+            const double ft2 = norm2(res.force_i + res.fn * f.n);
+            if (o.tangential_model == TangentialModel::mindlin &&
+                std::abs(std::sqrt(ft2) - c.p.mu_s * std::abs(res.fn)) < 1e-9 * std::abs(res.fn))
+              ++sliding;
+            if (model == RollingModel::epsd || model == RollingModel::epsd2) {
+              const double fn_el =
+                  4.0 / 3.0 * c.p.E_eff * std::sqrt(f.R_eff * f.overlap) * f.overlap;
+              const double cap =
+                  c.p.mu_r * f.R_eff * (o.rolling_options.use_total_fn ? std::abs(res.fn) : fn_el);
+              if (std::abs(norm(h.rolling) - cap) < 1e-9 * cap) ++rolling_limited;
+            }
           }
         }
       }
@@ -185,45 +191,48 @@ TEST(ContactBatch, WallLanesMatchTheScalarLawBitForBit) {
   const double dt = 1.5e-5;
   for (RollingModel model : kModels) {
     for (const ContactOptions& o : option_sets(model)) {
-      Rng r(41 + static_cast<int>(model));
-      const int count = 23;
-      WallContactBatch b;
-      b.wall_velocity = {0.0, 0.0, 0.4};
-      struct In {
-        Vec3 n, v, w;
-        double overlap, R, mass, inv_roll;
-        PairParams p;
-        ContactHistory h;
-      };
-      std::vector<In> in(count);
-      for (int m = 0; m < count; ++m) {
-        In& c = in[m];
-        c.n = r.vec(1.0);
-        c.n *= 1.0 / norm(c.n);
-        c.R = r.u(0.004, 0.012);
-        c.overlap = r.u(1e-6, 0.02) * c.R;
-        c.v = r.vec(m % 3 == 0 ? 2.0 : 1e-3);
-        c.w = r.vec(m % 5 == 0 ? 300.0 : 0.1);
-        c.mass = r.u(1e-3, 1e-2);
-        c.inv_roll = 1.0 / (1.4 * c.mass * c.R * c.R);
-        c.p = random_params(r);
-        c.h = random_history(r, m);
-        b.set_contact(m, c.n, c.overlap, c.v, c.w, c.R, c.mass, c.inv_roll);
-        b.set_params(m, c.p);
-        b.set_history(m, c.h);
-      }
-      evaluate_contact_batch(model, b, count, o, dt);
-      for (int m = 0; m < count; ++m) {
-        const In& c = in[m];
-        double arm;
-        const ContactFrame f = wall_contact_frame(c.n, c.overlap, c.v, c.w, b.wall_velocity, c.R,
-                                                  c.mass, c.inv_roll, arm);
-        ContactHistory h = c.h;
-        const ContactResult res = dispatch_rolling(
-            model, [&]<class R>() { return ContactLaw<R>::evaluate(f, arm, 0.0, c.p, o, dt, h); });
-        SCOPED_TRACE(::testing::Message()
-                     << "model " << rolling_model_name(model) << ", lane " << m);
-        expect_same_force_torque_history(b, m, res, h);
+      for (BatchLanes lanes : kWidths) {
+        Rng r(41 + static_cast<int>(model));
+        const int count = 23;
+        WallContactBatch b;
+        b.wall_velocity = {0.0, 0.0, 0.4};
+        struct In {
+          Vec3 n, v, w;
+          double overlap, R, mass, inv_roll;
+          PairParams p;
+          ContactHistory h;
+        };
+        std::vector<In> in(count);
+        for (int m = 0; m < count; ++m) {
+          In& c = in[m];
+          c.n = r.vec(1.0);
+          c.n *= 1.0 / norm(c.n);
+          c.R = r.u(0.004, 0.012);
+          c.overlap = r.u(1e-6, 0.02) * c.R;
+          c.v = r.vec(m % 3 == 0 ? 2.0 : 1e-3);
+          c.w = r.vec(m % 5 == 0 ? 300.0 : 0.1);
+          c.mass = r.u(1e-3, 1e-2);
+          c.inv_roll = 1.0 / (1.4 * c.mass * c.R * c.R);
+          c.p = random_params(r);
+          c.h = random_history(r, m);
+          b.set_contact(m, c.n, c.overlap, c.v, c.w, c.R, c.mass, c.inv_roll);
+          b.set_params(m, c.p);
+          b.set_history(m, c.h);
+        }
+        evaluate_contact_batch(model, b, count, o, dt, lanes);
+        for (int m = 0; m < count; ++m) {
+          const In& c = in[m];
+          double arm;
+          const ContactFrame f = wall_contact_frame(c.n, c.overlap, c.v, c.w, b.wall_velocity, c.R,
+                                                    c.mass, c.inv_roll, arm);
+          ContactHistory h = c.h;
+          const ContactResult res = dispatch_rolling(model, [&]<class R>() {
+            return ContactLaw<R>::evaluate(f, arm, 0.0, c.p, o, dt, h);
+          });
+          SCOPED_TRACE(::testing::Message()
+                       << "model " << rolling_model_name(model) << ", lane " << m);
+          expect_same_force_torque_history(b, m, res, h);
+        }
       }
     }
   }

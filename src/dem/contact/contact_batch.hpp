@@ -1,5 +1,6 @@
 // Batches of contacts in structure-of-arrays form (particle-particle, particle-wall),
-// evaluated four lanes at a time by the same contact law as a single contact (ContactLaw).
+// evaluated four or eight lanes at a time by the same contact law as a single contact
+// (ContactLaw).
 // The force loops gather the touching contacts into a batch, evaluate it, and scatter the
 // forces and the new history back. Lanes are independent, so the vectorised evaluation
 // gives exactly the numbers of the scalar one (no reassociation, no fused multiply-add).
@@ -145,11 +146,17 @@ inline ContactFrameT<T> wall_contact_frame(const Vec3T<T>& n, T overlap, const V
   return c;
 }
 
+// Lanes per vector operation: the widest this machine runs well (eight with AVX-512, else
+// four), or four everywhere (so a test on an AVX-512 machine checks both widths).
+enum class BatchLanes { widest, four };
+
 // Evaluates lanes [0, count) of the batch. The rolling model is chosen per call; each model
-// is compiled for AVX2 and for the baseline instruction set, picked at run time.
+// is compiled for AVX-512 (eight lanes), AVX2 and the baseline (four), picked at run time.
 void evaluate_contact_batch(RollingModel rolling, ContactBatch& b, int count,
-                            const ContactOptions& o, double dt);
+                            const ContactOptions& o, double dt,
+                            BatchLanes lanes = BatchLanes::widest);
 void evaluate_contact_batch(RollingModel rolling, WallContactBatch& b, int count,
-                            const ContactOptions& o, double dt);
+                            const ContactOptions& o, double dt,
+                            BatchLanes lanes = BatchLanes::widest);
 
 }  // namespace repose

@@ -53,7 +53,8 @@ using ContactResult = ContactResultT<double>;
 template <class Rolling>
 struct ContactLaw {
   // arm_i, arm_j: distances from the centres to the contact point along n and -n.
-  // T = double evaluates one contact, T = f64x4 four (lane by lane the same numbers).
+  // T = double evaluates one contact, T = f64x4 or f64x8 four or eight (lane by lane the
+  // same numbers).
   template <class T>
   static ContactResultT<T> evaluate(const ContactFrameT<T>& c, std::type_identity_t<T> arm_i,
                                     std::type_identity_t<T> arm_j, const PairParamsT<T>& p,

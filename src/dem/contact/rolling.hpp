@@ -26,7 +26,7 @@ inline T rolling_fn(const NormalForceT<T>& fn, const RollingOptions& o) {
 }
 
 // Each model: apply() returns the rolling torque on i. Written without data-dependent
-// branches (lane_select), so that it also evaluates four contacts at once.
+// branches (lane_select), so that it also evaluates several contacts at once.
 struct RollingNone {
   static constexpr const char* name = "none";
   template <class T>

@@ -19,7 +19,7 @@ struct TangentialOptions {
 
 struct MindlinTangential {
   // Returns the tangential force on i; updates h.tangential. Written without data-dependent
-  // branches (lane_select), so that it also evaluates four contacts at once.
+  // branches (lane_select), so that it also evaluates several contacts at once.
   template <class T>
   static Vec3T<T> apply(const ContactFrameT<T>& c, const PairParamsT<T>& p,
                         const NormalForceT<T>& fn, const TangentialOptions& o, double dt,
