@@ -36,14 +36,12 @@ std::vector<BenchRun> run_bed_benchmark(const BenchOptions& o) {
     for (int t : o.threads) {
       World w = settled;
       w.set_threads(t);
-      long contacts = 0;
       const long builds0 = w.neighbours().builds();
+      const long contacts0 = w.contact_evaluations();
       const auto t0 = clock::now();
-      for (long s = 0; s < o.steps; ++s) {
-        w.step();
-        contacts += w.last_stats().contacts + w.last_stats().wall_contacts;
-      }
+      w.run(o.steps);
       const double wall = std::chrono::duration<double>(clock::now() - t0).count();
+      const long contacts = w.contact_evaluations() - contacts0;
       BenchRun r;
       r.particles = n;
       r.threads = t;

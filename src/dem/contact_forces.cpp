@@ -232,9 +232,11 @@ void World::compute_wall_forces(int w, int t, ThreadTotals& acc) {
 // closing half kick of the step when kick_h > 0 (two synchronisations per force pass).
 // Each thread sums its own rows; buffer b can only hold forces on rows in
 // [particle_split_[b], buffer_end_[b]), and only those are read (adding a buffer's zeros
-// would change no bit: the running sum starts at +0 or a non-zero value).
-void World::compute_forces(double kick_h) {
+// would change no bit: the running sum starts at +0 or a non-zero value). With drift_next,
+// each block of rows is then drifted for the next step while it is still in the cache.
+void World::compute_forces(double kick_h, bool drift_next) {
   if (static_cast<int>(thread_totals_.size()) != threads_) thread_totals_.resize(threads_);
+  thread_drift_.assign(threads_, DriftTally{});
   Particles& p = particles_;
   const Vec3 g = settings_.gravity;
   for (auto& acc : thread_totals_) acc.reset(wall_count());
@@ -245,29 +247,39 @@ void World::compute_forces(double kick_h) {
     compute_pair_forces(t, acc);
     for (int w = 0; w < wall_count(); ++w) compute_wall_forces(w, t, acc);
 #pragma omp barrier
-    for (int i = particle_split_[t]; i < particle_split_[t + 1]; ++i) {
-      Vec3 f = p.frozen[i] ? Vec3{} : g * p.mass[i];
-      Vec3 tq;
-      for (int b = 0; b <= t; ++b) {
-        if (i >= buffer_end_[b]) continue;
-        f += force_buffers_[b][i];
-        tq += torque_buffers_[b][i];
-        // Zeroed here, where the row is in the cache anyway: the buffers are zero at the
-        // start of every force pass without a pass of their own.
-        force_buffers_[b][i] = Vec3{};
-        torque_buffers_[b][i] = Vec3{};
+    constexpr int kBlock = 256;  // rows summed, then drifted, while in the first-level cache
+    for (int i0 = particle_split_[t]; i0 < particle_split_[t + 1]; i0 += kBlock) {
+      const int i1 = std::min(i0 + kBlock, particle_split_[t + 1]);
+      for (int i = i0; i < i1; ++i) {
+        Vec3 f = p.frozen[i] ? Vec3{} : g * p.mass[i];
+        Vec3 tq;
+        for (int b = 0; b <= t; ++b) {
+          if (i >= buffer_end_[b]) continue;
+          f += force_buffers_[b][i];
+          tq += torque_buffers_[b][i];
+          // Zeroed here, where the row is in the cache anyway: the buffers are zero at the
+          // start of every force pass without a pass of their own.
+          force_buffers_[b][i] = Vec3{};
+          torque_buffers_[b][i] = Vec3{};
+        }
+        p.force[i] = f;
+        p.torque[i] = tq;
+        if (kick_h > 0.0) {  // (E24) second half kick; frozen rows have zero inverse mass
+          p.velocity[i] += f * (kick_h * p.inv_mass[i]);
+          p.omega[i] += tq * (kick_h * p.inv_inertia[i]);
+        }
       }
-      p.force[i] = f;
-      p.torque[i] = tq;
-      if (kick_h > 0.0) {  // (E24) second half kick; frozen rows have zero inverse mass
-        p.velocity[i] += f * (kick_h * p.inv_mass[i]);
-        p.omega[i] += tq * (kick_h * p.inv_inertia[i]);
-      }
+      if (drift_next) drift_rows(i0, i1, thread_drift_[t]);
     }
+  }
+  if (drift_next) {
+    collect_drift();
+    drifted_ = true;
   }
   stats_ = StepStats{};
   for (auto& w : walls_) w.contact_force = {};
   for (const auto& acc : thread_totals_) {  // thread order: deterministic
+    contact_evaluations_ += acc.contacts + acc.wall_contacts;
     stats_.contacts += acc.contacts;
     stats_.wall_contacts += acc.wall_contacts;
     stats_.max_overlap_ratio = std::max(stats_.max_overlap_ratio, acc.max_overlap_ratio);

@@ -111,6 +111,7 @@ void World::prepare() {
   // Lists are rebuilt, not reset: contacts of particles that were already there (appended
   // particles keep the indices of the old ones) keep their history.
   prepared_ = true;
+  drifted_ = false;
   update_lists(true);
   compute_forces();
 }
@@ -207,40 +208,54 @@ void World::report_bad_particle(int bad) const {
   throw SimulationError(m.str());
 }
 
-void World::step() {
-  if (!prepared_ ||
-      static_cast<int>(force_buffers_.empty() ? 0 : force_buffers_[0].size()) != particles_.size())
-    prepare();
-  const int n = particles_.size();
-  const double h = 0.5 * dt_;
+void World::drift_rows(int begin, int end, DriftTally& d) {
   Particles& p = particles_;
-  // Half kick and drift (E24), fused with the blow-up guard and the largest displacement
-  // since the last neighbour build. Frozen particles have zero inverse mass and stay put.
+  const double h = 0.5 * dt_;
   const Vec3 lo = settings_.domain_min, hi = settings_.domain_max;
   const std::vector<Vec3>& ref = neighbours_.reference_positions();
-  const bool have_ref = static_cast<int>(ref.size()) == n;
-  int bad = std::numeric_limits<int>::max();
-  double max_d2 = have_ref ? 0.0 : INFINITY;
-  // Each thread drifts the rows it owns (split_particles), the same rows it sums.
-  // clang-format off
-#pragma omp parallel num_threads(threads_) reduction(min : bad) reduction(max : max_d2)
-  // clang-format on
-  for (int t = thread_id(), i = particle_split_[t]; i < particle_split_[t + 1]; ++i) {
+  const bool have_ref = static_cast<int>(ref.size()) == p.size();
+  for (int i = begin; i < end; ++i) {
     p.velocity[i] += p.force[i] * (h * p.inv_mass[i]);
     p.omega[i] += p.torque[i] * (h * p.inv_inertia[i]);
     p.position[i] += p.velocity[i] * dt_;
     const Vec3& x = p.position[i];
     const bool inside = x.x >= lo.x && x.x <= hi.x && x.y >= lo.y && x.y <= hi.y && x.z >= lo.z &&
                         x.z <= hi.z;  // false for NaN too
-    if (!inside || !is_finite(p.velocity[i]) || !is_finite(p.omega[i])) bad = std::min(bad, i);
-    if (have_ref) max_d2 = std::max(max_d2, norm2(x - ref[i]));
+    if (!inside || !is_finite(p.velocity[i]) || !is_finite(p.omega[i])) d.bad = std::min(d.bad, i);
+    if (have_ref) d.max_d2 = std::max(d.max_d2, norm2(x - ref[i]));
   }
+  if (!have_ref) d.max_d2 = INFINITY;  // no list yet: build one
+}
+
+void World::collect_drift() {
+  drift_tally_ = DriftTally{};
+  for (const DriftTally& d : thread_drift_) {
+    drift_tally_.bad = std::min(drift_tally_.bad, d.bad);
+    drift_tally_.max_d2 = std::max(drift_tally_.max_d2, d.max_d2);
+  }
+}
+
+void World::advance(bool drift_next) {
+  if (!prepared_ ||
+      static_cast<int>(force_buffers_.empty() ? 0 : force_buffers_[0].size()) != particles_.size())
+    prepare();
+  if (!drifted_) {
+    // Each thread drifts the rows it owns (split_particles), the same rows it sums.
+    thread_drift_.assign(threads_, DriftTally{});
+#pragma omp parallel num_threads(threads_)
+    {
+      const int t = thread_id();
+      drift_rows(particle_split_[t], particle_split_[t + 1], thread_drift_[t]);
+    }
+    collect_drift();
+  }
+  drifted_ = false;
   for (auto& w : walls_) w.displacement += w.velocity * dt_;
   time_ += dt_;
   ++steps_;
-  if (bad != std::numeric_limits<int>::max()) report_bad_particle(bad);
-  update_lists(false, max_d2);
-  compute_forces(h);  // and the closing half kick
+  if (drift_tally_.bad != std::numeric_limits<int>::max()) report_bad_particle(drift_tally_.bad);
+  update_lists(false, drift_tally_.max_d2);
+  compute_forces(0.5 * dt_, drift_next);  // the closing half kick, and maybe the next drift
 }
 
 std::size_t World::memory_bytes() const {

@@ -3,6 +3,7 @@
 // neighbour lists when needed, compute contact forces and gravity, half kick.
 #pragma once
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -75,16 +76,21 @@ class World {
   // Checks the inputs (pairs defined, time step safe), builds the lists and computes the
   // first forces. Called by the first step(); call it early to see errors and warnings.
   void prepare();
-  void step();
+  void step() { advance(false); }
+  // `steps` steps, the same numbers as calling step() as often. Faster: between two steps
+  // of one run the closing half kick of one and the opening half kick and drift of the
+  // next are one pass over the particles (E24 is unchanged, only its passes are fused).
+  void run(long steps) {
+    for (long s = 0; s < steps; ++s) advance(s + 1 < steps);
+  }
   // Puts the particle rows in cell order now (step() does it every sort_interval builds)
   // and renumbers every list that refers to them; contacts keep their history.
   void sort_particles();
-  void run(long steps) {
-    for (long s = 0; s < steps; ++s) step();
-  }
 
   double time() const { return time_; }
   long step_count() const { return steps_; }
+  // Particle-particle plus particle-wall contacts summed over every force pass so far.
+  long contact_evaluations() const { return contact_evaluations_; }
   double dt() const { return dt_; }
   const TimeStepLimits& time_step_limits() const { return limits_; }
   const std::vector<std::string>& warnings() const { return warnings_; }
@@ -129,6 +135,23 @@ class World {
       wall_force.assign(walls, Vec3{});
     }
   };
+  // What the opening half of a step found: the first particle out of the domain or no
+  // longer finite, and the largest squared displacement since the last list build.
+  struct DriftTally {
+    int bad = std::numeric_limits<int>::max();
+    double max_d2 = 0.0;
+  };
+  // Half kick and drift (E24) of rows [begin, end), with the blow-up guard and the
+  // displacement check. Frozen particles have zero inverse mass and stay put.
+  void drift_rows(int begin, int end, DriftTally& d);
+  void collect_drift();  // thread_drift_ into drift_tally_
+  // The opening half of the next step was already done by the last force pass.
+  bool drifted_ = false;
+  DriftTally drift_tally_;  // of the opening half done by the last force pass
+  std::vector<DriftTally> thread_drift_;
+  long contact_evaluations_ = 0;
+  // One step; with drift_next, the force pass also does the next step's opening half.
+  void advance(bool drift_next);
   std::vector<ThreadTotals> thread_totals_;
   // Particle rows [split[t], split[t+1]) belong to thread t: their pair-list rows, their wall
   // contacts, their drift and their force sum. One owner per row keeps a particle's state
@@ -148,8 +171,9 @@ class World {
   void rebuild_wall_candidates(int w);
   void renumber_wall_candidates(int w, const std::vector<int>& new_index);
   long builds_at_last_sort_ = 0;
-  // Forces and torques of the current state; with kick_h > 0 also the half kick by them.
-  void compute_forces(double kick_h = 0.0);
+  // Forces and torques of the current state; with kick_h > 0 also the half kick by them,
+  // and with drift_next then the next step's opening half (into drift_tally_).
+  void compute_forces(double kick_h = 0.0, bool drift_next = false);
   void compute_pair_forces(int thread, ThreadTotals& acc);
   void compute_wall_forces(int w, int thread, ThreadTotals& acc);
   void report_bad_particle(int i) const;

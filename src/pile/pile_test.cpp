@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <initializer_list>
 #include <random>
 #include <sstream>
 
@@ -46,6 +47,23 @@ Motion motion(const World& w, double base_z, double rest_speed) {
   return m;
 }
 
+// Steps from `time` until the first one after which the phase limit or one of the event
+// times is reached, judged as the phase loop judges them (half a step early). Time advances
+// as World's does (t += dt), so the count is exact.
+long steps_to_next_event(double time, double dt, double t0, double limit,
+                         std::initializer_list<double> events) {
+  constexpr long kMaxSteps = 1L << 20;
+  long k = 0;
+  bool reached = false;
+  while (!reached && k < kMaxSteps) {
+    time += dt;
+    ++k;
+    reached = time - t0 >= limit - 0.5 * dt;
+    for (double e : events) reached = reached || time >= e - 0.5 * dt;
+  }
+  return k;
+}
+
 class ProtocolRunner {
  public:
   ProtocolRunner(const Scenario& s, const RunOptions& o, World& w, PileResult& r)
@@ -69,7 +87,9 @@ class ProtocolRunner {
     bool finished = false;
     while (!finished) {
       if (w_.time() - t0 >= limit - 0.5 * w_.dt()) break;
-      w_.step();
+      // The steps up to the next event in one call, which lets the engine fuse them.
+      w_.run(steps_to_next_event(w_.time(), w_.dt(), t0, limit,
+                                 {next_frame, next_check, o_.progress ? next_progress : INFINITY}));
       if (w_.time() >= next_frame - 0.5 * w_.dt()) {
         if (o_.frame) o_.frame(w_, name);
         next_frame_ = next_frame = next_frame + s_.output.vtk_interval;

@@ -1,5 +1,6 @@
-// World behaviour outside the physics: bit-identical results for a given thread count,
-// the blow-up guards, refusal of unsafe steps and of missing pairs.
+// World behaviour outside the physics: bit-identical results for a given thread count and
+// between run(k) and k calls of step(), the blow-up guards, refusal of unsafe steps and of
+// missing pairs.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -29,6 +30,30 @@ TEST(World, SameInputAndThreadCountGiveBitIdenticalResults) {
     const auto a = run_demo(threads, 3000);
     const auto b = run_demo(threads, 3000);
     EXPECT_TRUE(bit_identical(a, b)) << threads << " thread(s)";
+  }
+}
+
+TEST(World, RunGivesTheSameBitsAsSteppingOneByOne) {
+  for (int threads : {1, 2}) {
+    DemoDropOptions o;
+    o.count = 300;
+    o.threads = threads;
+    World a = make_demo_drop(o), b = make_demo_drop(o);
+    a.run(1);  // both prepared, and the fused pass starts from a step already taken
+    b.step();
+    for (long chunk : {1L, 2L, 7L, 500L, 2500L}) {
+      a.run(chunk);
+      for (long s = 0; s < chunk; ++s) b.step();
+    }
+    ASSERT_GT(a.neighbours().builds(), 2);  // the first build and rebuilds inside the runs
+    EXPECT_EQ(a.step_count(), b.step_count());
+    EXPECT_EQ(a.time(), b.time());
+    EXPECT_EQ(a.contact_evaluations(), b.contact_evaluations());
+    const Particles &pa = a.particles(), &pb = b.particles();
+    EXPECT_TRUE(bit_identical(pa.position, pb.position)) << threads << " thread(s)";
+    EXPECT_TRUE(bit_identical(pa.velocity, pb.velocity)) << threads << " thread(s)";
+    EXPECT_TRUE(bit_identical(pa.omega, pb.omega)) << threads << " thread(s)";
+    EXPECT_TRUE(bit_identical(pa.force, pb.force)) << threads << " thread(s)";
   }
 }
 
