@@ -214,6 +214,10 @@ void World::drift_rows(int begin, int end, DriftTally& d) {
   const Vec3 lo = settings_.domain_min, hi = settings_.domain_max;
   const std::vector<Vec3>& ref = neighbours_.reference_positions();
   const bool have_ref = static_cast<int>(ref.size()) == p.size();
+  // Tallied in locals: d sits beside the other threads' tallies, and a store to it per
+  // particle would bounce that cache line between the cores.
+  int bad = d.bad;
+  double max_d2 = d.max_d2;
   for (int i = begin; i < end; ++i) {
     p.velocity[i] += p.force[i] * (h * p.inv_mass[i]);
     p.omega[i] += p.torque[i] * (h * p.inv_inertia[i]);
@@ -221,10 +225,11 @@ void World::drift_rows(int begin, int end, DriftTally& d) {
     const Vec3& x = p.position[i];
     const bool inside = x.x >= lo.x && x.x <= hi.x && x.y >= lo.y && x.y <= hi.y && x.z >= lo.z &&
                         x.z <= hi.z;  // false for NaN too
-    if (!inside || !is_finite(p.velocity[i]) || !is_finite(p.omega[i])) d.bad = std::min(d.bad, i);
-    if (have_ref) d.max_d2 = std::max(d.max_d2, norm2(x - ref[i]));
+    if (!inside || !is_finite(p.velocity[i]) || !is_finite(p.omega[i])) bad = std::min(bad, i);
+    if (have_ref) max_d2 = std::max(max_d2, norm2(x - ref[i]));
   }
-  if (!have_ref) d.max_d2 = INFINITY;  // no list yet: build one
+  d.bad = bad;
+  d.max_d2 = have_ref ? max_d2 : INFINITY;  // no list yet: build one
 }
 
 void World::collect_drift() {

@@ -125,7 +125,7 @@ class World {
   // between force passes (the sum clears them).
   std::vector<std::vector<Vec3>> force_buffers_, torque_buffers_;
   // Per-thread tallies of one force computation, summed in thread order.
-  struct ThreadTotals {
+  struct alignas(64) ThreadTotals {  // one cache line or more per thread
     long contacts = 0, wall_contacts = 0;
     double max_overlap_ratio = 0;
     std::vector<Vec3> wall_force;
@@ -137,7 +137,7 @@ class World {
   };
   // What the opening half of a step found: the first particle out of the domain or no
   // longer finite, and the largest squared displacement since the last list build.
-  struct DriftTally {
+  struct alignas(64) DriftTally {  // one cache line per thread
     int bad = std::numeric_limits<int>::max();
     double max_d2 = 0.0;
   };
