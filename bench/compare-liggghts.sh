@@ -254,7 +254,9 @@ done
 # ---- the table -----------------------------------------------------------------------------
 # Medians over the repeats of wall time and peak memory; particle-steps/s = COUNT * steps /
 # median wall (the same formula for both codes: whole-process wall time, start-up included);
-# the angles are mean +- std over the four directions, listed for every repeat.
+# the speed ratio is that of the medians, then per repeat (the two runs of a repeat were made
+# within the same minutes, which is the fairer ratio on a machine whose speed drifts); the
+# angles are mean +- std over the four directions, listed for every repeat.
 awk -F'\t' -v np="$COUNT" -v steps="$TOTAL_STEPS" '
 function median(list,    a, n, i, j, t) {
   n = split(list, a, " ")
@@ -266,16 +268,25 @@ NR > 1 {
   k = $1 SUBSEP $2
   wall[k] = wall[k] " " $4; mem[k] = mem[k] " " $5; sum[k] = sum[k] " " $6
   ang[k] = ang[k] (ang[k] == "" ? "" : ", ") angle($7, $8)
+  rep_wall[k SUBSEP $3] = $4; if ($3 + 0 > repeats) repeats = $3 + 0
+}
+function per_repeat(c,    r, out, l, o) {
+  out = ""
+  for (r = 1; r <= repeats; r++) {
+    l = rep_wall["liggghts" SUBSEP c SUBSEP r]; o = rep_wall["repose" SUBSEP c SUBSEP r]
+    if (l != "" && o != "") out = out (out == "" ? "" : ", ") sprintf("%.2f", l / o)
+  }
+  return out
 }
 END {
-  print "| code | cores | wall s (median) | particle-steps/s | peak MB (largest process; Σ ranks) | ours/LIGGGHTS speed | final angle ° (mean ± std of 4 directions, per repeat) |"
+  print "| code | cores | wall s (median) | particle-steps/s | peak MB (largest process; Σ ranks) | ours/LIGGGHTS speed (of medians; per repeat) | final angle ° (mean ± std of 4 directions, per repeat) |"
   print "|---|---|---|---|---|---|---|"
   for (c = 1; c <= 2; c++) {
     lw = median(wall["liggghts" SUBSEP c]); ow = median(wall["repose" SUBSEP c])
     printf "| LIGGGHTS 3.8 | %d MPI proc | %.1f | %.2e | %.0f (Σ %.0f) | | %s |\n", c, lw, np * steps / lw,
       median(mem["liggghts" SUBSEP c]), median(sum["liggghts" SUBSEP c]), ang["liggghts" SUBSEP c]
-    printf "| repose | %d thread%s | %.1f | %.2e | %.0f | %.2f | %s |\n", c, (c > 1 ? "s" : ""), ow, np * steps / ow,
-      median(mem["repose" SUBSEP c]), lw / ow, ang["repose" SUBSEP c]
+    printf "| repose | %d thread%s | %.1f | %.2e | %.0f | %.2f; %s | %s |\n", c, (c > 1 ? "s" : ""), ow,
+      np * steps / ow, median(mem["repose" SUBSEP c]), lw / ow, per_repeat(c), ang["repose" SUBSEP c]
   }
 }' "$RAW" | tee "$OUT/table.md"
 echo >&2
