@@ -236,7 +236,7 @@ void World::compute_wall_forces(int w, int t, ThreadTotals& acc) {
 // each block of rows is then drifted for the next step while it is still in the cache.
 void World::compute_forces(double kick_h, bool drift_next) {
   if (static_cast<int>(thread_totals_.size()) != threads_) thread_totals_.resize(threads_);
-  thread_drift_.assign(threads_, DriftTally{});
+  if (drift_next) thread_drift_.assign(threads_, DriftTally{});
   Particles& p = particles_;
   const Vec3 g = settings_.gravity;
   for (auto& acc : thread_totals_) acc.reset(wall_count());

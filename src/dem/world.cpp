@@ -151,8 +151,9 @@ void World::sort_particles() {
 void World::split_particles() {
   // Work of a row, in units of one listed pair's distance test: a touching pair is also
   // gathered, evaluated and scattered, a wall candidate feature is located and evaluated
-  // when it touches, and each particle is drifted and summed (weights measured on a
-  // resting pile).
+  // when it touches, and each particle is drifted and summed. The touching weight was
+  // measured on a resting pile; the wall and particle weights are estimates from per-stage
+  // timers (5 / 5 / 3 instead of 3 / 4 / 2 measured no better).
   constexpr long kTouchingWeight = 3, kWallFeatureWeight = 4, kParticleWeight = 2;
   const int n = particles_.size();
   const std::uint8_t* touching = std::as_const(neighbours_).touching();
