@@ -76,7 +76,7 @@ if(BUILD_TESTING)
   set_tests_properties(cli_demo_bad_restitution PROPERTIES WILL_FAIL TRUE)
   add_test(NAME cli_demo_bad_time_step COMMAND repose demo --time-step 1e-2)
   set_tests_properties(cli_demo_bad_time_step PROPERTIES WILL_FAIL TRUE)
-  add_test(NAME cli_bench_small COMMAND repose bench --sizes 300 --threads 1 2 --steps 50
+  add_test(NAME cli_bench_small COMMAND repose bench --sizes 300 --threads 1 2 --steps 50 --repeats 2
     --settle-time 0.01 --out ${CMAKE_CURRENT_BINARY_DIR}/bench-smoke.json)
   set_tests_properties(cli_bench_small PROPERTIES PASS_REGULAR_EXPRESSION "wrote .*bench-smoke.json")
   add_test(NAME cli_speed_study

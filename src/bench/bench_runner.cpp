@@ -6,16 +6,29 @@
 #include <chrono>
 #include <cstdio>
 #include <ctime>
+#include <string>
 #include <thread>
 
 #include <sys/resource.h>
 
+#include "dem/errors.hpp"
 #include "scenes/scenes.hpp"
 
 namespace repose {
 
+namespace {
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t m = v.size() / 2;
+  return v.size() % 2 ? v[m] : 0.5 * (v[m - 1] + v[m]);
+}
+}  // namespace
+
 std::vector<BenchRun> run_bed_benchmark(const BenchOptions& o) {
   using clock = std::chrono::steady_clock;
+  if (o.repeats < 1 || o.repeats > 100)
+    throw InputError("bench: key 'repeats' = " + std::to_string(o.repeats) +
+                     " is out of range; allowed [1, 100]");
   std::vector<BenchRun> runs;
   const int max_threads = *std::max_element(o.threads.begin(), o.threads.end());
   for (int n : o.sizes) {
@@ -33,34 +46,57 @@ std::vector<BenchRun> run_bed_benchmark(const BenchOptions& o) {
       std::printf("bed of %d pellets settled in %.1f s wall (max speed %.3g m/s)\n", n, settle_s,
                   settled.max_speed());
     std::fflush(stdout);
+    const std::size_t first = runs.size();
+    std::vector<long> contacts(o.threads.size());  // pair and wall contacts of each run
     for (int t : o.threads) {
-      World w = settled;
-      w.set_threads(t);
-      const long builds0 = w.neighbours().builds();
-      const long contacts0 = w.contact_evaluations();
-      const auto t0 = clock::now();
-      w.run(o.steps);
-      const double wall = std::chrono::duration<double>(clock::now() - t0).count();
-      const long contacts = w.contact_evaluations() - contacts0;
       BenchRun r;
       r.particles = n;
       r.threads = t;
       r.steps = o.steps;
+      runs.push_back(r);
+    }
+    for (int rep = 0; rep < o.repeats; ++rep) {
+      for (std::size_t q = 0; q < o.threads.size(); ++q) {
+        // Every other repeat runs the thread counts in reverse order.
+        const std::size_t c = rep % 2 ? o.threads.size() - 1 - q : q;
+        BenchRun& r = runs[first + c];
+        World w = settled;
+        w.set_threads(r.threads);
+        const long builds0 = w.neighbours().builds();
+        const long contacts0 = w.contact_evaluations();
+        const auto t0 = clock::now();
+        w.run(o.steps);
+        r.wall_seconds_runs.push_back(std::chrono::duration<double>(clock::now() - t0).count());
+        // The same state and thread count repeat to the last bit: counts from any run.
+        contacts[c] = w.contact_evaluations() - contacts0;
+        r.contacts_per_particle = static_cast<double>(contacts[c]) / o.steps / n;
+        r.neighbour_builds = w.neighbours().builds() - builds0;
+        r.engine_bytes_per_particle = static_cast<double>(w.memory_bytes()) / n;
+      }
+    }
+    for (std::size_t c = 0; c < o.threads.size(); ++c) {
+      BenchRun& r = runs[first + c];
+      const double wall = median(r.wall_seconds_runs);
       r.wall_seconds = wall;
       r.particle_steps_per_second = static_cast<double>(n) * o.steps / wall;
       r.ns_per_particle_step = 1e9 / r.particle_steps_per_second;
-      r.ns_per_contact = contacts > 0 ? wall * 1e9 / contacts : 0.0;
-      r.contacts_per_particle = static_cast<double>(contacts) / o.steps / n;
-      r.neighbour_builds = w.neighbours().builds() - builds0;
+      r.ns_per_contact = contacts[c] > 0 ? wall * 1e9 / contacts[c] : 0.0;
       r.settle_wall_seconds = settle_s;
-      r.engine_bytes_per_particle = static_cast<double>(w.memory_bytes()) / n;
-      if (o.verbose)
+      if (o.verbose) {
         std::printf(
             "  %6d particles, %d thread(s): %.3e particle-steps/s, %.1f ns/particle-step, "
-            "%.1f ns/contact, %.2f contacts/particle, %ld rebuilds, %.0f B/particle\n",
-            n, t, r.particle_steps_per_second, r.ns_per_particle_step, r.ns_per_contact,
+            "%.1f ns/contact, %.2f contacts/particle, %ld rebuilds, %.0f B/particle",
+            n, r.threads, r.particle_steps_per_second, r.ns_per_particle_step, r.ns_per_contact,
             r.contacts_per_particle, r.neighbour_builds, r.engine_bytes_per_particle);
-      runs.push_back(r);
+        if (o.repeats > 1) {
+          const auto [lo, hi] =
+              std::minmax_element(r.wall_seconds_runs.begin(), r.wall_seconds_runs.end());
+          std::printf(" (median of %d runs; %.1f to %.1f ns/particle-step)", o.repeats,
+                      *lo * 1e9 / n / o.steps, *hi * 1e9 / n / o.steps);
+        }
+        std::printf("\n");
+        std::fflush(stdout);
+      }
     }
   }
   return runs;
@@ -87,6 +123,7 @@ nlohmann::json bench_to_json(const BenchOptions& o, const std::vector<BenchRun>&
   j["steps"] = o.steps;
   j["rows"] = o.shuffle_rows ? "random" : "lattice";
   j["sort_interval"] = o.sort_interval;
+  j["repeats"] = o.repeats;
   // Peak memory of the whole benchmark (the largest bed dominates), and per particle of it.
   const int largest = *std::max_element(o.sizes.begin(), o.sizes.end());
   j["peak_rss_kb"] = peak_rss_kb();
@@ -96,6 +133,7 @@ nlohmann::json bench_to_json(const BenchOptions& o, const std::vector<BenchRun>&
                          {"threads", r.threads},
                          {"steps", r.steps},
                          {"wall_seconds", r.wall_seconds},
+                         {"wall_seconds_runs", r.wall_seconds_runs},
                          {"particle_steps_per_second", r.particle_steps_per_second},
                          {"ns_per_particle_step", r.ns_per_particle_step},
                          {"ns_per_contact", r.ns_per_contact},

@@ -16,13 +16,18 @@ struct BenchOptions {
   double time_step = 1.5e-5;  // s
   bool shuffle_rows = true;   // rows in random order, as random insertion leaves them
   int sort_interval = 10;     // spatial re-sort every this many list builds (0: never)
+  // Timed runs per size and thread count, alternating the thread counts (their order flips
+  // every other repeat): the machine's speed drifts, and a median of runs taken in the same
+  // minutes is steadier than one run.
+  int repeats = 1;
   bool verbose = true;
 };
 
 struct BenchRun {
   int particles = 0, threads = 0;
   long steps = 0;
-  double wall_seconds = 0;
+  double wall_seconds = 0;                // median of wall_seconds_runs
+  std::vector<double> wall_seconds_runs;  // one per repeat, in the order they ran
   double particle_steps_per_second = 0;
   double ns_per_particle_step = 0;
   double ns_per_contact = 0;

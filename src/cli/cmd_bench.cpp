@@ -16,7 +16,14 @@ void register_bench(CLI::App& app) {
       "bench", "Time the engine on dense settled beds of pellets (particle-steps/s)");
   c->add_option("--sizes", o->sizes, "bed sizes (particles)")->capture_default_str();
   c->add_option("--threads", o->threads, "thread counts to time")->capture_default_str();
-  c->add_option("--steps", o->steps, "timed steps per run")->capture_default_str();
+  c->add_option("--steps", o->steps, "timed steps per run")
+      ->check(CLI::Range(1L, 100000000L))
+      ->capture_default_str();
+  c->add_option("--repeats", o->repeats,
+                "timed runs per size and thread count, thread counts alternated; the median "
+                "is reported")
+      ->check(CLI::Range(1, 100))
+      ->capture_default_str();
   c->add_option("--settle-time", o->settle_time, "settling before timing (s)")
       ->capture_default_str();
   c->add_option("--sort-interval", o->sort_interval,
