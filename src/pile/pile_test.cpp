@@ -47,19 +47,25 @@ Motion motion(const World& w, double base_z, double rest_speed) {
   return m;
 }
 
+// The phase loop's test of a target time: reached half a step early, so that rounding in
+// t += dt cannot push an event one step late.
+bool reached(double time, double target, double dt) {
+  return time >= target - 0.5 * dt;
+}
+
 // Steps from `time` until the first one after which the phase limit or one of the event
-// times is reached, judged as the phase loop judges them (half a step early). Time advances
-// as World's does (t += dt), so the count is exact.
+// times is reached (as the phase loop judges them). Time advances as World's does
+// (t += dt), so the count is exact.
 long steps_to_next_event(double time, double dt, double t0, double limit,
                          std::initializer_list<double> events) {
   constexpr long kMaxSteps = 1L << 20;
   long k = 0;
-  bool reached = false;
-  while (!reached && k < kMaxSteps) {
+  bool any = false;
+  while (!any && k < kMaxSteps) {
     time += dt;
     ++k;
-    reached = time - t0 >= limit - 0.5 * dt;
-    for (double e : events) reached = reached || time >= e - 0.5 * dt;
+    any = reached(time - t0, limit, dt);
+    for (double e : events) any = any || reached(time, e, dt);
   }
   return k;
 }
@@ -86,16 +92,16 @@ class ProtocolRunner {
     double rest_since = -1.0;
     bool finished = false;
     while (!finished) {
-      if (w_.time() - t0 >= limit - 0.5 * w_.dt()) break;
+      if (reached(w_.time() - t0, limit, w_.dt())) break;
       // The steps up to the next event in one call, which lets the engine fuse them.
       w_.run(steps_to_next_event(w_.time(), w_.dt(), t0, limit,
                                  {next_frame, next_check, o_.progress ? next_progress : INFINITY}));
-      if (w_.time() >= next_frame - 0.5 * w_.dt()) {
+      if (reached(w_.time(), next_frame, w_.dt())) {
         if (o_.frame) o_.frame(w_, name);
         next_frame_ = next_frame = next_frame + s_.output.vtk_interval;
       }
-      const bool check = w_.time() >= next_check - 0.5 * w_.dt();
-      const bool report = o_.progress && w_.time() >= next_progress - 0.5 * w_.dt();
+      const bool check = reached(w_.time(), next_check, w_.dt());
+      const bool report = o_.progress && reached(w_.time(), next_progress, w_.dt());
       if (!check && !report) continue;
       const Motion m = motion(w_, base_z, s_.protocol.rest_speed);
       if (check) {
@@ -109,7 +115,7 @@ class ProtocolRunner {
             rest_since = -1.0;
           } else {
             if (rest_since < 0) rest_since = w_.time();
-            if (w_.time() - rest_since >= s_.protocol.rest_hold - 0.5 * w_.dt()) {
+            if (reached(w_.time() - rest_since, s_.protocol.rest_hold, w_.dt())) {
               finished = true;
               rep.at_rest = true;
             }
