@@ -1,7 +1,8 @@
-// Force computation: particle-particle contacts over the half neighbour list into
-// per-thread buffers (summed in thread order, so results are identical for a given thread
-// count), then particle-wall contacts, then gravity.
+// Force computation: particle-particle contacts over the half neighbour list, then
+// particle-wall contacts, then gravity, summed per particle in one order for any number of
+// threads (see RowPartition), so results do not depend on the thread count.
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "dem/contact/contact_batch.hpp"
@@ -11,30 +12,55 @@
 
 namespace repose {
 
-// Runs inside the parallel region of compute_forces, on every thread: thread t takes the
-// rows particle_split_[t] .. [t+1] and writes into its own force and torque buffers.
-// Three stages per batch of contacts: a branch-free filter collects the touching pairs of
-// the list, their data is gathered into a ContactBatch and evaluated in one vectorised
-// loop, then forces, torques and history are scattered back in list order.
+namespace {
+// What the gather reads, as restrict pointers: the stores into the batch cannot alias
+// them, which lets the compiler keep the arrays' addresses in registers.
+struct PairInputs {
+  const Vec3* __restrict x;
+  const Vec3* __restrict v;
+  const Vec3* __restrict w;
+  const double* __restrict radius;
+  const double* __restrict inv_mass;
+  const double* __restrict inv_roll;
+  const int* __restrict material;
+  const PairParams* __restrict pair;
+  int nmat;
+  PairInputs(const Particles& p, const std::vector<PairParams>& params, int materials)
+      : x(p.position.data()),
+        v(p.velocity.data()),
+        w(p.omega.data()),
+        radius(p.radius.data()),
+        inv_mass(p.inv_mass.data()),
+        inv_roll(p.inv_roll_inertia.data()),
+        material(p.material.data()),
+        pair(params.data()),
+        nmat(materials) {}
+};
+// The data of pair (i, j) into lane m: one expression for a pair evaluated by its row's owner
+// and as a ghost, so that both get the same bits.
+[[gnu::always_inline]] inline void gather_pair(ContactBatch& b, int m, const PairInputs& in, int i,
+                                               int j, const ContactHistory& h) {
+  b.set_pair(m, in.x[j] - in.x[i], in.v[i] - in.v[j], in.w[i], in.w[j], in.radius[i], in.radius[j],
+             in.inv_mass[i] + in.inv_mass[j], in.inv_roll[i] + in.inv_roll[j]);
+  b.set_params(m, in.pair[in.material[i] * in.nmat + in.material[j]]);
+  b.set_history(m, h);
+}
+}  // namespace
+
+// Runs inside the parallel region of compute_forces. Three stages per batch of contacts: a
+// branch-free filter collects the touching pairs of the list, their data is gathered into a
+// ContactBatch and evaluated in one vectorised loop, then forces, torques and history are
+// scattered back in list order.
 void World::compute_pair_forces(int t, ThreadTotals& acc) {
-  const Particles& p = particles_;
-  // Local restrict pointers: the stores below cannot alias the inputs, which lets the
-  // compiler keep the arrays' addresses in registers.
-  const Vec3* __restrict x = p.position.data();
-  const Vec3* __restrict v = p.velocity.data();
-  const Vec3* __restrict w = p.omega.data();
-  const double* __restrict radius = p.radius.data();
-  const double* __restrict inv_mass = p.inv_mass.data();
-  const double* __restrict inv_roll = p.inv_roll_inertia.data();
-  const int* __restrict material = p.material.data();
+  const PairInputs in(particles_, pair_params_, materials_.size());
+  const Vec3* __restrict x = in.x;
+  const double* __restrict radius = in.radius;
   const int* __restrict offset = neighbours_.offsets();
   const int* __restrict partner = neighbours_.partners();
   ContactHistory* __restrict history = neighbours_.histories();
   std::uint8_t* __restrict touching = neighbours_.touching();
-  const PairParams* __restrict pair = pair_params_.data();
-  const int nmat = materials_.size();
-  Vec3* __restrict F = force_buffers_[t].data();
-  Vec3* __restrict T = torque_buffers_[t].data();
+  Vec3* __restrict F = force_sum_.data();
+  Vec3* __restrict T = torque_sum_.data();
   long contacts = 0;
   double max_ratio = 0.0;
 
@@ -52,18 +78,15 @@ void World::compute_pair_forces(int t, ThreadTotals& acc) {
     Fi = Ti = Vec3{};
   };
 
-  // Rows split so that each thread gets the same work (split_particles; a settled pile has
-  // its contacts at the bottom, where the low indices often are).
-  const int row_hi = particle_split_[t + 1];
-  int i = particle_split_[t];
-  int last_partner = row_hi - 1;
-  int k = i < row_hi ? offset[i] : 0;
-  while (i < row_hi) {
+  const int row_end = partition_.end(t);
+  int i = partition_.begin(t);
+  int k = i < row_end ? offset[i] : 0;
+  while (i < row_end) {
     // Filter: the next touching pairs, up to a batch (no unpredictable branch: every pair
     // takes the next free lane, which only a touching pair keeps). A pair that has just
     // opened forgets its history (once, not every step while it stays open).
     int lanes = 0;
-    for (; i < row_hi && lanes < kBatch; ++i, k = offset[i]) {
+    for (; i < row_end && lanes < kBatch; ++i, k = offset[i]) {
       const Vec3 xi = x[i];
       const double Ri = radius[i];
       const int k_end = offset[i + 1];
@@ -81,15 +104,10 @@ void World::compute_pair_forces(int t, ThreadTotals& acc) {
     }
     if (lanes == 0) continue;
 
-    // Gather.
     for (int m = 0; m < lanes; ++m) {
-      const int kk = lane_pair[m], ii = lane_row[m], j = partner[kk];
-      b.set_pair(m, x[j] - x[ii], v[ii] - v[j], w[ii], w[j], radius[ii], radius[j],
-                 inv_mass[ii] + inv_mass[j], inv_roll[ii] + inv_roll[j]);
-      b.set_params(m, pair[material[ii] * nmat + material[j]]);
-      b.set_history(m, history[kk]);
+      const int kk = lane_pair[m];
+      gather_pair(b, m, in, lane_row[m], partner[kk], history[kk]);
     }
-
     evaluate_contact_batch(settings_.contact.rolling, b, lanes, settings_.contact, dt_);
 
     // Scatter, in list order: the same sums in the same order as one contact at a time.
@@ -102,10 +120,11 @@ void World::compute_pair_forces(int t, ThreadTotals& acc) {
       history[kk] = b.history(m);
       const Vec3 f = b.force_i(m);
       Fi += f;
-      F[j] -= f;
       Ti += b.torque_i(m);
-      T[j] += b.torque_j(m);
-      last_partner = std::max(last_partner, j);
+      if (j < row_end) {  // else a ghost pair of j's owner
+        F[j] -= f;
+        T[j] += b.torque_j(m);
+      }
       // The largest overlap ratio, divided only when it grows (rare after the first steps).
       const double Rmin = std::min(b.Ri[m], b.Rj[m]);
       if (b.overlap[m] > max_ratio * Rmin) max_ratio = b.overlap[m] / Rmin;
@@ -113,19 +132,58 @@ void World::compute_pair_forces(int t, ThreadTotals& acc) {
     contacts += lanes;
   }
   flush_row();
-  buffer_end_[t] = last_partner + 1;
   acc.contacts += contacts;
   acc.max_overlap_ratio = std::max(acc.max_overlap_ratio, max_ratio);
 }
 
+// Runs inside the parallel region of compute_forces, first: the pairs that lower threads list
+// with thread t's particles, evaluated again for the force on those particles (in list
+// order, which is ascending row order). The history comes from the copy the owner left in
+// the last pass; for a touching pair it is the one the owner uses now, since a pair's
+// history is cleared when it opens and only then.
+void World::compute_ghost_pairs(int t) {
+  const std::vector<GhostPair>& ghosts = partition_.ghosts(t);
+  const PairInputs in(particles_, pair_params_, materials_.size());
+  const Vec3* __restrict x = in.x;
+  const double* __restrict radius = in.radius;
+  const int* __restrict partner = neighbours_.partners();
+  const ContactHistory* __restrict history = ghost_history_[2 * t + ghost_parity_].data();
+  Vec3* __restrict F = force_sum_.data();
+  Vec3* __restrict T = torque_sum_.data();
+  constexpr int kBatch = ContactBatch::kSize;
+  ContactBatch b;
+  int lane_ghost[kBatch];
+  const int count = static_cast<int>(ghosts.size());
+  for (int g = 0; g < count;) {
+    int lanes = 0;
+    for (; g < count && lanes < kBatch; ++g) {
+      const int i = ghosts[g].row, j = partner[ghosts[g].pair];
+      const double rsum = radius[i] + radius[j];
+      lane_ghost[lanes] = g;
+      lanes += norm2(x[j] - x[i]) < rsum * rsum;
+    }
+    for (int m = 0; m < lanes; ++m) {
+      const GhostPair& gp = ghosts[lane_ghost[m]];
+      gather_pair(b, m, in, gp.row, partner[gp.pair], history[lane_ghost[m]]);
+    }
+    evaluate_contact_batch(settings_.contact.rolling, b, lanes, settings_.contact, dt_);
+    for (int m = 0; m < lanes; ++m) {
+      const int j = partner[ghosts[lane_ghost[m]].pair];
+      F[j] -= b.force_i(m);
+      T[j] += b.torque_j(m);
+    }
+  }
+}
+
 // Runs inside the parallel region of compute_forces, on every thread: thread t takes the
-// wall's candidates among its own particle rows and adds into its own buffers (no barrier
-// needed between walls, and the sum of the buffers stays in thread order). The geometry gives each
-// touching contact its normal and overlap; the contacts are then evaluated in batches.
+// wall's candidates among its own particle rows, after all their pair forces (so each
+// particle's sum keeps one order), and needs no barrier between walls. The geometry gives
+// each touching contact its normal and overlap; the contacts are then evaluated in batches.
 void World::compute_wall_forces(int w, int t, ThreadTotals& acc) {
   const Particles& p = particles_;
-  Vec3* __restrict F = force_buffers_[t].data();
-  Vec3* __restrict T = torque_buffers_[t].data();
+  Vec3* __restrict F = force_sum_.data();
+  Vec3* __restrict T = torque_sum_.data();
+  Vec3* __restrict block_force = wall_block_force_.data() + w * wall_blocks();
   Wall& wall = walls_[w];
   WallCandidates& wl = wall_lists_[w];
   const Vec3 disp = wall.displacement;
@@ -133,7 +191,6 @@ void World::compute_wall_forces(int w, int t, ThreadTotals& acc) {
   if (auto* m = std::get_if<std::shared_ptr<const TriangleMesh>>(&wall.geometry)) mesh = m->get();
 
   double max_ratio = 0.0;
-  Vec3 wall_force;
   long contacts = 0;
   std::vector<MeshHit> hits;
   WallContactBatch b;
@@ -149,7 +206,7 @@ void World::compute_wall_forces(int w, int t, ThreadTotals& acc) {
       const Vec3 f = b.force_i(m);
       F[i] += f;
       T[i] += b.torque_i(m);
-      wall_force -= f;
+      block_force[i / RowPartition::kAlign] -= f;
       *lane_history[m] = b.history(m);
     }
     contacts += lanes;
@@ -169,8 +226,8 @@ void World::compute_wall_forces(int w, int t, ThreadTotals& acc) {
   };
   // Candidates are in ascending particle order.
   const auto first = wl.particle.begin();
-  const int k_lo = std::lower_bound(first, wl.particle.end(), particle_split_[t]) - first;
-  const int k_hi = std::lower_bound(first, wl.particle.end(), particle_split_[t + 1]) - first;
+  const int k_lo = std::lower_bound(first, wl.particle.end(), partition_.begin(t)) - first;
+  const int k_hi = std::lower_bound(first, wl.particle.end(), partition_.end(t)) - first;
   for (int k = k_lo; k < k_hi; ++k) {
     const int i = wl.particle[k];
     const double R = p.radius[i];
@@ -222,69 +279,94 @@ void World::compute_wall_forces(int w, int t, ThreadTotals& acc) {
     }
   }
   if (lanes > 0) flush();
-  acc.wall_force[w] += wall_force;
   acc.wall_contacts += contacts;
   acc.max_overlap_ratio = std::max(acc.max_overlap_ratio, max_ratio);
 }
 
-// One parallel region per step for all contact work: pair and wall contacts into per-thread
-// buffers, one barrier, then the ordered sum of the buffers plus gravity, fused with the
-// closing half kick of the step when kick_h > 0 (two synchronisations per force pass).
-// Each thread sums its own rows; buffer b can only hold forces on rows in
-// [particle_split_[b], buffer_end_[b]), and only those are read (adding a buffer's zeros
-// would change no bit: the running sum starts at +0 or a non-zero value). With drift_next,
-// each block of rows is then drifted for the next step while it is still in the cache.
-void World::compute_forces(double kick_h, bool drift_next) {
-  if (static_cast<int>(thread_totals_.size()) != threads_) thread_totals_.resize(threads_);
-  if (drift_next) thread_drift_.assign(threads_, DriftTally{});
+void World::finish_rows(int begin, int end, int t, double kick_h, bool drift_next) {
   Particles& p = particles_;
   const Vec3 g = settings_.gravity;
-  for (auto& acc : thread_totals_) acc.reset(wall_count());
+  constexpr int kBlock = 256;  // rows summed, then drifted, while in the first-level cache
+  for (int i0 = begin; i0 < end; i0 += kBlock) {
+    const int i1 = std::min(i0 + kBlock, end);
+    for (int i = i0; i < i1; ++i) {
+      Vec3 f = p.frozen[i] ? Vec3{} : g * p.mass[i];
+      f += force_sum_[i];
+      p.force[i] = f;
+      Vec3 tq;  // +0 plus the sum, as before: a sum of -0 gives +0
+      tq += torque_sum_[i];
+      p.torque[i] = tq;
+      // Zeroed here, where the row is in the cache anyway: the sums are zero at the start
+      // of every force pass without a pass of their own.
+      force_sum_[i] = torque_sum_[i] = Vec3{};
+      if (kick_h > 0.0) {  // (E24) second half kick; frozen rows have zero inverse mass
+        p.velocity[i] += f * (kick_h * p.inv_mass[i]);
+        p.omega[i] += tq * (kick_h * p.inv_inertia[i]);
+      }
+    }
+    if (drift_next) drift_rows(i0, i1, thread_drift_[t]);
+  }
+}
+
+// One parallel region per step for all contact work, with one barrier. Thread t:
+//   1. adds its ghost pairs, then evaluates its own rows, then leaves the history of the
+//      pairs that are ghosts of higher threads for their next pass, then its wall contacts;
+//   2. sums the forces plus gravity, with the closing half kick (kick_h > 0) and with
+//      drift_next the next step's opening half, for the rows no other thread reads;
+//   3. barrier (every thread has read the others' rows); 2. for the rest of its rows.
+// Each particle's force is thus summed in ascending row order, then its own row, then its
+// walls: the same order for any number of threads and any split.
+void World::compute_forces(double kick_h, bool drift_next) {
+  if (static_cast<int>(thread_totals_.size()) != threads_) thread_totals_.resize(threads_);
+  if (static_cast<int>(thread_busy_.size()) != threads_) thread_busy_.assign(threads_, {});
+  if (drift_next) thread_drift_.assign(threads_, DriftTally{});
+  const std::size_t blocks = wall_count() * static_cast<std::size_t>(wall_blocks());
+  if (wall_block_force_.size() != blocks) wall_block_force_.assign(blocks, Vec3{});
+  for (auto& acc : thread_totals_) acc.reset();
 #pragma omp parallel num_threads(threads_)
   {
+    using Clock = std::chrono::steady_clock;
     const int t = thread_id();
     ThreadTotals& acc = thread_totals_[t];
+    const RowPartition& part = partition_;
+    auto start = Clock::now();
+    compute_ghost_pairs(t);
     compute_pair_forces(t, acc);
+    copy_ghost_history(t);
     for (int w = 0; w < wall_count(); ++w) compute_wall_forces(w, t, acc);
+    finish_rows(part.free_begin(t), part.free_end(t), t, kick_h, drift_next);
+    double busy = std::chrono::duration<double>(Clock::now() - start).count();
+    if (threads_ > 1) {
 #pragma omp barrier
-    constexpr int kBlock = 256;  // rows summed, then drifted, while in the first-level cache
-    for (int i0 = particle_split_[t]; i0 < particle_split_[t + 1]; i0 += kBlock) {
-      const int i1 = std::min(i0 + kBlock, particle_split_[t + 1]);
-      for (int i = i0; i < i1; ++i) {
-        Vec3 f = p.frozen[i] ? Vec3{} : g * p.mass[i];
-        Vec3 tq;
-        for (int b = 0; b <= t; ++b) {
-          if (i >= buffer_end_[b]) continue;
-          f += force_buffers_[b][i];
-          tq += torque_buffers_[b][i];
-          // Zeroed here, where the row is in the cache anyway: the buffers are zero at the
-          // start of every force pass without a pass of their own.
-          force_buffers_[b][i] = Vec3{};
-          torque_buffers_[b][i] = Vec3{};
-        }
-        p.force[i] = f;
-        p.torque[i] = tq;
-        if (kick_h > 0.0) {  // (E24) second half kick; frozen rows have zero inverse mass
-          p.velocity[i] += f * (kick_h * p.inv_mass[i]);
-          p.omega[i] += tq * (kick_h * p.inv_inertia[i]);
-        }
-      }
-      if (drift_next) drift_rows(i0, i1, thread_drift_[t]);
+      start = Clock::now();
+      finish_rows(part.begin(t), part.free_begin(t), t, kick_h, drift_next);
+      finish_rows(part.free_end(t), part.end(t), t, kick_h, drift_next);
+      busy += std::chrono::duration<double>(Clock::now() - start).count();
     }
+    thread_busy_[t].seconds += busy;
   }
+  ghost_parity_ = 1 - ghost_parity_;
   if (drift_next) {
     collect_drift();
     drifted_ = true;
   }
   stats_ = StepStats{};
-  for (auto& w : walls_) w.contact_force = {};
-  for (const auto& acc : thread_totals_) {  // thread order: deterministic
+  for (const auto& acc : thread_totals_) {  // integer sums and maxima: any order
     contact_evaluations_ += acc.contacts + acc.wall_contacts;
     stats_.contacts += acc.contacts;
     stats_.wall_contacts += acc.wall_contacts;
     stats_.max_overlap_ratio = std::max(stats_.max_overlap_ratio, acc.max_overlap_ratio);
-    for (int w = 0; w < wall_count(); ++w) walls_[w].contact_force += acc.wall_force[w];
   }
+  for (int w = 0; w < wall_count(); ++w) {
+    Vec3 total;
+    Vec3* block = wall_block_force_.data() + w * static_cast<std::size_t>(wall_blocks());
+    for (int k = 0; k < wall_blocks(); ++k) {
+      total += block[k];
+      block[k] = Vec3{};
+    }
+    walls_[w].contact_force = total;
+  }
+  rebalance_threads();
 }
 
 }  // namespace repose

@@ -44,6 +44,7 @@ class NeighbourList {
   const int* offsets() const { return offset_.data(); }
   const int* partners() const { return partner_.data(); }
   ContactHistory* histories() { return history_.data(); }
+  const ContactHistory* histories() const { return history_.data(); }
   // 1 while the pair touches: an open pair's history is cleared once, not every step.
   std::uint8_t* touching() { return touching_.data(); }
   const std::uint8_t* touching() const { return touching_.data(); }

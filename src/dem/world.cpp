@@ -24,11 +24,22 @@ void World::set_threads(int threads) {
     throw InputError("key 'threads' = " + std::to_string(threads) +
                      " is out of range; allowed [1, 1024]");
   threads_ = settings_.threads = threads;
-  if (prepared_) {
-    split_particles();
-    force_buffers_.assign(threads_, std::vector<Vec3>(particles_.size()));
-    torque_buffers_.assign(threads_, std::vector<Vec3>(particles_.size()));
+  std::vector<double> shares;
+  if (static_cast<int>(settings_.thread_shares.size()) == threads_) {
+    shares = settings_.thread_shares;
+    double sum = 0.0;
+    for (double s : shares) {
+      if (!(s > 0.0) || !std::isfinite(s))
+        throw InputError("key 'thread_shares' has " + std::to_string(s) +
+                         "; allowed: one share in (0, inf) per thread");
+      sum += s;
+    }
+    for (double& s : shares) s /= sum;
   }
+  partition_.set_shares(std::move(shares));
+  thread_busy_.assign(threads_, ThreadBusy{});
+  passes_since_balance_ = 0;
+  if (prepared_) split_particles();
 }
 
 int World::add_wall(Wall w) {
@@ -43,7 +54,7 @@ int World::add_wall(Wall w) {
 void World::remove_wall(int i) {
   walls_.erase(walls_.begin() + i);
   wall_lists_.erase(wall_lists_.begin() + i);
-  for (auto& acc : thread_totals_) acc.reset(wall_count());
+  wall_block_force_.clear();  // resized for the new wall count
 }
 
 void World::freeze_particle(int i) {
@@ -106,8 +117,8 @@ void World::prepare() {
   double rmax = 0;
   for (double r : particles_.radius) rmax = std::max(rmax, r);
   neighbours_.set_skin(settings_.skin > 0.0 ? settings_.skin : 0.4 * rmax);
-  force_buffers_.assign(threads_, std::vector<Vec3>(n));
-  torque_buffers_.assign(threads_, std::vector<Vec3>(n));
+  force_sum_.assign(n, Vec3{});
+  torque_sum_.assign(n, Vec3{});
   // Lists are rebuilt, not reset: contacts of particles that were already there (appended
   // particles keep the indices of the old ones) keep their history.
   prepared_ = true;
@@ -153,30 +164,56 @@ void World::split_particles() {
   // gathered, evaluated and scattered, a wall candidate feature is located and evaluated
   // when it touches, and each particle is drifted and summed. The touching weight was
   // measured on a resting pile; the wall and particle weights are estimates from per-stage
-  // timers (5 / 5 / 3 instead of 3 / 4 / 2 measured no better).
+  // timers. The thread shares then correct for what the weights miss (balance_threads).
   constexpr long kTouchingWeight = 3, kWallFeatureWeight = 4, kParticleWeight = 2;
   const int n = particles_.size();
   const std::uint8_t* touching = std::as_const(neighbours_).touching();
-  std::vector<long> work(n + 1, 0);
-  for (int i = 0; i < n; ++i) {
-    long w = kParticleWeight;
+  std::vector<long> work(n, kParticleWeight);
+  for (int i = 0; i < n; ++i)
     for (int k = neighbours_.row_begin(i); k < neighbours_.row_end(i); ++k)
-      w += 1 + kTouchingWeight * touching[k];
-    work[i + 1] = w;
-  }
+      work[i] += 1 + kTouchingWeight * touching[k];
   for (const WallCandidates& wl : wall_lists_)
     for (std::size_t c = 0; c < wl.particle.size(); ++c)
-      work[wl.particle[c] + 1] += kWallFeatureWeight * (wl.offset[c + 1] - wl.offset[c]);
-  for (int i = 0; i < n; ++i) work[i + 1] += work[i];
-  particle_split_.assign(threads_ + 1, n);
-  particle_split_[0] = 0;
-  int i = 0;
-  for (int t = 1; t < threads_; ++t) {
-    const long target = work[n] * t / threads_;
-    while (i < n && work[i] < target) ++i;
-    particle_split_[t] = i;
+      work[wl.particle[c]] += kWallFeatureWeight * (wl.offset[c + 1] - wl.offset[c]);
+  partition_.assign(std::move(work), threads_, neighbours_);
+  fill_ghost_history();
+}
+
+void World::fill_ghost_history() {
+  ghost_history_.resize(2 * threads_);
+  const ContactHistory* history = std::as_const(neighbours_).histories();
+  for (int t = 0; t < threads_; ++t) {
+    const std::vector<GhostPair>& ghosts = partition_.ghosts(t);
+    for (int c = 0; c < 2; ++c) ghost_history_[2 * t + c].resize(ghosts.size());
+    std::vector<ContactHistory>& next = ghost_history_[2 * t + ghost_parity_];
+    for (std::size_t g = 0; g < ghosts.size(); ++g) next[g] = history[ghosts[g].pair];
   }
-  buffer_end_.assign(threads_, n);
+}
+
+void World::copy_ghost_history(int t) {
+  const ContactHistory* history = std::as_const(neighbours_).histories();
+  const int write = 1 - ghost_parity_;
+  for (int u = t + 1; u < threads_; ++u) {
+    const std::vector<GhostPair>& ghosts = partition_.ghosts(u);
+    auto by_row = [](const GhostPair& g, int row) { return g.row < row; };
+    const auto first = std::lower_bound(ghosts.begin(), ghosts.end(), partition_.begin(t), by_row);
+    const auto last = std::lower_bound(first, ghosts.end(), partition_.end(t), by_row);
+    std::vector<ContactHistory>& copy = ghost_history_[2 * u + write];
+    for (auto g = first; g != last; ++g) copy[g - ghosts.begin()] = history[g->pair];
+  }
+}
+
+void World::rebalance_threads() {
+  // A window of 100 force passes: long enough for the clock to be accurate, short enough
+  // to follow a virtual CPU that slows down for a few seconds.
+  constexpr int kBalanceWindow = 100;
+  if (threads_ < 2 || !settings_.balance_threads || ++passes_since_balance_ < kBalanceWindow)
+    return;
+  std::vector<double> busy(threads_);
+  for (int t = 0; t < threads_; ++t) busy[t] = std::exchange(thread_busy_[t].seconds, 0.0);
+  passes_since_balance_ = 0;
+  partition_.rebalance(busy, neighbours_);
+  fill_ghost_history();
 }
 
 void World::report_bad_particle(int bad) const {
@@ -242,16 +279,14 @@ void World::collect_drift() {
 }
 
 void World::advance(bool drift_next) {
-  if (!prepared_ ||
-      static_cast<int>(force_buffers_.empty() ? 0 : force_buffers_[0].size()) != particles_.size())
-    prepare();
+  if (!prepared_ || static_cast<int>(force_sum_.size()) != particles_.size()) prepare();
   if (!drifted_) {
     // Each thread drifts the rows it owns (split_particles), the same rows it sums.
     thread_drift_.assign(threads_, DriftTally{});
 #pragma omp parallel num_threads(threads_)
     {
       const int t = thread_id();
-      drift_rows(particle_split_[t], particle_split_[t + 1], thread_drift_[t]);
+      drift_rows(partition_.begin(t), partition_.end(t), thread_drift_[t]);
     }
     collect_drift();
   }
@@ -271,12 +306,11 @@ std::size_t World::memory_bytes() const {
                   bytes(p.torque) + bytes(p.radius) + bytes(p.mass) + bytes(p.inv_mass) +
                   bytes(p.inv_inertia) + bytes(p.inv_roll_inertia) + bytes(p.material) +
                   bytes(p.frozen) + bytes(p.id);
-  b += neighbours_.memory_bytes() + bytes(pair_params_) + bytes(particle_split_) +
-       bytes(buffer_end_);
+  b += neighbours_.memory_bytes() + bytes(pair_params_) + bytes(force_sum_) + bytes(torque_sum_) +
+       bytes(wall_block_force_);
+  for (int t = 0; t < partition_.threads(); ++t) b += bytes(partition_.ghosts(t));
   for (const auto& wl : wall_lists_)
     b += bytes(wl.particle) + bytes(wl.offset) + bytes(wl.feature) + bytes(wl.history);
-  for (const auto& f : force_buffers_) b += bytes(f);
-  for (const auto& t : torque_buffers_) b += bytes(t);
   return b;
 }
 

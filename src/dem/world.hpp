@@ -11,6 +11,7 @@
 #include "dem/material.hpp"
 #include "dem/neighbours.hpp"
 #include "dem/particles.hpp"
+#include "dem/row_partition.hpp"
 #include "dem/timestep.hpp"
 #include "dem/walls/wall.hpp"
 
@@ -30,6 +31,10 @@ struct WorldSettings {
   // Reorder the particle arrays by space every this many neighbour-list builds (0: never).
   // Rows then move: use Particles::id to follow a particle.
   int sort_interval = 0;
+  // Threads' shares of the work to start from (empty: equal), and whether the split then
+  // follows their measured speed. Neither changes a bit of the results (RowPartition).
+  std::vector<double> thread_shares;
+  bool balance_threads = true;
 };
 
 // Particle-wall candidate list of one wall: for each candidate particle, a run of
@@ -69,9 +74,18 @@ class World {
   int wall_count() const { return static_cast<int>(walls_.size()); }
 
   // Changes the number of OpenMP threads; the state is kept. Results are bit-identical for
-  // a given thread count, not across counts (sums are taken in a different order).
+  // any thread count: every particle's forces are summed in the same order (RowPartition).
   void set_threads(int threads);
   int threads() const { return threads_; }
+  // Sets the threads' shares of the work to start from (normalised; empty: equal) and
+  // whether the split then follows their measured speed. No bit of the results depends on
+  // either: they are for tests and experiments.
+  void set_thread_balance(std::vector<double> shares, bool follow_speed) {
+    settings_.thread_shares = std::move(shares);
+    settings_.balance_threads = follow_speed;
+    set_threads(threads_);
+  }
+  const RowPartition& partition() const { return partition_; }
 
   // Checks the inputs (pairs defined, time step safe), builds the lists and computes the
   // first forces. Called by the first step(); call it early to see errors and warnings.
@@ -121,18 +135,22 @@ class World {
   TimeStepLimits limits_;
   std::vector<std::string> warnings_;
   StepStats stats_;
-  // Per-thread force and torque buffers, summed in thread order (deterministic); zero
-  // between force passes (the sum clears them).
-  std::vector<std::vector<Vec3>> force_buffers_, torque_buffers_;
+  // Contact forces and torques summed per particle, each row by its owner thread; zero
+  // between force passes (the final sum clears them).
+  std::vector<Vec3> force_sum_, torque_sum_;
+  // Force of each wall summed per block of RowPartition::kAlign rows, [wall][block], then
+  // over the blocks in order: a total that does not depend on the split either.
+  std::vector<Vec3> wall_block_force_;
+  int wall_blocks() const {
+    return (particles_.size() + RowPartition::kAlign - 1) / RowPartition::kAlign;
+  }
   // Per-thread tallies of one force computation, summed in thread order.
   struct alignas(64) ThreadTotals {  // one cache line or more per thread
     long contacts = 0, wall_contacts = 0;
     double max_overlap_ratio = 0;
-    std::vector<Vec3> wall_force;
-    void reset(int walls) {
+    void reset() {
       contacts = wall_contacts = 0;
       max_overlap_ratio = 0;
-      wall_force.assign(walls, Vec3{});
     }
   };
   // What the opening half of a step found: the first particle out of the domain or no
@@ -153,14 +171,25 @@ class World {
   // One step; with drift_next, the force pass also does the next step's opening half.
   void advance(bool drift_next);
   std::vector<ThreadTotals> thread_totals_;
-  // Particle rows [split[t], split[t+1]) belong to thread t: their pair-list rows, their wall
+  // Particle rows [begin(t), end(t)) belong to thread t: their pair-list rows, their wall
   // contacts, their drift and their force sum. One owner per row keeps a particle's state
   // in one core's cache; the other core only reads the rows its pairs reach.
-  std::vector<int> particle_split_;
-  // One past the largest row thread t wrote into its buffers in this force pass (pair
-  // partners reach beyond its own rows): the sum reads the other buffers only below it.
-  std::vector<int> buffer_end_;
+  RowPartition partition_;
+  // Thread t's ghost pairs read the history from ghost_history_[2 t + ghost_parity_] while
+  // their owners write the new one into the other copy (no barrier between the two).
+  std::vector<std::vector<ContactHistory>> ghost_history_;
+  int ghost_parity_ = 0;
+  void fill_ghost_history();  // after a new split: the copies the next pass reads
+  // Thread t's part: the history of the ghost pairs it owns, for the next pass.
+  void copy_ghost_history(int t);
+  // Busy seconds of each thread in the force passes since the last rebalance.
+  struct alignas(64) ThreadBusy {
+    double seconds = 0.0;
+  };
+  std::vector<ThreadBusy> thread_busy_;
+  int passes_since_balance_ = 0;
   void split_particles();
+  void rebalance_threads();
 
   const PairParams& params(int mi, int mj) const {
     return pair_params_[mi * materials_.size() + mj];
@@ -174,7 +203,14 @@ class World {
   // Forces and torques of the current state; with kick_h > 0 also the half kick by them,
   // and with drift_next then the next step's opening half (into drift_tally_).
   void compute_forces(double kick_h = 0.0, bool drift_next = false);
-  void compute_pair_forces(int thread, ThreadTotals& acc);
+  // Pairs of thread t's rows: history, and forces on its rows and on partners it owns (the
+  // other partners' owners add theirs as ghost pairs).
+  void compute_pair_forces(int t, ThreadTotals& acc);
+  // Thread t's ghost pairs: their forces on t's particles, from the history copies.
+  void compute_ghost_pairs(int t);
+  // The summed force plus gravity into Particles, the closing half kick, and with
+  // drift_next the next step's opening half, for rows [begin, end) of thread t.
+  void finish_rows(int begin, int end, int t, double kick_h, bool drift_next);
   void compute_wall_forces(int w, int thread, ThreadTotals& acc);
   void report_bad_particle(int i) const;
 };

@@ -1,6 +1,6 @@
-// World behaviour outside the physics: bit-identical results for a given thread count and
-// between run(k) and k calls of step(), the blow-up guards, refusal of unsafe steps and of
-// missing pairs.
+// World behaviour outside the physics: bit-identical results for any thread count and
+// split of the rows, and between run(k) and k calls of step(), the blow-up guards, refusal
+// of unsafe steps and of missing pairs.
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -57,12 +57,58 @@ TEST(World, RunGivesTheSameBitsAsSteppingOneByOne) {
   }
 }
 
-TEST(World, ThreadCountsAgreeClosely) {
-  const auto a = run_demo(1, 1500);
-  const auto b = run_demo(2, 1500);
-  double worst = 0;
-  for (std::size_t i = 0; i < a.size(); ++i) worst = std::max(worst, norm(a[i] - b[i]));
-  EXPECT_LT(worst, 1e-6);  // only summation order differs (chaos grows it later)
+// Everything a later step depends on, and what the runs report.
+void expect_same_state(const World& a, const World& b, const std::string& what) {
+  const Particles &pa = a.particles(), &pb = b.particles();
+  EXPECT_TRUE(bit_identical(pa.position, pb.position)) << what;
+  EXPECT_TRUE(bit_identical(pa.velocity, pb.velocity)) << what;
+  EXPECT_TRUE(bit_identical(pa.omega, pb.omega)) << what;
+  EXPECT_TRUE(bit_identical(pa.force, pb.force)) << what;
+  EXPECT_TRUE(bit_identical(pa.torque, pb.torque)) << what;
+  EXPECT_EQ(a.contact_evaluations(), b.contact_evaluations()) << what;
+  EXPECT_EQ(a.last_stats().max_overlap_ratio, b.last_stats().max_overlap_ratio) << what;
+  for (int w = 0; w < a.wall_count(); ++w) {
+    EXPECT_EQ(a.wall(w).contact_force.x, b.wall(w).contact_force.x) << what << ", wall " << w;
+    EXPECT_EQ(a.wall(w).contact_force.z, b.wall(w).contact_force.z) << what << ", wall " << w;
+  }
+}
+
+World demo_world(int threads) {
+  DemoDropOptions o;
+  o.count = 300;
+  o.threads = threads;
+  return make_demo_drop(o);
+}
+
+TEST(World, AnyThreadCountGivesTheSameBits) {
+  World one = demo_world(1);
+  one.run(3000);
+  ASSERT_GT(one.last_stats().contacts, 100);  // a bed with contacts across the rows
+  ASSERT_GT(one.last_stats().wall_contacts, 10);
+  for (int threads : {2, 3, 5}) {
+    World w = demo_world(threads);
+    w.run(3000);
+    expect_same_state(one, w, std::to_string(threads) + " threads");
+  }
+}
+
+TEST(World, WhereTheRowsAreSplitChangesNoBit) {
+  World one = demo_world(1);
+  one.run(2000);
+  std::vector<int> splits;
+  for (const std::vector<double>& shares : {std::vector<double>{1, 9}, {1, 1}, {8, 2}}) {
+    World w = demo_world(2);
+    w.set_thread_balance(shares, false);
+    w.run(2000);
+    const RowPartition& part = w.partition();
+    splits.push_back(part.end(0));
+    EXPECT_GT(part.ghosts(1).size(), 0u);  // pairs cross the split: ghosts are evaluated
+    expect_same_state(one, w,
+                      "shares " + std::to_string(shares[0]) + ":" + std::to_string(shares[1]));
+  }
+  // The shares moved the split: three different places, in order.
+  EXPECT_LT(splits[0], splits[1]);
+  EXPECT_LT(splits[1], splits[2]);
 }
 
 template <class F>

@@ -1,0 +1,84 @@
+// Row split between threads, ghost pairs and speed balancing (see row_partition.hpp).
+#include "dem/row_partition.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+namespace repose {
+
+void RowPartition::assign(std::vector<long> work, int threads, const NeighbourList& list) {
+  prefix_.assign(work.size() + 1, 0);
+  std::partial_sum(work.begin(), work.end(), prefix_.begin() + 1);
+  if (static_cast<int>(share_.size()) != threads) share_.assign(threads, 1.0 / threads);
+  split(list);
+}
+
+void RowPartition::rebalance(const std::vector<double>& busy_seconds, const NeighbourList& list) {
+  const int nt = threads();
+  if (nt < 2) return;
+  std::vector<double> speed(nt);
+  for (int t = 0; t < nt; ++t) {
+    const long work = prefix_[end(t)] - prefix_[begin(t)];
+    if (work <= 0 || !(busy_seconds[t] > 0.0)) return;  // nothing to judge a speed by
+    speed[t] = static_cast<double>(work) / busy_seconds[t];
+  }
+  const double total = std::accumulate(speed.begin(), speed.end(), 0.0);
+  // Half way to the measured balance each time: one window's timing noise moves the split
+  // by half as much, and a lasting difference is followed within a few windows.
+  double sum = 0.0;
+  for (int t = 0; t < nt; ++t) {
+    share_[t] = std::max(0.5 * share_[t] + 0.5 * speed[t] / total, 0.05 / nt);
+    sum += share_[t];
+  }
+  for (double& s : share_) s /= sum;
+  split(list);
+}
+
+void RowPartition::split(const NeighbourList& list) {
+  const int n = static_cast<int>(prefix_.size()) - 1;
+  const int nt = static_cast<int>(share_.size());
+  begin_.assign(nt + 1, n);
+  begin_[0] = 0;
+  double cumulative = 0.0;
+  int i = 0;
+  for (int t = 1; t < nt; ++t) {
+    cumulative += share_[t - 1];
+    const double target = cumulative * static_cast<double>(prefix_[n]);
+    while (i < n && static_cast<double>(prefix_[i]) < target) ++i;
+    const int aligned = (i + kAlign / 2) / kAlign * kAlign;
+    begin_[t] = std::clamp(aligned, begin_[t - 1], n);
+  }
+
+  // The farthest any row reaches ahead: only rows that near a boundary can list across it.
+  const int* offset = list.offsets();
+  const int* partner = list.partners();
+  int reach = 0;
+  for (int r = 0; r < n; ++r)
+    if (offset[r + 1] > offset[r]) reach = std::max(reach, partner[offset[r + 1] - 1] - r);
+
+  ghosts_.assign(nt, {});
+  free_begin_.assign(nt, 0);
+  free_end_.assign(nt, 0);
+  for (int t = 0; t < nt; ++t) {
+    const int lo = begin(t), hi = end(t);
+    int first_free = lo;
+    if (lo < hi)
+      for (int r = std::max(0, lo - reach); r < lo; ++r)
+        for (int k = offset[r]; k < offset[r + 1] && partner[k] < hi; ++k)
+          if (partner[k] >= lo) {
+            ghosts_[t].push_back({r, k});
+            first_free = std::max(first_free, partner[k] + 1);
+          }
+    free_begin_[t] = first_free;
+    int late = hi;
+    if (t + 1 < nt)
+      for (int r = std::max(lo, hi - reach); r < hi; ++r)
+        if (offset[r + 1] > offset[r] && partner[offset[r + 1] - 1] >= hi) {
+          late = r;
+          break;
+        }
+    free_end_[t] = std::max(late, first_free);
+  }
+}
+
+}  // namespace repose

@@ -1,0 +1,63 @@
+// Which particle rows each thread owns in a force pass, and what it needs to know about the
+// rows of the others, so that every particle's force is summed in one fixed order whatever
+// the split: the results do not depend on the thread count or on where the rows are split.
+//
+// The half neighbour list lists a pair (i, j), i < j, in row i. The owner of row i evaluates
+// it and writes its history; the force on j is added by j's owner. When j belongs to another
+// thread, that thread evaluates the pair again (a ghost pair, as MPI codes evaluate pairs
+// across a domain boundary), from a copy of the history the owner left in the last pass.
+// Each particle thus receives its contributions in ascending row order, then its own row's,
+// as on one thread.
+//
+// Because the split no longer changes any bit, it follows the threads' measured speed: the
+// cores of a virtual machine run at unequal and changing speeds.
+#pragma once
+
+#include <vector>
+
+#include "dem/neighbours.hpp"
+
+namespace repose {
+
+struct GhostPair {
+  int row;   // the listing row, owned by a lower thread
+  int pair;  // its index in the neighbour list
+};
+
+class RowPartition {
+ public:
+  // Boundaries are multiples of this many rows: wall-force partial sums are taken per block
+  // of rows (so they too are split-independent), and no two threads write one cache line of
+  // a Vec3 array (16 x 24 bytes = 6 lines).
+  static constexpr int kAlign = 16;
+
+  // Splits rows by work: `work[i]` is row i's estimated cost; thread t gets the fraction
+  // share(t) of the total. Then finds each thread's ghost pairs in `list`.
+  void assign(std::vector<long> work, int threads, const NeighbourList& list);
+  // Moves the split towards equal busy time: busy_seconds[t] is thread t's time in the force
+  // passes since the last call. Then re-assigns with the same work estimate.
+  void rebalance(const std::vector<double>& busy_seconds, const NeighbourList& list);
+  // Work shares to start from (normalised); empty: equal shares.
+  void set_shares(std::vector<double> shares) { share_ = std::move(shares); }
+
+  int threads() const { return static_cast<int>(begin_.size()) - 1; }
+  int begin(int t) const { return begin_[t]; }
+  int end(int t) const { return begin_[t + 1]; }
+  // Rows [free_begin(t), free_end(t)) are read by no other thread during a force pass, so
+  // they may be moved as soon as their forces are summed. Lower threads' rows list the rows
+  // below free_begin(t); rows from free_end(t) on list partners of higher threads, which
+  // read them in their ghost passes. Those are moved after a barrier.
+  int free_begin(int t) const { return free_begin_[t]; }
+  int free_end(int t) const { return free_end_[t]; }
+  const std::vector<GhostPair>& ghosts(int t) const { return ghosts_[t]; }
+  double share(int t) const { return share_[t]; }
+
+ private:
+  std::vector<long> prefix_;  // prefix sums of the work estimate
+  std::vector<double> share_;
+  std::vector<int> begin_{0, 0}, free_begin_{0}, free_end_{0};
+  std::vector<std::vector<GhostPair>> ghosts_{1};
+  void split(const NeighbourList& list);
+};
+
+}  // namespace repose
