@@ -283,31 +283,6 @@ void World::compute_wall_forces(int w, int t, ThreadTotals& acc) {
   acc.max_overlap_ratio = std::max(acc.max_overlap_ratio, max_ratio);
 }
 
-void World::finish_rows(int begin, int end, int t, double kick_h, bool drift_next) {
-  Particles& p = particles_;
-  const Vec3 g = settings_.gravity;
-  constexpr int kBlock = 256;  // rows summed, then drifted, while in the first-level cache
-  for (int i0 = begin; i0 < end; i0 += kBlock) {
-    const int i1 = std::min(i0 + kBlock, end);
-    for (int i = i0; i < i1; ++i) {
-      Vec3 f = p.frozen[i] ? Vec3{} : g * p.mass[i];
-      f += force_sum_[i];
-      p.force[i] = f;
-      Vec3 tq;  // +0 plus the sum, as before: a sum of -0 gives +0
-      tq += torque_sum_[i];
-      p.torque[i] = tq;
-      // Zeroed here, where the row is in the cache anyway: the sums are zero at the start
-      // of every force pass without a pass of their own.
-      force_sum_[i] = torque_sum_[i] = Vec3{};
-      if (kick_h > 0.0) {  // (E24) second half kick; frozen rows have zero inverse mass
-        p.velocity[i] += f * (kick_h * p.inv_mass[i]);
-        p.omega[i] += tq * (kick_h * p.inv_inertia[i]);
-      }
-    }
-    if (drift_next) drift_rows(i0, i1, thread_drift_[t]);
-  }
-}
-
 // One parallel region per step for all contact work, with one barrier. Thread t:
 //   1. adds its ghost pairs, then evaluates its own rows, then leaves the history of the
 //      pairs that are ghosts of higher threads for their next pass, then its wall contacts;

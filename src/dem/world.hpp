@@ -159,8 +159,13 @@ class World {
     int bad = std::numeric_limits<int>::max();
     double max_d2 = 0.0;
   };
-  // Half kick and drift (E24) of rows [begin, end), with the blow-up guard and the
-  // displacement check. Frozen particles have zero inverse mass and stay put.
+  // Rows [begin, end) in one pass: with kSum the summed contact forces plus gravity into
+  // Particles; with kKick the closing half kick by kick_h; with kDrift the opening half kick
+  // and drift (E24), with the blow-up guard and the displacement check (into d). Frozen
+  // particles have zero inverse mass and stay put.
+  template <bool kSum, bool kKick, bool kDrift>
+  void integrate_rows(int begin, int end, double kick_h, DriftTally& d);
+  // The opening half kick and drift of rows [begin, end).
   void drift_rows(int begin, int end, DriftTally& d);
   void collect_drift();  // thread_drift_ into drift_tally_
   // The opening half of the next step was already done by the last force pass.
