@@ -288,7 +288,7 @@ void World::compute_wall_forces(int w, int t, ThreadTotals& acc) {
 //      pairs that are ghosts of higher threads for their next pass, then its wall contacts;
 //   2. sums the forces plus gravity, with the closing half kick (kick_h > 0) and with
 //      drift_next the next step's opening half, for the rows no other thread reads;
-//   3. barrier (every thread has read the others' rows); 2. for the rest of its rows.
+//   3. barrier (every thread has read the others' rows); 2. for its shared rows.
 // Each particle's force is thus summed in ascending row order, then its own row, then its
 // walls: the same order for any number of threads and any split.
 void World::compute_forces(double kick_h, bool drift_next) {
@@ -309,13 +309,18 @@ void World::compute_forces(double kick_h, bool drift_next) {
     compute_pair_forces(t, acc);
     copy_ghost_history(t);
     for (int w = 0; w < wall_count(); ++w) compute_wall_forces(w, t, acc);
-    finish_rows(part.free_begin(t), part.free_end(t), t, kick_h, drift_next);
+    const auto& shared = part.shared_runs(t);
+    int row = part.begin(t);
+    for (const auto& [first, last] : shared) {  // the rows between the shared runs
+      finish_rows(row, first, t, kick_h, drift_next);
+      row = last;
+    }
+    finish_rows(row, part.end(t), t, kick_h, drift_next);
     double busy = std::chrono::duration<double>(Clock::now() - start).count();
     if (threads_ > 1) {
 #pragma omp barrier
       start = Clock::now();
-      finish_rows(part.begin(t), part.free_begin(t), t, kick_h, drift_next);
-      finish_rows(part.free_end(t), part.end(t), t, kick_h, drift_next);
+      for (const auto& [first, last] : shared) finish_rows(first, last, t, kick_h, drift_next);
       busy += std::chrono::duration<double>(Clock::now() - start).count();
     }
     thread_busy_[t].seconds += busy;

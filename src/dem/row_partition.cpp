@@ -2,6 +2,7 @@
 #include "dem/row_partition.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <numeric>
 
 namespace repose {
@@ -57,28 +58,27 @@ void RowPartition::split(const NeighbourList& list) {
     if (offset[r + 1] > offset[r]) reach = std::max(reach, partner[offset[r + 1] - 1] - r);
 
   ghosts_.assign(nt, {});
-  free_begin_.assign(nt, 0);
-  free_end_.assign(nt, 0);
-  for (int t = 0; t < nt; ++t) {
+  std::vector<std::uint8_t> shared(n, 0);
+  for (int t = 1; t < nt; ++t) {
     const int lo = begin(t), hi = end(t);
-    int first_free = lo;
-    if (lo < hi)
-      for (int r = std::max(0, lo - reach); r < lo; ++r)
-        for (int k = offset[r]; k < offset[r + 1] && partner[k] < hi; ++k)
-          if (partner[k] >= lo) {
-            ghosts_[t].push_back({r, k});
-            first_free = std::max(first_free, partner[k] + 1);
-          }
-    free_begin_[t] = first_free;
-    int late = hi;
-    if (t + 1 < nt)
-      for (int r = std::max(lo, hi - reach); r < hi; ++r)
-        if (offset[r + 1] > offset[r] && partner[offset[r + 1] - 1] >= hi) {
-          late = r;
-          break;
+    if (lo == hi) continue;
+    for (int r = std::max(0, lo - reach); r < lo; ++r)
+      for (int k = offset[r]; k < offset[r + 1] && partner[k] < hi; ++k)
+        if (partner[k] >= lo) {
+          ghosts_[t].push_back({r, k});
+          shared[r] = shared[partner[k]] = 1;
         }
-    free_end_[t] = std::max(late, first_free);
   }
+  shared_runs_.assign(nt, {});
+  for (int t = 0; t < nt; ++t)
+    for (int r = begin(t); r < end(t); ++r)
+      if (shared[r]) {
+        auto& runs = shared_runs_[t];
+        if (!runs.empty() && runs.back().second == r)
+          ++runs.back().second;
+        else
+          runs.push_back({r, r + 1});
+      }
 }
 
 }  // namespace repose

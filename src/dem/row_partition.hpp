@@ -13,6 +13,7 @@
 // cores of a virtual machine run at unequal and changing speeds.
 #pragma once
 
+#include <utility>
 #include <vector>
 
 #include "dem/neighbours.hpp"
@@ -43,20 +44,19 @@ class RowPartition {
   int threads() const { return static_cast<int>(begin_.size()) - 1; }
   int begin(int t) const { return begin_[t]; }
   int end(int t) const { return begin_[t + 1]; }
-  // Rows [free_begin(t), free_end(t)) are read by no other thread during a force pass, so
-  // they may be moved as soon as their forces are summed. Lower threads' rows list the rows
-  // below free_begin(t); rows from free_end(t) on list partners of higher threads, which
-  // read them in their ghost passes. Those are moved after a barrier.
-  int free_begin(int t) const { return free_begin_[t]; }
-  int free_end(int t) const { return free_end_[t]; }
+  // Runs [first, second) of thread t's rows that other threads read during a force pass
+  // (the rows and partners of ghost pairs), ascending and disjoint. Those rows are moved
+  // after a barrier; all others as soon as their forces are summed.
+  const std::vector<std::pair<int, int>>& shared_runs(int t) const { return shared_runs_[t]; }
   const std::vector<GhostPair>& ghosts(int t) const { return ghosts_[t]; }
   double share(int t) const { return share_[t]; }
 
  private:
   std::vector<long> prefix_;  // prefix sums of the work estimate
   std::vector<double> share_;
-  std::vector<int> begin_{0, 0}, free_begin_{0}, free_end_{0};
+  std::vector<int> begin_{0, 0};
   std::vector<std::vector<GhostPair>> ghosts_{1};
+  std::vector<std::vector<std::pair<int, int>>> shared_runs_{1};
   void split(const NeighbourList& list);
 };
 

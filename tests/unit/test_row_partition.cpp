@@ -1,6 +1,6 @@
 // The row split between threads (RowPartition) against brute force: aligned boundaries,
-// exactly the ghost pairs that cross into each thread, rows marked free that no other
-// thread reads, and a split that moves towards the faster thread.
+// exactly the ghost pairs that cross into each thread, exactly the rows other threads read,
+// and a split that moves towards the faster thread.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -23,7 +23,7 @@ NeighbourList random_list(int n, std::uint64_t seed) {
   return list;
 }
 
-TEST(RowPartition, GhostsAndFreeRowsMatchBruteForce) {
+TEST(RowPartition, GhostsAndSharedRowsMatchBruteForce) {
   const int n = 700;
   const NeighbourList list = random_list(n, 3);
   ASSERT_GT(list.pair_count(), 2 * n);
@@ -49,17 +49,23 @@ TEST(RowPartition, GhostsAndFreeRowsMatchBruteForce) {
       if (t > 0 && hi > lo) {
         EXPECT_FALSE(found.empty()) << "random rows: pairs cross";
       }
-      // Free rows: no lower row lists them, and they list nothing past hi.
-      EXPECT_LE(lo, part.free_begin(t));
-      EXPECT_LE(part.free_begin(t), part.free_end(t));
-      EXPECT_LE(part.free_end(t), hi);
-      for (int r = 0; r < lo; ++r)
-        for (int k = list.row_begin(r); k < list.row_end(r); ++k)
-          EXPECT_FALSE(list.partner(k) >= part.free_begin(t) && list.partner(k) < part.free_end(t))
-              << "row " << r << " reads free row " << list.partner(k) << " of thread " << t;
-      for (int r = part.free_begin(t); r < part.free_end(t); ++r)
-        for (int k = list.row_begin(r); k < list.row_end(r); ++k)
-          EXPECT_LT(list.partner(k), hi) << "free row " << r << " is read by a ghost pass";
+      // Shared rows: exactly those another thread reads (a lower row lists them, or they
+      // list a partner past hi), as merged ascending runs.
+      std::vector<int> shared_expected, shared_found;
+      for (int i = lo; i < hi; ++i) {
+        bool read = list.row_end(i) > list.row_begin(i) && list.partner(list.row_end(i) - 1) >= hi;
+        for (int r = 0; r < lo && !read; ++r)
+          for (int k = list.row_begin(r); k < list.row_end(r); ++k) read |= list.partner(k) == i;
+        if (read) shared_expected.push_back(i);
+      }
+      int previous_end = -1;
+      for (const auto& [first, last] : part.shared_runs(t)) {
+        EXPECT_LT(previous_end, first) << "runs ascending, disjoint and merged";
+        EXPECT_LT(first, last);
+        for (int i = first; i < last; ++i) shared_found.push_back(i);
+        previous_end = last;
+      }
+      EXPECT_EQ(shared_found, shared_expected) << threads << " threads, thread " << t;
     }
   }
 }
