@@ -22,15 +22,21 @@ std::vector<int> spatial_order(const Particles& p, double cell_width) {
   };
   double c = cell_width;
   while (cells_for(c) > 4.0 * n + 64) c *= 1.5;
-  const long nx = static_cast<long>(ext.x / c) + 1, ny = static_cast<long>(ext.y / c) + 1;
-  const long nz = static_cast<long>(ext.z / c) + 1;
+  const double low[3] = {lo.x, lo.y, lo.z}, extent[3] = {ext.x, ext.y, ext.z};
+  long cells[3];
+  for (int a = 0; a < 3; ++a) cells[a] = static_cast<long>(extent[a] / c) + 1;
+  // axis[0] is the fastest key, axis[2] the slowest.
+  int axis[3] = {0, 1, 2};
+  std::stable_sort(axis, axis + 3, [&](int a, int b) { return cells[a] < cells[b]; });
   std::vector<long> key(n);
   for (int i = 0; i < n; ++i) {
-    const Vec3& x = p.position[i];
-    const long cx = std::min(nx - 1, static_cast<long>((x.x - lo.x) / c));
-    const long cy = std::min(ny - 1, static_cast<long>((x.y - lo.y) / c));
-    const long cz = std::min(nz - 1, static_cast<long>((x.z - lo.z) / c));
-    key[i] = (cz * ny + cy) * nx + cx;
+    const double x[3] = {p.position[i].x, p.position[i].y, p.position[i].z};
+    long k = 0;
+    for (int r = 2; r >= 0; --r) {
+      const int a = axis[r];
+      k = k * cells[a] + std::min(cells[a] - 1, static_cast<long>((x[a] - low[a]) / c));
+    }
+    key[i] = k;
   }
   for (int i = 0; i < n; ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return key[a] < key[b]; });

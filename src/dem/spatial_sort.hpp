@@ -10,8 +10,11 @@
 
 namespace repose {
 
-// The new order: order[new_index] = old_index, by cells of the given width taken in
-// x-fastest, then y, then z order (stable within a cell).
+// The new order: order[new_index] = old_index, by cells of the given width, stable within a
+// cell. The axis with the most cells is the slowest key and the one with the fewest the
+// fastest (ties: z slowest, x fastest): a pair then reaches at most about one slab of cells
+// across the longest axis ahead in the rows, which keeps partners near in memory and the
+// rows that two threads share few (a flat pile has many particles per horizontal layer).
 std::vector<int> spatial_order(const Particles& p, double cell_width);
 
 // Reorders every array of p so that row k holds what row order[k] held.
