@@ -294,7 +294,8 @@ void World::compute_wall_forces(int w, int t, ThreadTotals& acc) {
 void World::compute_forces(double kick_h, bool drift_next) {
   if (static_cast<int>(thread_totals_.size()) != threads_) thread_totals_.resize(threads_);
   if (static_cast<int>(thread_busy_.size()) != threads_) thread_busy_.assign(threads_, {});
-  if (drift_next) thread_drift_.assign(threads_, DriftTally{});
+  if (drift_next || static_cast<int>(thread_drift_.size()) != threads_)
+    thread_drift_.assign(threads_, DriftTally{});
   const std::size_t blocks = wall_count() * static_cast<std::size_t>(wall_blocks());
   if (wall_block_force_.size() != blocks) wall_block_force_.assign(blocks, Vec3{});
   for (auto& acc : thread_totals_) acc.reset();
