@@ -58,6 +58,8 @@ bool reached(double time, double target, double dt) {
 // (t += dt), so the count is exact.
 long steps_to_next_event(double time, double dt, double t0, double limit,
                          std::initializer_list<double> events) {
+  // Before the world is prepared its step is not known (0): the first step prepares it.
+  if (!(dt > 0.0)) return 1;
   constexpr long kMaxSteps = 1L << 20;
   long k = 0;
   bool any = false;

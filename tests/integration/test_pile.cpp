@@ -98,6 +98,13 @@ TEST(PileTest, ParticleBaseStaysGluedAndTheFinalCsvMeasuresTheSame) {
                                  "base.diameter=0.010", "base.radius=0.12"});
   const PileResult r = run_pile_test(s);
   ASSERT_GT(r.base_particles, 100);
+  // The base phases last what the protocol gives them (the spread phase, the first of the
+  // run, once ran 2^20 steps: the world's step was not known before it was prepared).
+  ASSERT_GE(r.phases.size(), 2u);
+  EXPECT_EQ(r.phases[0].name, "base spread");
+  EXPECT_NEAR(r.phases[0].simulated_seconds, 0.6 * s.protocol.base_settle_time, r.time_step);
+  EXPECT_EQ(r.phases[1].name, "base");
+  EXPECT_LE(r.phases[1].simulated_seconds, 0.4 * s.protocol.base_settle_time + r.time_step);
   int frozen = 0, on_top = 0;
   for (int i = 0; i < r.final_state.size(); ++i) {
     if (!r.final_state.frozen[i]) continue;
