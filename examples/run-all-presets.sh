@@ -12,7 +12,8 @@ mkdir -p "$out"
 echo "| group | particles (+ base) | mean angle (deg) | spread (std, deg) | +x / -x / +y / -y (deg) | pile height (m) | simulated (s) | wall (s) | particle-steps/s |"
 echo "|---|---|---|---|---|---|---|---|---|"
 for preset in $("$repose" presets | awk '{print $1}'); do
-  "$repose" run "$preset" --out "$out/$preset" --threads "$threads" --quiet "$@" > "$out/$preset.log" 2>&1
+  "$repose" run "$preset" --out "$out/$preset" --threads "$threads" --quiet "$@" > "$out/$preset.log" 2>&1 ||
+    { echo "run-all-presets: $preset failed:" >&2; cat "$out/$preset.log" >&2; exit 1; }
   # The summary lines of `repose run`: directions, then mean/height, then counts and times.
   awk -v g="$preset" '
     /^angle of repose/ { for (i = 1; i <= NF; ++i) if ($i ~ /^[+-][xy]$/) dirs = dirs (dirs ? " / " : "") $(i+1) }
