@@ -310,18 +310,12 @@ void World::compute_forces(double kick_h, bool drift_next) {
     compute_pair_forces(t, acc);
     copy_ghost_history(t);
     for (int w = 0; w < wall_count(); ++w) compute_wall_forces(w, t, acc);
-    const auto& shared = part.shared_runs(t);
-    int row = part.begin(t);
-    for (const auto& [first, last] : shared) {  // the rows between the shared runs
-      finish_rows(row, first, t, kick_h, drift_next);
-      row = last;
-    }
-    finish_rows(row, part.end(t), t, kick_h, drift_next);
+    finish_rows(part.free_runs(t), t, kick_h, drift_next);
     double busy = std::chrono::duration<double>(Clock::now() - start).count();
     if (threads_ > 1) {
 #pragma omp barrier
       start = Clock::now();
-      for (const auto& [first, last] : shared) finish_rows(first, last, t, kick_h, drift_next);
+      finish_rows(part.shared_runs(t), t, kick_h, drift_next);
       busy += std::chrono::duration<double>(Clock::now() - start).count();
     }
     thread_busy_[t].seconds += busy;

@@ -70,15 +70,15 @@ void RowPartition::split(const NeighbourList& list) {
         }
   }
   shared_runs_.assign(nt, {});
+  free_runs_.assign(nt, {});
   for (int t = 0; t < nt; ++t)
-    for (int r = begin(t); r < end(t); ++r)
-      if (shared[r]) {
-        auto& runs = shared_runs_[t];
-        if (!runs.empty() && runs.back().second == r)
-          ++runs.back().second;
-        else
-          runs.push_back({r, r + 1});
-      }
+    for (int r = begin(t); r < end(t); ++r) {
+      auto& runs = shared[r] ? shared_runs_[t] : free_runs_[t];
+      if (!runs.empty() && runs.back().second == r)
+        ++runs.back().second;
+      else
+        runs.push_back({r, r + 1});
+    }
 }
 
 }  // namespace repose

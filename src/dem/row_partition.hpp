@@ -48,6 +48,9 @@ class RowPartition {
   // (the rows and partners of ghost pairs), ascending and disjoint. Those rows are moved
   // after a barrier; all others as soon as their forces are summed.
   const std::vector<std::pair<int, int>>& shared_runs(int t) const { return shared_runs_[t]; }
+  // The rest of thread t's rows, as runs in the same form (they and the shared runs
+  // together cover [begin(t), end(t)) once).
+  const std::vector<std::pair<int, int>>& free_runs(int t) const { return free_runs_[t]; }
   const std::vector<GhostPair>& ghosts(int t) const { return ghosts_[t]; }
   double share(int t) const { return share_[t]; }
 
@@ -56,7 +59,7 @@ class RowPartition {
   std::vector<double> share_;
   std::vector<int> begin_{0, 0};
   std::vector<std::vector<GhostPair>> ghosts_{1};
-  std::vector<std::vector<std::pair<int, int>>> shared_runs_{1};
+  std::vector<std::vector<std::pair<int, int>>> shared_runs_{1}, free_runs_{1};
   void split(const NeighbourList& list);
 };
 

@@ -247,7 +247,8 @@ void World::report_bad_particle(int bad) const {
 }
 
 template <bool kSum, bool kKick, bool kDrift>
-void World::integrate_rows(int begin, int end, double kick_h, DriftTally& d) {
+void World::integrate_rows(const std::pair<int, int>* runs, int run_count, double kick_h,
+                           DriftTally& d) {
   Particles& p = particles_;
   const double h = 0.5 * dt_, dt = dt_;
   const Vec3 g = settings_.gravity;
@@ -260,61 +261,66 @@ void World::integrate_rows(int begin, int end, double kick_h, DriftTally& d) {
   double max_d2 = d.max_d2;
   // One pass, each value loaded and stored once; the operations and their order are those
   // of the separate passes (E24), so the bits are too.
-  for (int i = begin; i < end; ++i) {
-    Vec3 f, tq;
-    if constexpr (kSum) {
-      f = p.frozen[i] ? Vec3{} : g * p.mass[i];
-      f += force_sum_[i];
-      tq += torque_sum_[i];  // +0 plus the sum: a sum of -0 gives +0
-      // Zeroed here, where the row is in the cache anyway: the sums are zero at the start
-      // of every force pass without a pass of their own.
-      force_sum_[i] = torque_sum_[i] = Vec3{};
-      p.force[i] = f;
-      p.torque[i] = tq;
-    } else {
-      f = p.force[i];
-      tq = p.torque[i];
+  for (int run = 0; run < run_count; ++run)
+    for (int i = runs[run].first; i < runs[run].second; ++i) {
+      Vec3 f, tq;
+      if constexpr (kSum) {
+        f = p.frozen[i] ? Vec3{} : g * p.mass[i];
+        f += force_sum_[i];
+        tq += torque_sum_[i];  // +0 plus the sum: a sum of -0 gives +0
+        // Zeroed here, where the row is in the cache anyway: the sums are zero at the start
+        // of every force pass without a pass of their own.
+        force_sum_[i] = torque_sum_[i] = Vec3{};
+        p.force[i] = f;
+        p.torque[i] = tq;
+      } else {
+        f = p.force[i];
+        tq = p.torque[i];
+      }
+      if constexpr (!kKick && !kDrift) continue;
+      Vec3 v = p.velocity[i], w = p.omega[i];
+      const double inv_m = p.inv_mass[i], inv_i = p.inv_inertia[i];
+      if constexpr (kKick) {  // the closing half kick; frozen rows have zero inverse mass
+        v += f * (kick_h * inv_m);
+        w += tq * (kick_h * inv_i);
+      }
+      if constexpr (kDrift) {  // the opening half kick and the drift
+        v += f * (h * inv_m);
+        w += tq * (h * inv_i);
+        const Vec3 x = p.position[i] + v * dt;
+        p.position[i] = x;
+        const bool inside = x.x >= lo.x && x.x <= hi.x && x.y >= lo.y && x.y <= hi.y &&
+                            x.z >= lo.z && x.z <= hi.z;  // false for NaN too
+        if (!inside || !is_finite(v) || !is_finite(w)) bad = std::min(bad, i);
+        if (have_ref) max_d2 = std::max(max_d2, norm2(x - ref[i]));
+      }
+      p.velocity[i] = v;
+      p.omega[i] = w;
     }
-    if constexpr (!kKick && !kDrift) continue;
-    Vec3 v = p.velocity[i], w = p.omega[i];
-    const double inv_m = p.inv_mass[i], inv_i = p.inv_inertia[i];
-    if constexpr (kKick) {  // the closing half kick; frozen rows have zero inverse mass
-      v += f * (kick_h * inv_m);
-      w += tq * (kick_h * inv_i);
-    }
-    if constexpr (kDrift) {  // the opening half kick and the drift
-      v += f * (h * inv_m);
-      w += tq * (h * inv_i);
-      const Vec3 x = p.position[i] + v * dt;
-      p.position[i] = x;
-      const bool inside = x.x >= lo.x && x.x <= hi.x && x.y >= lo.y && x.y <= hi.y && x.z >= lo.z &&
-                          x.z <= hi.z;  // false for NaN too
-      if (!inside || !is_finite(v) || !is_finite(w)) bad = std::min(bad, i);
-      if (have_ref) max_d2 = std::max(max_d2, norm2(x - ref[i]));
-    }
-    p.velocity[i] = v;
-    p.omega[i] = w;
-  }
   if constexpr (kDrift) {
     d.bad = bad;
     d.max_d2 = have_ref ? max_d2 : INFINITY;  // no list yet: build one
   }
 }
 
-void World::finish_rows(int begin, int end, int t, double kick_h, bool drift_next) {
+void World::finish_rows(const std::vector<std::pair<int, int>>& runs, int t, double kick_h,
+                        bool drift_next) {
   DriftTally& d = thread_drift_[t];
+  const auto* r = runs.data();
+  const int count = static_cast<int>(runs.size());
   if (drift_next && kick_h > 0.0)
-    integrate_rows<true, true, true>(begin, end, kick_h, d);
+    integrate_rows<true, true, true>(r, count, kick_h, d);
   else if (drift_next)
-    integrate_rows<true, false, true>(begin, end, kick_h, d);
+    integrate_rows<true, false, true>(r, count, kick_h, d);
   else if (kick_h > 0.0)
-    integrate_rows<true, true, false>(begin, end, kick_h, d);
+    integrate_rows<true, true, false>(r, count, kick_h, d);
   else
-    integrate_rows<true, false, false>(begin, end, kick_h, d);
+    integrate_rows<true, false, false>(r, count, kick_h, d);
 }
 
 void World::drift_rows(int begin, int end, DriftTally& d) {
-  integrate_rows<false, false, true>(begin, end, 0.0, d);
+  const std::pair<int, int> run{begin, end};
+  integrate_rows<false, false, true>(&run, 1, 0.0, d);
 }
 
 void World::collect_drift() {

@@ -159,12 +159,12 @@ class World {
     int bad = std::numeric_limits<int>::max();
     double max_d2 = 0.0;
   };
-  // Rows [begin, end) in one pass: with kSum the summed contact forces plus gravity into
-  // Particles; with kKick the closing half kick by kick_h; with kDrift the opening half kick
+  // Rows of the runs [first, second) in one pass: with kSum the summed contact forces plus gravity
+  // into Particles; with kKick the closing half kick by kick_h; with kDrift the opening half kick
   // and drift (E24), with the blow-up guard and the displacement check (into d). Frozen
   // particles have zero inverse mass and stay put.
   template <bool kSum, bool kKick, bool kDrift>
-  void integrate_rows(int begin, int end, double kick_h, DriftTally& d);
+  void integrate_rows(const std::pair<int, int>* runs, int run_count, double kick_h, DriftTally& d);
   // The opening half kick and drift of rows [begin, end).
   void drift_rows(int begin, int end, DriftTally& d);
   void collect_drift();  // thread_drift_ into drift_tally_
@@ -214,8 +214,9 @@ class World {
   // Thread t's ghost pairs: their forces on t's particles, from the history copies.
   void compute_ghost_pairs(int t);
   // The summed force plus gravity into Particles, the closing half kick, and with
-  // drift_next the next step's opening half, for rows [begin, end) of thread t.
-  void finish_rows(int begin, int end, int t, double kick_h, bool drift_next);
+  // drift_next the next step's opening half, for the given runs of thread t's rows.
+  void finish_rows(const std::vector<std::pair<int, int>>& runs, int t, double kick_h,
+                   bool drift_next);
   void compute_wall_forces(int w, int thread, ThreadTotals& acc);
   void report_bad_particle(int i) const;
 };

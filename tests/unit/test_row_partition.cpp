@@ -3,6 +3,7 @@
 // and a split that moves towards the faster thread.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <utility>
 #include <vector>
@@ -66,6 +67,12 @@ TEST(RowPartition, GhostsAndSharedRowsMatchBruteForce) {
         previous_end = last;
       }
       EXPECT_EQ(shared_found, shared_expected) << threads << " threads, thread " << t;
+      // The free runs are the rest: together with the shared ones every row once.
+      std::vector<int> covered(hi - lo, 0);
+      for (const auto* runs : {&part.shared_runs(t), &part.free_runs(t)})
+        for (const auto& [first, last] : *runs)
+          for (int i = first; i < last; ++i) ++covered[i - lo];
+      EXPECT_EQ(std::count(covered.begin(), covered.end(), 1), hi - lo);
     }
   }
 }
