@@ -36,6 +36,12 @@ struct PairInputs {
         pair(params.data()),
         nmat(materials) {}
 };
+// Whether the sphere at xi with radius Ri touches partner j: one expression for the
+// owner's filter and the ghost pass, so that both see the same contacts.
+[[gnu::always_inline]] inline bool touches(const PairInputs& in, const Vec3& xi, double Ri, int j) {
+  const double rsum = Ri + in.radius[j];
+  return norm2(in.x[j] - xi) < rsum * rsum;
+}
 // The data of pair (i, j) into lane m: one expression for a pair evaluated by its row's owner
 // and as a ghost, so that both get the same bits.
 [[gnu::always_inline]] inline void gather_pair(ContactBatch& b, int m, const PairInputs& in, int i,
@@ -92,8 +98,7 @@ void World::compute_pair_forces(int t, ThreadTotals& acc) {
       const int k_end = offset[i + 1];
       for (; k < k_end && lanes < kBatch; ++k) {
         const int j = partner[k];
-        const double rsum = Ri + radius[j];
-        const std::uint8_t now = norm2(x[j] - xi) < rsum * rsum;
+        const std::uint8_t now = touches(in, xi, Ri, j);
         if (touching[k] > now) history[k] = ContactHistory{};
         touching[k] = now;
         lane_pair[lanes] = k;
@@ -158,9 +163,8 @@ void World::compute_ghost_pairs(int t) {
     int lanes = 0;
     for (; g < count && lanes < kBatch; ++g) {
       const int i = ghosts[g].row, j = partner[ghosts[g].pair];
-      const double rsum = radius[i] + radius[j];
       lane_ghost[lanes] = g;
-      lanes += norm2(x[j] - x[i]) < rsum * rsum;
+      lanes += touches(in, x[i], radius[i], j);
     }
     for (int m = 0; m < lanes; ++m) {
       const GhostPair& gp = ghosts[lane_ghost[m]];

@@ -28,8 +28,8 @@ struct GhostPair {
 class RowPartition {
  public:
   // Boundaries are multiples of this many rows: wall-force partial sums are taken per block
-  // of rows (so they too are split-independent), and no two threads write one cache line of
-  // a Vec3 array (16 x 24 bytes = 6 lines).
+  // of rows (so they too are split-independent), and two threads share at most the one cache
+  // line of a Vec3 array that straddles their boundary (16 x 24 bytes = 6 lines).
   static constexpr int kAlign = 16;
 
   // Splits rows by work: `work[i]` is row i's estimated cost; thread t gets the fraction

@@ -362,7 +362,8 @@ std::size_t World::memory_bytes() const {
   b += neighbours_.memory_bytes() + bytes(pair_params_) + bytes(force_sum_) + bytes(torque_sum_) +
        bytes(wall_block_force_);
   for (int t = 0; t < partition_.threads(); ++t)
-    b += bytes(partition_.ghosts(t)) + bytes(partition_.shared_runs(t));
+    b += bytes(partition_.ghosts(t)) + bytes(partition_.shared_runs(t)) +
+         bytes(partition_.free_runs(t));
   for (const auto& h : ghost_history_) b += bytes(h);
   for (const auto& wl : wall_lists_)
     b += bytes(wl.particle) + bytes(wl.offset) + bytes(wl.feature) + bytes(wl.history);

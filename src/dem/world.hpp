@@ -144,7 +144,8 @@ class World {
   int wall_blocks() const {
     return (particles_.size() + RowPartition::kAlign - 1) / RowPartition::kAlign;
   }
-  // Per-thread tallies of one force computation, summed in thread order.
+  // Per-thread tallies of one force computation: integer counts and maxima, so the order
+  // they are combined in does not matter.
   struct alignas(64) ThreadTotals {  // one cache line or more per thread
     long contacts = 0, wall_contacts = 0;
     double max_overlap_ratio = 0;
