@@ -11,6 +11,8 @@
 namespace repose {
 
 struct Particles {
+  // force and torque: of the last force pass, as step() or run() return (during a run()
+  // the passes between two of its steps do not store them).
   std::vector<Vec3> position, velocity, omega, force, torque;
   std::vector<double> radius, mass, inv_mass, inv_inertia;
   std::vector<double> inv_roll_inertia;  // 1/(I + m R^2) = 1/(1.4 m R^2), 0 when frozen

@@ -271,8 +271,13 @@ void World::integrate_rows(const std::pair<int, int>* runs, int run_count, doubl
         // Zeroed here, where the row is in the cache anyway: the sums are zero at the start
         // of every force pass without a pass of their own.
         force_sum_[i] = torque_sum_[i] = Vec3{};
-        p.force[i] = f;
-        p.torque[i] = tq;
+        // Stored for the caller only when the step ends here: inside run() the next
+        // step's opening half uses them at once and nothing else reads them (96 bytes of
+        // memory traffic per particle-step saved on beds beyond the caches).
+        if constexpr (!kDrift) {
+          p.force[i] = f;
+          p.torque[i] = tq;
+        }
       } else {
         f = p.force[i];
         tq = p.torque[i];
