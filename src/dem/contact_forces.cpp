@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 
 #include "dem/contact/contact_batch.hpp"
 #include "dem/thread_id.hpp"
@@ -51,6 +52,83 @@ struct PairInputs {
   b.set_params(m, in.pair[in.material[i] * in.nmat + in.material[j]]);
   b.set_history(m, h);
 }
+
+// Software prefetch for the pair pass of beds larger than the last-level cache, where every
+// array is read from memory once per step. Two access patterns there escape the hardware's
+// stream detection:
+// - a row's partners reach a whole layer of cells ahead, so the first row to reach a
+//   partner row misses on every array the pair reads. Rows in cell order reach ahead almost
+//   monotonically: a cursor kept kRowsBeyond rows past the farthest partner so far fetches
+//   each partner row once, before its first use;
+// - the history is read in list order but only where pairs touch: a second cursor fetches
+//   the history lines of the rows kHistoryRows ahead.
+// Smaller beds sit in the caches, where the prefetches only cost instructions (measured 8 %
+// at 2e4 particles), hence WorldSettings::prefetch_from_rows. No value changes: a prefetch
+// only moves data.
+class PairPrefetch {
+ public:
+  static constexpr int kRowsBeyond = 16, kHistoryRows = 4;
+
+  PairPrefetch(const PairInputs& in, const Vec3* force, const Vec3* torque, const int* offset,
+               const int* partner, const ContactHistory* history, int rows, int first_row,
+               int row_end)
+      : in_(in),
+        force_(force),
+        torque_(torque),
+        offset_(offset),
+        partner_(partner),
+        history_(history),
+        rows_(rows),
+        row_end_(row_end),
+        partner_cursor_(first_row & ~(kBlock - 1)),
+        history_cursor_(address(history + offset[first_row])) {}
+
+  // Called as the filter reaches `row`.
+  void ahead_of(int row) {
+    const std::uintptr_t history_until =
+        address(history_ + offset_[std::min(row + kHistoryRows, row_end_)]);
+    for (; history_cursor_ < history_until; history_cursor_ += kLine)
+      __builtin_prefetch(reinterpret_cast<const void*>(history_cursor_), 1);
+    const int k_end = offset_[row + 1];
+    if (k_end == offset_[row]) return;
+    const int until = std::min(rows_, partner_[k_end - 1] + kRowsBeyond);
+    for (; partner_cursor_ < until; partner_cursor_ += kBlock) {
+      const int r = partner_cursor_;
+      block<false>(in_.x, r);
+      block<false>(in_.v, r);
+      block<false>(in_.w, r);
+      block<true>(force_, r);  // the pair pass adds into them
+      block<true>(torque_, r);
+      block<false>(in_.radius, r);
+      block<false>(in_.inv_mass, r);
+      block<false>(in_.inv_roll, r);
+      block<false>(in_.material, r);
+    }
+  }
+
+ private:
+  static constexpr int kBlock = 8, kLine = 64;  // rows per cursor step; cache line bytes
+  // Addresses as integers: the last block may reach past an array's end, where a pointer
+  // may not point (a prefetch of any address is harmless).
+  template <class T>
+  static std::uintptr_t address(const T* p) {
+    return reinterpret_cast<std::uintptr_t>(p);
+  }
+  // The lines of rows [r, r + kBlock) of array a, which need not start on a line.
+  template <bool kWrite, class T>
+  static void block(const T* a, int r) {
+    const std::uintptr_t first = address(a) + r * sizeof(T), bytes = kBlock * sizeof(T);
+    for (std::uintptr_t o = 0; o < bytes; o += kLine)
+      __builtin_prefetch(reinterpret_cast<const void*>(first + o), kWrite);
+    __builtin_prefetch(reinterpret_cast<const void*>(first + bytes - 1), kWrite);
+  }
+  const PairInputs& in_;
+  const Vec3 *force_, *torque_;
+  const int *offset_, *partner_;
+  const ContactHistory* history_;
+  int rows_, row_end_, partner_cursor_;
+  std::uintptr_t history_cursor_;
+};
 }  // namespace
 
 // Runs inside the parallel region of compute_forces. Three stages per batch of contacts: a
@@ -87,12 +165,15 @@ void World::compute_pair_forces(int t, ThreadTotals& acc) {
   const int row_end = partition_.end(t);
   int i = partition_.begin(t);
   int k = i < row_end ? offset[i] : 0;
+  const bool prefetch = particles_.size() >= settings_.prefetch_from_rows;
+  PairPrefetch prefetcher(in, F, T, offset, partner, history, particles_.size(), i, row_end);
   while (i < row_end) {
     // Filter: the next touching pairs, up to a batch (no unpredictable branch: every pair
     // takes the next free lane, which only a touching pair keeps). A pair that has just
     // opened forgets its history (once, not every step while it stays open).
     int lanes = 0;
     for (; i < row_end && lanes < kBatch; ++i, k = offset[i]) {
+      if (prefetch) prefetcher.ahead_of(i);
       const Vec3 xi = x[i];
       const double Ri = radius[i];
       const int k_end = offset[i + 1];

@@ -35,6 +35,9 @@ struct WorldSettings {
   // follows their measured speed. Neither changes a bit of the results (RowPartition).
   std::vector<double> thread_shares;
   bool balance_threads = true;
+  // Software prefetch in the pair pass from this many particles on: beds beyond the
+  // last-level cache gain by it, smaller ones lose (contact_forces.cpp). Changes no bit.
+  int prefetch_from_rows = 1 << 16;
 };
 
 // Particle-wall candidate list of one wall: for each candidate particle, a run of
@@ -86,6 +89,8 @@ class World {
     set_threads(threads_);
   }
   const RowPartition& partition() const { return partition_; }
+  // From how many particles on the pair pass prefetches (WorldSettings::prefetch_from_rows).
+  void set_prefetch_from_rows(int rows) { settings_.prefetch_from_rows = rows; }
 
   // Checks the inputs (pairs defined, time step safe), builds the lists and computes the
   // first forces. Called by the first step(); call it early to see errors and warnings.

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cstring>
+#include <limits>
 #include <string>
 
 #include "dem/errors.hpp"
@@ -109,6 +110,18 @@ TEST(World, WhereTheRowsAreSplitChangesNoBit) {
   // The shares moved the split: three different places, in order.
   EXPECT_LT(splits[0], splits[1]);
   EXPECT_LT(splits[1], splits[2]);
+}
+
+TEST(World, PrefetchChangesNoBit) {
+  for (int threads : {1, 2}) {
+    World plain = demo_world(threads), prefetched = demo_world(threads);
+    plain.set_prefetch_from_rows(std::numeric_limits<int>::max());
+    prefetched.set_prefetch_from_rows(0);  // the bed of 300 is far below the default
+    plain.run(3000);
+    prefetched.run(3000);
+    ASSERT_GT(plain.last_stats().contacts, 100);
+    expect_same_state(plain, prefetched, std::to_string(threads) + " thread(s)");
+  }
 }
 
 template <class F>
