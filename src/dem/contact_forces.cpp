@@ -62,9 +62,13 @@ struct PairInputs {
 //   each partner row once, before its first use;
 // - the history is read in list order but only where pairs touch: a second cursor fetches
 //   the history lines of the rows kHistoryRows ahead.
-// Smaller beds sit in the caches, where the prefetches only cost instructions (measured 8 %
-// at 2e4 particles), hence WorldSettings::prefetch_from_rows. No value changes: a prefetch
-// only moves data.
+// Smaller beds sit in the caches, where the prefetches only cost instructions (9 % measured
+// on a bed of 2e4 particles), hence WorldSettings::prefetch_from_rows. No value changes: a
+// prefetch only moves data.
+// The force and torque sums are fetched for writing only in the thread's own rows: the
+// others' owners write them (a ghost pair's force on them is added by their owner).
+// Blocks of kBlock rows lie wholly inside or outside, as boundaries are multiples of
+// RowPartition::kAlign.
 class PairPrefetch {
  public:
   static constexpr int kRowsBeyond = 16, kHistoryRows = 4;
@@ -97,8 +101,10 @@ class PairPrefetch {
       block<false>(in_.x, r);
       block<false>(in_.v, r);
       block<false>(in_.w, r);
-      block<true>(force_, r);  // the pair pass adds into them
-      block<true>(torque_, r);
+      if (r < row_end_) {  // the pair pass adds into them
+        block<true>(force_, r);
+        block<true>(torque_, r);
+      }
       block<false>(in_.radius, r);
       block<false>(in_.inv_mass, r);
       block<false>(in_.inv_roll, r);
@@ -108,6 +114,7 @@ class PairPrefetch {
 
  private:
   static constexpr int kBlock = 8, kLine = 64;  // rows per cursor step; cache line bytes
+  static_assert(RowPartition::kAlign % kBlock == 0);
   // Addresses as integers: the last block may reach past an array's end, where a pointer
   // may not point (a prefetch of any address is harmless).
   template <class T>

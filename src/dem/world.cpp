@@ -272,8 +272,8 @@ void World::integrate_rows(const std::pair<int, int>* runs, int run_count, doubl
         // of every force pass without a pass of their own.
         force_sum_[i] = torque_sum_[i] = Vec3{};
         // Stored for the caller only when the step ends here: inside run() the next
-        // step's opening half uses them at once and nothing else reads them (96 bytes of
-        // memory traffic per particle-step saved on beds beyond the caches).
+        // step's opening half uses them at once and nothing else reads them (about 100
+        // bytes of memory traffic per particle-step saved on beds beyond the caches).
         if constexpr (!kDrift) {
           p.force[i] = f;
           p.torque[i] = tq;

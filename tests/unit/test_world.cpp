@@ -1,6 +1,6 @@
 // World behaviour outside the physics: bit-identical results for any thread count and
-// split of the rows, and between run(k) and k calls of step(), the blow-up guards, refusal
-// of unsafe steps and of missing pairs.
+// split of the rows, with and without prefetch, and between run(k) and k calls of step(),
+// the blow-up guards, refusal of unsafe steps and of missing pairs.
 #include <gtest/gtest.h>
 
 #include <cstring>
