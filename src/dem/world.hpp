@@ -166,9 +166,10 @@ class World {
     double max_d2 = 0.0;
   };
   // Rows of the runs [first, second) in one pass: with kSum the summed contact forces plus gravity
-  // into Particles; with kKick the closing half kick by kick_h; with kDrift the opening half kick
-  // and drift (E24), with the blow-up guard and the displacement check (into d). Frozen
-  // particles have zero inverse mass and stay put.
+  // (stored into Particles only without kDrift: a drift continues the run, and nothing reads
+  // them before the next pass); with kKick the closing half kick by kick_h; with kDrift the
+  // opening half kick and drift (E24), with the blow-up guard and the displacement check (into
+  // d). Frozen particles have zero inverse mass and stay put.
   template <bool kSum, bool kKick, bool kDrift>
   void integrate_rows(const std::pair<int, int>* runs, int run_count, double kick_h, DriftTally& d);
   // The opening half kick and drift of rows [begin, end).
@@ -219,8 +220,8 @@ class World {
   void compute_pair_forces(int t, ThreadTotals& acc);
   // Thread t's ghost pairs: their forces on t's particles, from the history copies.
   void compute_ghost_pairs(int t);
-  // The summed force plus gravity into Particles, the closing half kick, and with
-  // drift_next the next step's opening half, for the given runs of thread t's rows.
+  // The summed force plus gravity (into Particles unless drift_next), the closing half kick,
+  // and with drift_next the next step's opening half, for the given runs of thread t's rows.
   void finish_rows(const std::vector<std::pair<int, int>>& runs, int t, double kick_h,
                    bool drift_next);
   void compute_wall_forces(int w, int thread, ThreadTotals& acc);
