@@ -6,11 +6,13 @@
 #include <chrono>
 #include <cstdio>
 #include <ctime>
+#include <filesystem>
 #include <string>
 #include <thread>
 
 #include <sys/resource.h>
 
+#include "bench/bed_file.hpp"
 #include "dem/errors.hpp"
 #include "scenes/scenes.hpp"
 
@@ -39,12 +41,35 @@ std::vector<BenchRun> run_bed_benchmark(const BenchOptions& o) {
     so.shuffle_rows = o.shuffle_rows;
     so.sort_interval = o.sort_interval;
     World settled = make_settled_bed(so);
-    const auto s0 = clock::now();
-    settled.run(static_cast<long>(o.settle_time / o.time_step));
-    const double settle_s = std::chrono::duration<double>(clock::now() - s0).count();
-    if (o.verbose)
-      std::printf("bed of %d pellets settled in %.1f s wall (max speed %.3g m/s)\n", n, settle_s,
-                  settled.max_speed());
+    const std::string path = bed_path(o, n);
+    const bool load = !path.empty() && std::filesystem::exists(path);
+    double settle_s = 0;
+    if (load) {
+      const BedFileHeader h = read_bed_header(path);
+      if (h.settle_time != o.settle_time || h.time_step != o.time_step)
+        throw InputError(path + ": keys 'settle_time_s' and 'time_step_s' are " +
+                         std::to_string(h.settle_time) + " and " + std::to_string(h.time_step) +
+                         " s; this benchmark settles " + std::to_string(o.settle_time) +
+                         " s in steps of " + std::to_string(o.time_step) +
+                         " s (pass that --settle-time, or remove the file)");
+      read_bed_file(path, settled);
+      settled.run(BenchOptions::kWarmUpSteps);
+      if (o.verbose)
+        std::printf("bed of %d pellets loaded from %s (max speed %.3g m/s)\n", n, path.c_str(),
+                    settled.max_speed());
+    } else {
+      const auto s0 = clock::now();
+      settled.run(static_cast<long>(o.settle_time / o.time_step));
+      settle_s = std::chrono::duration<double>(clock::now() - s0).count();
+      if (o.verbose)
+        std::printf("bed of %d pellets settled in %.1f s wall (max speed %.3g m/s)\n", n, settle_s,
+                    settled.max_speed());
+      if (!path.empty()) {
+        std::filesystem::create_directories(o.beds_dir);
+        write_bed_file(path, settled, {n, o.settle_time, o.time_step, settled_bed_width(n)});
+        if (o.verbose) std::printf("  saved as %s\n", path.c_str());
+      }
+    }
     std::fflush(stdout);
     const std::size_t first = runs.size();
     std::vector<long> contacts(o.threads.size());  // pair and wall contacts of each run
@@ -82,6 +107,7 @@ std::vector<BenchRun> run_bed_benchmark(const BenchOptions& o) {
       r.ns_per_particle_step = 1e9 / r.particle_steps_per_second;
       r.ns_per_contact = contacts[c] > 0 ? wall * 1e9 / contacts[c] : 0.0;
       r.settle_wall_seconds = settle_s;
+      r.bed_loaded = load;
       if (o.verbose) {
         std::printf(
             "  %6d particles, %d thread(s): %.3e particle-steps/s, %.1f ns/particle-step, "
@@ -100,6 +126,11 @@ std::vector<BenchRun> run_bed_benchmark(const BenchOptions& o) {
     }
   }
   return runs;
+}
+
+std::string bed_path(const BenchOptions& o, int count) {
+  if (o.beds_dir.empty()) return "";
+  return (std::filesystem::path(o.beds_dir) / ("bed-" + std::to_string(count) + ".csv")).string();
 }
 
 namespace {
@@ -124,6 +155,7 @@ nlohmann::json bench_to_json(const BenchOptions& o, const std::vector<BenchRun>&
   j["rows"] = o.shuffle_rows ? "random" : "lattice";
   j["sort_interval"] = o.sort_interval;
   j["repeats"] = o.repeats;
+  j["beds_dir"] = o.beds_dir;
   // Peak memory of the whole benchmark (the largest bed dominates), and per particle of it.
   const int largest = *std::max_element(o.sizes.begin(), o.sizes.end());
   j["peak_rss_kb"] = peak_rss_kb();
@@ -140,6 +172,7 @@ nlohmann::json bench_to_json(const BenchOptions& o, const std::vector<BenchRun>&
                          {"contacts_per_particle", r.contacts_per_particle},
                          {"neighbour_builds", r.neighbour_builds},
                          {"settle_wall_seconds", r.settle_wall_seconds},
+                         {"bed_loaded", r.bed_loaded},
                          {"engine_bytes_per_particle", r.engine_bytes_per_particle}});
   }
   return j;

@@ -2,6 +2,7 @@
 // nanoseconds per contact, for given sizes and thread counts. Not a test: timing only.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -20,6 +21,11 @@ struct BenchOptions {
   // every other repeat): the machine's speed drifts, and a median of runs taken in the same
   // minutes is steadier than one run.
   int repeats = 1;
+  // Directory of settled beds (bed_file.hpp): a bed found there as bed-<count>.csv is loaded
+  // instead of settled, and a bed settled here is saved there. Empty: settle every bed.
+  // A loaded bed has no contact history: kWarmUpSteps untimed steps form it before timing.
+  std::string beds_dir;
+  static constexpr long kWarmUpSteps = 200;
   bool verbose = true;
 };
 
@@ -33,11 +39,14 @@ struct BenchRun {
   double ns_per_contact = 0;
   double contacts_per_particle = 0;
   long neighbour_builds = 0;
-  double settle_wall_seconds = 0;
+  double settle_wall_seconds = 0;        // 0 for a loaded bed
+  bool bed_loaded = false;               // from BenchOptions::beds_dir
   double engine_bytes_per_particle = 0;  // World::memory_bytes() / particles after the run
 };
 
 std::vector<BenchRun> run_bed_benchmark(const BenchOptions& o);
+// Where a bed of `count` pellets is kept in o.beds_dir.
+std::string bed_path(const BenchOptions& o, int count);
 nlohmann::json bench_to_json(const BenchOptions& o, const std::vector<BenchRun>& runs);
 
 }  // namespace repose

@@ -31,6 +31,9 @@ void register_bench(CLI::App& app) {
       ->capture_default_str();
   c->add_flag("!--lattice-order", o->shuffle_rows,
               "keep the rows in lattice order (default: random, as random insertion leaves them)");
+  c->add_option("--beds", o->beds_dir,
+                "directory of settled beds: load bed-<count>.csv from it when there, else "
+                "settle the bed and save it there (a loaded bed gets 200 untimed steps first)");
   c->add_option("--out", *out, "JSON result file")->capture_default_str();
   c->callback([o, out]() {
     const auto runs = run_bed_benchmark(*o);

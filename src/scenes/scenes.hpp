@@ -37,5 +37,7 @@ struct SettledBedOptions {
 // steel box about twice as wide as the settled bed is high. Run it for ~0.4 s to get a
 // dense random bed.
 World make_settled_bed(const SettledBedOptions& o);
+// The inner width of that bed's square box (m).
+double settled_bed_width(int count);
 
 }  // namespace repose

@@ -10,14 +10,25 @@
 
 namespace repose {
 
+namespace {
+constexpr double kDiameter = 0.010, kSpacing = 1.2 * kDiameter;
+// Lattice sites per side: width L and height L/2 hold the bed at the lattice's packing.
+int sites_per_side(int count) {
+  return std::max(2, static_cast<int>(std::ceil(std::cbrt(2.0 * count))));
+}
+}  // namespace
+
+double settled_bed_width(int count) {
+  return sites_per_side(count) * kSpacing;
+}
+
 World make_settled_bed(const SettledBedOptions& o) {
   if (o.count < 1 || o.count > 10000000)
     throw InputError("key 'count' = " + std::to_string(o.count) +
                      " is out of range; allowed [1, 10000000]");
-  const double d = 0.010, r = 0.5 * d, spacing = 1.2 * d;
-  // Width L and height L/2 hold the bed at the lattice's packing.
-  const int per_side = std::max(2, static_cast<int>(std::ceil(std::cbrt(2.0 * o.count))));
-  const double width = per_side * spacing;
+  const double d = kDiameter, r = 0.5 * d, spacing = kSpacing;
+  const int per_side = sites_per_side(o.count);
+  const double width = settled_bed_width(o.count);
   WorldSettings s;
   s.time_step = o.time_step;
   s.threads = o.threads;
