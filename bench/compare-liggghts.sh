@@ -36,15 +36,8 @@ REPOSE_SRC=${REPOSE:-$ROOT/build/repose}
 [[ $REPEATS =~ ^[1-9][0-9]*$ ]] || { echo "REPEATS must be a positive integer" >&2; exit 2; }
 
 # ---- tools ---------------------------------------------------------------------------------
-missing=()
-command -v liggghts >/dev/null || missing+=(liggghts)
-command -v mpirun >/dev/null || missing+=(openmpi-bin)
-[[ -x /usr/bin/time ]] || missing+=(time)
-command -v jq >/dev/null || missing+=(jq)
-if ((${#missing[@]})); then
-  echo "installing: ${missing[*]}" >&2
-  apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >&2
-fi
+source "$ROOT/bench/common.sh"
+install_missing liggghts:liggghts mpirun:openmpi-bin /usr/bin/time:time jq:jq
 if [[ ! -x $REPOSE_SRC ]]; then
   echo "no repose binary at $REPOSE_SRC (build it first: make)" >&2
   exit 2
@@ -116,26 +109,6 @@ elapsed_s() {
     for (i = 1; i <= n; i++) s = s * 60 + p[i]; printf "%.2f", s }' "$1"
 }
 cpu_s() { awk -F': ' '/User time|System time/ { s += $2 } END { printf "%.2f", s }' "$1"; }
-# Busy jiffies of the whole machine (all CPUs, steal excluded) since boot, and the tick rate.
-busy_jiffies() { awk '/^cpu / { print $2 + $3 + $4 + $7 + $8; exit }' /proc/stat; }
-HZ=$(getconf CLK_TCK)
-IDLE_WAIT=${IDLE_WAIT:-1800}
-# Wait until the machine is idle: other work on a 2-core machine spoils the timing.
-wait_idle() {
-  local t0=$SECONDS a b
-  while :; do
-    a=$(busy_jiffies); sleep 3; b=$(busy_jiffies)
-    # under 10 % of all CPUs busy over the 3 s
-    if awk -v d=$((b - a)) -v hz="$HZ" -v n="$(nproc)" 'BEGIN { exit !(d < 0.1 * 3 * hz * n) }'; then
-      return 0
-    fi
-    if ((SECONDS - t0 > IDLE_WAIT)); then
-      echo "warning: machine still busy after ${IDLE_WAIT}s of waiting; running anyway" >&2
-      return 0
-    fi
-    ((SECONDS - t0 < 4)) && echo "  (waiting for the machine to be idle)" >&2
-  done
-}
 maxrss_mb() { awk -F': ' '/Maximum resident set size/ { printf "%.1f", $2 / 1024 }' "$1"; }
 
 # CPU seconds that other processes used during a run: machine busy time minus the run's own.

@@ -1,0 +1,37 @@
+# Shell helpers of the benchmark scripts (sourced, not run): Debian packages that are missing,
+# and waiting for an idle machine.
+
+# install_missing CHECK:PACKAGE ...: CHECK is a command, or a path starting with /.
+install_missing() {
+  local missing=() pair check
+  for pair in "$@"; do
+    check=${pair%%:*}
+    if [[ $check == /* ]]; then [[ -x $check ]] || missing+=("${pair#*:}")
+    else command -v "$check" >/dev/null || missing+=("${pair#*:}"); fi
+  done
+  if ((${#missing[@]})); then
+    echo "installing: ${missing[*]}" >&2
+    apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >&2
+  fi
+}
+
+# Busy jiffies of the whole machine (all CPUs, steal excluded) since boot, and the tick rate.
+busy_jiffies() { awk '/^cpu / { print $2 + $3 + $4 + $7 + $8; exit }' /proc/stat; }
+HZ=$(getconf CLK_TCK)
+IDLE_WAIT=${IDLE_WAIT:-1800}
+# Wait until the machine is idle: other work on a 2-core machine spoils the timing.
+wait_idle() {
+  local t0=$SECONDS a b
+  while :; do
+    a=$(busy_jiffies); sleep 3; b=$(busy_jiffies)
+    # under 10 % of all CPUs busy over the 3 s
+    if awk -v d=$((b - a)) -v hz="$HZ" -v n="$(nproc)" 'BEGIN { exit !(d < 0.1 * 3 * hz * n) }'; then
+      return 0
+    fi
+    if ((SECONDS - t0 > IDLE_WAIT)); then
+      echo "warning: machine still busy after ${IDLE_WAIT}s of waiting; running anyway" >&2
+      return 0
+    fi
+    ((SECONDS - t0 < 4)) && echo "  (waiting for the machine to be idle)" >&2
+  done
+}
