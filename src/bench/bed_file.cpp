@@ -59,6 +59,13 @@ BedFileHeader parse_header(const std::string& path, const std::string& text) {
       h.time_step = v, seen[2] = true;
     } else if (key == "box_width_m") {
       h.box_width = v, seen[3] = true;
+    } else if (key == "sort_interval") {
+      if (v < 0 || v > 1e9 || v != std::floor(v))
+        fail(path, 1, "key 'sort_interval' = " + value + " is out of range; allowed integers >= 0");
+      h.sort_interval = static_cast<int>(v);
+    } else if (key == "shuffled_rows") {
+      if (v != 0 && v != 1) fail(path, 1, "key 'shuffled_rows' = " + value + "; allowed 0 or 1");
+      h.shuffled_rows = static_cast<int>(v);
     }  // other keys: ignored, so that later versions may add some
   }
   const char* keys[4] = {"count", "settle_time_s", "time_step_s", "box_width_m"};
@@ -85,6 +92,14 @@ void write_bed_file(const std::string& path, const World& w, const BedFileHeader
   append_number(out, h.time_step);
   out += ",box_width_m=";
   append_number(out, h.box_width);
+  if (h.sort_interval >= 0) {
+    out += ",sort_interval=";
+    append_number(out, h.sort_interval);
+  }
+  if (h.shuffled_rows >= 0) {
+    out += ",shuffled_rows=";
+    append_number(out, h.shuffled_rows);
+  }
   out += "\n";
   out += kColumns;
   out += "\n";

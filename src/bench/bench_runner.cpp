@@ -52,6 +52,16 @@ std::vector<BenchRun> run_bed_benchmark(const BenchOptions& o) {
                          " s; this benchmark settles " + std::to_string(o.settle_time) +
                          " s in steps of " + std::to_string(o.time_step) +
                          " s (pass that --settle-time, or remove the file)");
+      const bool other_rows =
+          (h.sort_interval >= 0 && h.sort_interval != o.sort_interval) ||
+          (h.shuffled_rows >= 0 && h.shuffled_rows != static_cast<int>(o.shuffle_rows));
+      if (other_rows)
+        throw InputError(
+            path + ": keys 'sort_interval' and 'shuffled_rows' are " +
+            std::to_string(h.sort_interval) + " and " + std::to_string(h.shuffled_rows) +
+            "; this benchmark uses " + std::to_string(o.sort_interval) + " and " +
+            std::to_string(static_cast<int>(o.shuffle_rows)) +
+            " (match them with --sort-interval and --lattice-order, or remove the file)");
       read_bed_file(path, settled);
       settled.run(BenchOptions::kWarmUpSteps);
       if (o.verbose)
@@ -66,7 +76,9 @@ std::vector<BenchRun> run_bed_benchmark(const BenchOptions& o) {
                     settled.max_speed());
       if (!path.empty()) {
         std::filesystem::create_directories(o.beds_dir);
-        write_bed_file(path, settled, {n, o.settle_time, o.time_step, settled_bed_width(n)});
+        write_bed_file(path, settled,
+                       {n, o.settle_time, o.time_step, settled_bed_width(n), o.sort_interval,
+                        static_cast<int>(o.shuffle_rows)});
         if (o.verbose) std::printf("  saved as %s\n", path.c_str());
       }
     }

@@ -96,6 +96,10 @@ TEST(BedFile, BadFilesAreRefusedNamingTheFileAndLine) {
   EXPECT_NE(refusal(head + row + "0,0,0\n" + row).find("bad.csv:4: has 3 columns"),
             std::string::npos);
   EXPECT_NE(refusal(head + row).find("ends after 1 of 3"), std::string::npos);
+  EXPECT_NE(refusal("# repose settled bed,count=3,settle_time_s=0.1,time_step_s=1e-5,"
+                    "box_width_m=1,shuffled_rows=2\n")
+                .find("key 'shuffled_rows' = 2; allowed 0 or 1"),
+            std::string::npos);
   EXPECT_NE(refusal(head + row + row + row + row).find("more rows"), std::string::npos);
 }
 
@@ -117,7 +121,16 @@ TEST(BedFile, TheBenchmarkSavesABedOnceAndThenLoadsIt) {
   const std::vector<BenchRun> third = run_bed_benchmark(o);
   // From one file the same state: the counts repeat exactly.
   EXPECT_EQ(third[0].contacts_per_particle, second[0].contacts_per_particle);
-  o.settle_time = 0.02;  // a bed settled for another time is not silently reused
+  EXPECT_EQ(read_bed_header(bed_path(o, 150)).sort_interval, o.sort_interval);
+  EXPECT_EQ(read_bed_header(bed_path(o, 150)).shuffled_rows, 1);
+  // A bed settled for another time, or with other row options, is not silently reused.
+  o.sort_interval = 3;
+  EXPECT_THROW(run_bed_benchmark(o), InputError);
+  o.sort_interval = BenchOptions{}.sort_interval;
+  o.shuffle_rows = false;
+  EXPECT_THROW(run_bed_benchmark(o), InputError);
+  o.shuffle_rows = true;
+  o.settle_time = 0.02;
   EXPECT_THROW(run_bed_benchmark(o), InputError);
 }
 
