@@ -74,11 +74,6 @@ BedFileHeader parse_header(const std::string& path, const std::string& text) {
   return h;
 }
 
-std::ifstream open(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw InputError(path + ": cannot open the settled-bed file");
-  return f;
-}
 }  // namespace
 
 void write_bed_file(const std::string& path, const World& w, const BedFileHeader& h) {
@@ -114,15 +109,9 @@ void write_bed_file(const std::string& path, const World& w, const BedFileHeader
   write_file_atomically(path, out);
 }
 
-BedFileHeader read_bed_header(const std::string& path) {
-  std::ifstream f = open(path);
-  std::string line;
-  std::getline(f, line);
-  return parse_header(path, line);
-}
-
-void read_bed_file(const std::string& path, World& w) {
-  std::ifstream f = open(path);
+BedFileHeader read_bed_file(const std::string& path, World& w) {
+  std::ifstream f(path);
+  if (!f) throw InputError(path + ": cannot open the settled-bed file");
   std::string line;
   std::getline(f, line);
   const BedFileHeader h = parse_header(path, line);
@@ -156,6 +145,7 @@ void read_bed_file(const std::string& path, World& w) {
   }
   if (std::getline(f, line) && !line.empty())
     fail(path, h.count + 3, "more rows than the header's count " + std::to_string(h.count));
+  return h;
 }
 
 }  // namespace repose

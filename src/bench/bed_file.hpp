@@ -22,12 +22,9 @@ struct BedFileHeader {
 
 // Writes the particles' positions, velocities and spins (temporary file, then rename).
 void write_bed_file(const std::string& path, const World& w, const BedFileHeader& h);
-// Reads the header only. Throws InputError naming the file and the line for anything that is
-// not a bed file.
-BedFileHeader read_bed_header(const std::string& path);
-// Replaces the positions, velocities and spins of w's particles, row by row, with the file's.
-// Throws InputError naming the file, and the line or key, if it is not a bed file, if a value
-// is not a finite number, or if its count is not w's.
-void read_bed_file(const std::string& path, World& w);
+// Replaces the positions, velocities and spins of w's particles, row by row, with the file's,
+// and returns its first line. Throws InputError naming the file, and the line or key, if it is
+// not a bed file, if a value is not a finite number, or if its count is not w's.
+BedFileHeader read_bed_file(const std::string& path, World& w);
 
 }  // namespace repose

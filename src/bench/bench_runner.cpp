@@ -45,7 +45,7 @@ std::vector<BenchRun> run_bed_benchmark(const BenchOptions& o) {
     const bool load = !path.empty() && std::filesystem::exists(path);
     double settle_s = 0;
     if (load) {
-      const BedFileHeader h = read_bed_header(path);
+      const BedFileHeader h = read_bed_file(path, settled);
       if (h.settle_time != o.settle_time || h.time_step != o.time_step)
         throw InputError(path + ": keys 'settle_time_s' and 'time_step_s' are " +
                          std::to_string(h.settle_time) + " and " + std::to_string(h.time_step) +
@@ -62,7 +62,6 @@ std::vector<BenchRun> run_bed_benchmark(const BenchOptions& o) {
             "; this benchmark uses " + std::to_string(o.sort_interval) + " and " +
             std::to_string(static_cast<int>(o.shuffle_rows)) +
             " (match them with --sort-interval and --lattice-order, or remove the file)");
-      read_bed_file(path, settled);
       settled.run(BenchOptions::kWarmUpSteps);
       if (o.verbose)
         std::printf("bed of %d pellets loaded from %s (max speed %.3g m/s)\n", n, path.c_str(),

@@ -40,13 +40,11 @@ TEST(BedFile, ReadsBackTheSameBitsAndRunsOnAlike) {
   a.run(300);
   const std::string path = (d / "bed.csv").string();
   write_bed_file(path, a, {120, 300 * 1.5e-5, 1.5e-5, settled_bed_width(120)});
-  const BedFileHeader h = read_bed_header(path);
+  World b = small_bed(120), c = small_bed(120);
+  const BedFileHeader h = read_bed_file(path, b);
   EXPECT_EQ(h.count, 120);
   EXPECT_EQ(h.time_step, 1.5e-5);
   EXPECT_EQ(h.box_width, settled_bed_width(120));
-
-  World b = small_bed(120), c = small_bed(120);
-  read_bed_file(path, b);
   read_bed_file(path, c);
   for (int i = 0; i < 120; ++i) {
     EXPECT_TRUE(same_bits(b.particles().position[i], a.particles().position[i])) << i;
@@ -121,8 +119,10 @@ TEST(BedFile, TheBenchmarkSavesABedOnceAndThenLoadsIt) {
   const std::vector<BenchRun> third = run_bed_benchmark(o);
   // From one file the same state: the counts repeat exactly.
   EXPECT_EQ(third[0].contacts_per_particle, second[0].contacts_per_particle);
-  EXPECT_EQ(read_bed_header(bed_path(o, 150)).sort_interval, o.sort_interval);
-  EXPECT_EQ(read_bed_header(bed_path(o, 150)).shuffled_rows, 1);
+  World bed = small_bed(150);
+  const BedFileHeader h = read_bed_file(bed_path(o, 150), bed);
+  EXPECT_EQ(h.sort_interval, o.sort_interval);
+  EXPECT_EQ(h.shuffled_rows, 1);
   // A bed settled for another time, or with other row options, is not silently reused.
   o.sort_interval = 3;
   EXPECT_THROW(run_bed_benchmark(o), InputError);
