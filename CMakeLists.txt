@@ -45,6 +45,9 @@ file(GLOB REPOSE_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(repose ${REPOSE_CLI_SOURCES})
 target_link_libraries(repose PRIVATE repose_lib CLI11::CLI11)
 
+# The machine's memory latency and stream rates, for reading the benchmarks (bench/).
+add_executable(memory-probe bench/memory_probe.cpp)
+
 include(CTest)
 if(BUILD_TESTING)
   find_package(GTest REQUIRED)
