@@ -19,7 +19,7 @@
 # third-level size reaches it wrongly from the virtual machine); the first level's own misses
 # mostly hit the second level and are cheap, so they are not what this counts. Valgrind runs
 # the AVX2 kernels (it has no AVX-512), which read and write the same data as the eight-lane
-# ones. The bed of 2e5 takes about 4 minutes per run.
+# ones. The bed of 2e5 takes about 2.5 minutes per run.
 set -euo pipefail
 
 if [[ ${1:-} == -h || ${1:-} == --help ]]; then
@@ -37,7 +37,7 @@ STEPS_LONG=15
 CACHE=1048576,8,64
 
 source "$ROOT/bench/common.sh"
-install_missing valgrind:valgrind
+install_missing valgrind:valgrind column:bsdextrautils
 [[ -x $REPOSE ]] || { echo "no repose binary at $REPOSE (build it first: make)" >&2; exit 2; }
 mkdir -p "$OUT"
 OUT=$(cd "$OUT" && pwd)
