@@ -11,6 +11,8 @@
 #              the missing ones are settled and saved first (natively, 2 threads)
 #   SIZES=…    bed sizes (default "2000 20000 200000")
 #   REPOSE=…   the repose binary (default build/repose)
+#   CACHE=…    the simulated cache as bytes,ways,line bytes (default 1048576,8,64); a larger
+#              one shows how many of the lines are re-reads that a bigger cache would keep
 #
 # Each size is run twice under cachegrind on one thread, with 5 and with 15 timed steps after
 # the same 200 warm-up steps; the difference of the two runs' counts is 10 steps' worth, so
@@ -34,7 +36,7 @@ REPOSE=${REPOSE:-$ROOT/build/repose}
 SETTLE_TIME=0.3 # as bench/liggghts-scaling.sh, so both scripts share the beds
 STEPS_SHORT=5
 STEPS_LONG=15
-CACHE=1048576,8,64
+CACHE=${CACHE:-1048576,8,64}
 
 source "$ROOT/bench/common.sh"
 install_missing valgrind:valgrind column:bsdextrautils
@@ -75,6 +77,6 @@ for n in $SIZES; do
       d = n * k; printf "%d\t%.2f\t%.2f\t%.2f\t%.2f\t%.2f\n", n, t / d, p / d, s / d, w / d,
                                                         (t - p - s - w) / d }' >>"$table"
 done
-echo "cache lines (64 B) per particle-step from beyond a 1 MB, 8-way cache (cachegrind):"
+echo "cache lines per particle-step from beyond a cache of $CACHE (bytes,ways,line; cachegrind):"
 column -t -s $'\t' "$table"
 echo "rows: $table"
