@@ -24,29 +24,24 @@
 # ones. The bed of 2e5 takes about 2.5 minutes per run.
 set -euo pipefail
 
-if [[ ${1:-} == -h || ${1:-} == --help ]]; then
-  sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//'
-  exit 0
-fi
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+source "$ROOT/bench/common.sh"
+show_help_if_asked "$0" "${1:-}"
 OUT=${1:-$ROOT/runs/cache-lines-$(date +%Y%m%d-%H%M%S)}
 BEDS=${BEDS:-$ROOT/build/beds}
 SIZES=${SIZES:-"2000 20000 200000"}
 REPOSE=${REPOSE:-$ROOT/build/repose}
-SETTLE_TIME=0.3 # as bench/liggghts-scaling.sh, so both scripts share the beds
 STEPS_SHORT=5
 STEPS_LONG=15
 CACHE=${CACHE:-1048576,8,64}
 
-source "$ROOT/bench/common.sh"
 install_missing valgrind:valgrind column:bsdextrautils
 [[ -x $REPOSE ]] || { echo "no repose binary at $REPOSE (build it first: make)" >&2; exit 2; }
 mkdir -p "$OUT"
 OUT=$(cd "$OUT" && pwd)
 
 # shellcheck disable=SC2086
-"$REPOSE" bench --beds "$BEDS" --sizes $SIZES --threads 2 --steps 1 \
-  --settle-time "$SETTLE_TIME" --out "$OUT/beds.json" >"$OUT/beds.log"
+settle_beds "$REPOSE" "$BEDS" "$OUT" $SIZES
 
 # The misses (reads plus writes: cg_annotate's two columns, once the commas and the bracketed
 # percentages are gone) on the lines that contain PATTERN.
@@ -62,7 +57,7 @@ for n in $SIZES; do
     valgrind --tool=cachegrind --cache-sim=yes --D1=$CACHE \
       --cachegrind-out-file="$OUT/cg-$n-$steps.out" \
       "$REPOSE" bench --beds "$BEDS" --sizes "$n" --threads 1 --steps "$steps" \
-      --settle-time "$SETTLE_TIME" --out "$OUT/bench-$n-$steps.json" >"$OUT/cg-$n-$steps.log" 2>&1
+      --settle-time "$BED_SETTLE_TIME" --out "$OUT/bench-$n-$steps.json" >"$OUT/cg-$n-$steps.log" 2>&1
   done
   cg_diff "$OUT/cg-$n-$STEPS_SHORT.out" "$OUT/cg-$n-$STEPS_LONG.out" >"$OUT/cg-$n-diff.out"
   annotated=$OUT/cg-$n-diff.txt

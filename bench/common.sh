@@ -1,5 +1,14 @@
-# Shell helpers of the benchmark scripts (sourced, not run): Debian packages that are missing,
-# and waiting for an idle machine.
+# Shell helpers of the benchmark scripts (sourced, not run): the help text, Debian packages
+# that are missing, waiting for an idle machine, and the settled beds the bed scripts share.
+
+# show_help_if_asked SCRIPT ARG: with ARG -h or --help, prints SCRIPT's header comment (from
+# its second line to `set -euo`) and exits.
+show_help_if_asked() {
+  if [[ $2 == -h || $2 == --help ]]; then
+    sed -n '2,/^set -euo/p' "$1" | sed '$d; s/^# \{0,1\}//'
+    exit 0
+  fi
+}
 
 # install_missing CHECK:PACKAGE ...: CHECK is a command, or a path starting with /.
 install_missing() {
@@ -34,4 +43,16 @@ wait_idle() {
     fi
     ((SECONDS - t0 < 4)) && echo "  (waiting for the machine to be idle)" >&2
   done
+}
+
+# The beds of bench/liggghts-scaling.sh and bench/cache-lines.sh are settled this long, so
+# that both scripts load the same saved beds (`repose bench --beds` refuses another time).
+BED_SETTLE_TIME=0.3
+# settle_beds REPOSE BEDS_DIR OUT_DIR SIZE...: settles and saves the beds missing from
+# BEDS_DIR (2 threads), logging to OUT_DIR/beds.log and OUT_DIR/beds.json.
+settle_beds() {
+  local repose=$1 beds=$2 out=$3
+  shift 3
+  "$repose" bench --beds "$beds" --sizes "$@" --threads 2 --steps 1 \
+    --settle-time "$BED_SETTLE_TIME" --out "$out/beds.json" >"$out/beds.log"
 }

@@ -24,19 +24,16 @@
 # `repose measure` with the same four-direction profile method as our own runs.
 set -euo pipefail
 
-if [[ ${1:-} == -h || ${1:-} == --help ]]; then
-  sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//'
-  exit 0
-fi
-REPEATS=${1:-2}
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+source "$ROOT/bench/common.sh"
+show_help_if_asked "$0" "${1:-}"
+REPEATS=${1:-2}
 OUT=${2:-$ROOT/runs/compare-$(date +%Y%m%d-%H%M%S)}
 SHORT=${SHORT:-0}
 REPOSE_SRC=${REPOSE:-$ROOT/build/repose}
 [[ $REPEATS =~ ^[1-9][0-9]*$ ]] || { echo "REPEATS must be a positive integer" >&2; exit 2; }
 
 # ---- tools ---------------------------------------------------------------------------------
-source "$ROOT/bench/common.sh"
 install_missing liggghts:liggghts mpirun:openmpi-bin /usr/bin/time:time jq:jq
 if [[ ! -x $REPOSE_SRC ]]; then
   echo "no repose binary at $REPOSE_SRC (build it first: make)" >&2

@@ -19,23 +19,19 @@
 # dt 1.5e-5 s; skin 2 mm.
 set -euo pipefail
 
-if [[ ${1:-} == -h || ${1:-} == --help ]]; then
-  sed -n '2,/^set -euo/p' "$0" | sed '$d; s/^# \{0,1\}//'
-  exit 0
-fi
-REPEATS=${1:-3}
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+source "$ROOT/bench/common.sh"
+show_help_if_asked "$0" "${1:-}"
+REPEATS=${1:-3}
 OUT=${2:-$ROOT/runs/scaling-$(date +%Y%m%d-%H%M%S)}
 BEDS=${BEDS:-$ROOT/build/beds}
 SIZES=${SIZES:-"2000 20000 200000"}
 BUDGET=${BUDGET:-4e7}
 REPOSE_SRC=${REPOSE:-$ROOT/build/repose}
-SETTLE_TIME=0.3
 DT=1.5e-5
 WARMUP=200  # as repose's BenchOptions::kWarmUpSteps
 [[ $REPEATS =~ ^[1-9][0-9]*$ ]] || { echo "REPEATS must be a positive integer" >&2; exit 2; }
 
-source "$ROOT/bench/common.sh"
 install_missing liggghts:liggghts mpirun:openmpi-bin jq:jq
 [[ -x $REPOSE_SRC ]] || { echo "no repose binary at $REPOSE_SRC (build it first: make)" >&2; exit 2; }
 mkdir -p "$OUT"
@@ -46,8 +42,7 @@ REPOSE_BIN=$OUT/repose
 
 # ---- the beds --------------------------------------------------------------------------------
 # shellcheck disable=SC2086
-"$REPOSE_BIN" bench --beds "$BEDS" --sizes $SIZES --threads 2 --steps 1 \
-  --settle-time "$SETTLE_TIME" --out "$OUT/beds.json" >"$OUT/beds.log"
+settle_beds "$REPOSE_BIN" "$BEDS" "$OUT" $SIZES
 steps_for() { awk -v b="$BUDGET" -v n="$1" 'BEGIN { printf "%d", b / n + 0.5 }'; }
 
 # LIGGGHTS input of bed N: the data file from the bed file, the input from the template.
@@ -81,7 +76,7 @@ done
   echo "cpu: $(awk -F': ' '/model name/ { print $2; exit }' /proc/cpuinfo)"
   echo "repose: $(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo '?')$(git -C "$ROOT" diff --quiet HEAD -- src 2>/dev/null || echo ' (+ local changes in src/)')"
   echo "liggghts: $(dpkg-query -W -f '${Version}' liggghts 2>/dev/null || echo '?')"
-  echo "beds: $BEDS (settled $SETTLE_TIME s), sizes $SIZES, budget $BUDGET particle-steps, repeats $REPEATS"
+  echo "beds: $BEDS (settled $BED_SETTLE_TIME s), sizes $SIZES, budget $BUDGET particle-steps, repeats $REPEATS"
 } | tee "$OUT/machine.txt" >&2
 
 # ---- the runs ----------------------------------------------------------------------------------
@@ -95,7 +90,7 @@ run_ours() {  # size repeat: both thread counts, in the order `repose bench` alt
   wait_idle
   echo "[$(date +%T)] repose, $n pellets, 1 and 2 threads, repeat $rep" >&2
   "$REPOSE_BIN" bench --beds "$BEDS" --sizes "$n" --threads 1 2 --steps "$steps" \
-    --settle-time "$SETTLE_TIME" --out "$dir/bench.json" >"$dir/stdout.txt" 2>&1 ||
+    --settle-time "$BED_SETTLE_TIME" --out "$dir/bench.json" >"$dir/stdout.txt" 2>&1 ||
     { echo "repose bench failed, see $dir" >&2; exit 1; }
   jq -r --arg rep "$rep" '.runs[] | ["repose", .threads, .particles, $rep, .steps, .wall_seconds,
     .ns_per_particle_step] | @tsv' "$dir/bench.json" >>"$RAW"
