@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "dem/errors.hpp"
+#include "dem/integrate_lanes.hpp"
 #include "dem/spatial_sort.hpp"
 #include "dem/thread_id.hpp"
 
@@ -259,9 +260,23 @@ void World::integrate_rows(const std::pair<int, int>* runs, int run_count, doubl
   // particle would bounce that cache line between the cores.
   int bad = d.bad;
   double max_d2 = d.max_d2;
+  // The summing passes take eight rows at a time in lanes, with the same operations.
+  const bool lanes = kSum && settings_.lane_finish && finish_lanes_available();
+  const FinishArrays arrays{
+      p.position.data(), p.velocity.data(),    p.omega.data(),     p.force.data(),
+      p.torque.data(),   force_sum_.data(),    torque_sum_.data(), p.mass.data(),
+      p.inv_mass.data(), p.inv_inertia.data(), p.frozen.data(),    have_ref ? ref.data() : nullptr};
+  const FinishParams params{g, kick_h, h, dt, lo, hi};
   // One pass, each value loaded and stored once; the operations and their order are those
   // of the separate passes (E24), so the bits are too.
-  for (int run = 0; run < run_count; ++run)
+  for (int run = 0; run < run_count; ++run) {
+    if (lanes) {
+      FinishTally tally{bad, max_d2};
+      finish_lanes(arrays, params, runs[run].first, runs[run].second, kKick, kDrift, tally);
+      bad = tally.bad;
+      max_d2 = tally.max_d2;
+      continue;
+    }
     for (int i = runs[run].first; i < runs[run].second; ++i) {
       Vec3 f, tq;
       if constexpr (kSum) {
@@ -302,6 +317,7 @@ void World::integrate_rows(const std::pair<int, int>* runs, int run_count, doubl
       p.velocity[i] = v;
       p.omega[i] = w;
     }
+  }
   if constexpr (kDrift) {
     d.bad = bad;
     d.max_d2 = have_ref ? max_d2 : INFINITY;  // no list yet: build one

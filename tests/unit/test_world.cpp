@@ -1,5 +1,6 @@
 // World behaviour outside the physics: bit-identical results for any thread count and
-// split of the rows, with and without prefetch, and between run(k) and k calls of step(),
+// split of the rows, with and without prefetch or the finish in lanes, and between run(k)
+// and k calls of step(),
 // the blow-up guards, refusal of unsafe steps and of missing pairs.
 #include <gtest/gtest.h>
 
@@ -124,6 +125,26 @@ TEST(World, PrefetchChangesNoBit) {
   }
 }
 
+TEST(World, LaneFinishChangesNoBit) {
+  // The finish eight rows at a time against one at a time: frozen rows among them (a glued
+  // base gets no gravity), run() with its fused drift, and step() that stores the forces.
+  for (int threads : {1, 2}) {
+    World lanes = demo_world(threads), plain = demo_world(threads);
+    plain.set_lane_finish(false);
+    for (World* w : {&lanes, &plain})
+      for (int i = 0; i < w->particles().size(); i += 7) w->freeze_particle(i);
+    lanes.run(3000);
+    plain.run(3000);
+    for (int s = 0; s < 5; ++s) {
+      lanes.step();
+      plain.step();
+    }
+    ASSERT_GT(plain.last_stats().contacts, 50);  // the frozen rows hang in the drop
+    ASSERT_GT(plain.max_speed(), 0.0);
+    expect_same_state(plain, lanes, std::to_string(threads) + " thread(s)");
+  }
+}
+
 template <class F>
 std::string error_of(F&& f) {
   try {
@@ -146,6 +167,27 @@ TEST(World, ParticleLeavingTheDomainStopsTheRunWithAClearMessage) {
   EXPECT_NE(msg.find("particle 1"), std::string::npos) << msg;
   EXPECT_NE(msg.find("left the domain"), std::string::npos) << msg;
   EXPECT_NE(msg.find("step 5"), std::string::npos) << msg;  // 0.5 m at 1 mm per step
+}
+
+TEST(World, TheParticleLeavingIsNamedWithTheFinishInLanesOrNot) {
+  // Rows 9 and 13 leave in the same step, inside the second block of eight rows: the
+  // lower one is named, whether the finish takes eight rows at a time or one.
+  for (bool lanes : {true, false}) {
+    WorldSettings s;
+    s.time_step = 1e-5;
+    s.gravity = {0, 0, 0};
+    s.domain_min = {-1, -1, -1};
+    s.domain_max = {1, 1, 1};
+    s.lane_finish = lanes;
+    World w(study::table(), s);
+    for (int i = 0; i < 20; ++i) {
+      const bool fast = i == 9 || i == 13;
+      w.particles().add({0.5, 0.05 * i - 0.5, 0}, 0.005, 2284.0, 0, false,
+                        {fast ? 100.0 : 0.0, 0, 0});
+    }
+    const std::string msg = error_of([&] { w.run(2000); });
+    EXPECT_NE(msg.find("particle 9 at step 5"), std::string::npos) << msg;
+  }
 }
 
 TEST(World, ASlowParticleRollingOutIsNotCalledABlowUp) {
