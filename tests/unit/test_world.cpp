@@ -9,6 +9,7 @@
 #include <string>
 
 #include "dem/errors.hpp"
+#include "dem/integrate_lanes.hpp"
 #include "scenes/scenes.hpp"
 
 namespace repose {
@@ -128,6 +129,7 @@ TEST(World, PrefetchChangesNoBit) {
 TEST(World, LaneFinishChangesNoBit) {
   // The finish eight rows at a time against one at a time: frozen rows among them (a glued
   // base gets no gravity), run() with its fused drift, and step() that stores the forces.
+  if (!finish_lanes_available()) GTEST_SKIP() << "no AVX-512: both take the one-row loop";
   for (int threads : {1, 2}) {
     World lanes = demo_world(threads), plain = demo_world(threads);
     plain.set_lane_finish(false);
