@@ -1,0 +1,68 @@
+#!/usr/bin/env bash
+# Two or more repose builds timed in turn on one saved bed, so that a change is measured
+# against its base in the same minutes: this machine's speed moves by up to 40 % within an
+# hour, and its two vCPUs differ, so figures from different runs do not compare.
+#
+# usage: bench/alternate.sh BINARY BINARY... [> summary]
+#   BEDS=…     directory of settled beds (default build/beds; missing ones are settled and
+#              saved first, as by bench/liggghts-scaling.sh)
+#   SIZE=…     bed size (default 2000)
+#   THREADS=…  thread count (default 1)
+#   STEPS=…    timed steps per run (default 4e6 / SIZE, at least 100)
+#   ROUNDS=…   rounds (default 6); the binaries' order flips every other round
+#   OUT=…      directory for the runs' JSON and runs.tsv (default runs/alternate-<timestamp>)
+#
+# Each run is `repose bench --beds BEDS --sizes SIZE --threads THREADS --steps STEPS` (200
+# untimed steps, then the timed ones, from the saved state). Prints each run, then per binary
+# the minimum and median ns per particle-step. Every binary is copied into OUT first, so a
+# rebuild during the rounds cannot change it.
+set -euo pipefail
+
+ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+source "$ROOT/bench/common.sh"
+show_help_if_asked "$0" "${1:-}"
+(($# >= 2)) || { echo "usage: bench/alternate.sh BINARY BINARY... (see --help)" >&2; exit 2; }
+BEDS=${BEDS:-$ROOT/build/beds}
+SIZE=${SIZE:-2000}
+THREADS=${THREADS:-1}
+ROUNDS=${ROUNDS:-6}
+OUT=${OUT:-$ROOT/runs/alternate-$(date +%Y%m%d-%H%M%S)}
+for v in SIZE THREADS ROUNDS; do
+  [[ ${!v} =~ ^[1-9][0-9]*$ ]] || { echo "$v must be a positive integer, not '${!v}'" >&2; exit 2; }
+done
+STEPS=${STEPS:-$((4000000 / SIZE > 100 ? 4000000 / SIZE : 100))}
+[[ $STEPS =~ ^[1-9][0-9]*$ ]] || { echo "STEPS must be a positive integer, not '$STEPS'" >&2; exit 2; }
+install_missing jq:jq
+
+mkdir -p "$OUT" "$BEDS"
+OUT=$(cd "$OUT" && pwd)
+names=()
+for ((b = 1; b <= $#; ++b)); do
+  bin=${!b}
+  [[ -x $bin ]] || { echo "not an executable: $bin" >&2; exit 2; }
+  cp "$bin" "$OUT/repose-$b"
+  names+=("$b:$bin")
+done
+[[ -f $BEDS/bed-$SIZE.csv ]] || settle_beds "$OUT/repose-1" "$BEDS" "$OUT" "$SIZE"
+
+printf 'round\tbinary\tpath\tns_per_particle_step\n' >"$OUT/runs.tsv"
+for ((r = 1; r <= ROUNDS; ++r)); do
+  order=$(seq 1 $#)
+  ((r % 2 == 0)) && order=$(seq $# -1 1)
+  for b in $order; do
+    wait_idle
+    json="$OUT/round$r-binary$b.json"
+    "$OUT/repose-$b" bench --beds "$BEDS" --sizes "$SIZE" --threads "$THREADS" --steps "$STEPS" \
+      --settle-time "$BED_SETTLE_TIME" --out "$json" >/dev/null
+    ns=$(jq '.runs[0].ns_per_particle_step' "$json")
+    printf '%s\t%s\t%s\t%.1f\n' "$r" "$b" "${names[b - 1]#*:}" "$ns" | tee -a "$OUT/runs.tsv"
+  done
+done
+
+echo "# bed $SIZE, $THREADS thread(s), $STEPS steps, $ROUNDS rounds: min / median ns per particle-step"
+for ((b = 1; b <= $#; ++b)); do
+  awk -F'\t' -v b="$b" 'NR > 1 && $2 == b { print $4 }' "$OUT/runs.tsv" | sort -g |
+    awk -v p="${names[b - 1]#*:}" '{ v[++n] = $1 }
+      END { m = (n % 2) ? v[(n + 1) / 2] : (v[n / 2] + v[n / 2 + 1]) / 2;
+            printf "%s\t%.1f / %.1f\n", p, v[1], m }'
+done
