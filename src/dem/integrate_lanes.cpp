@@ -196,14 +196,18 @@ template <bool kKick, bool kDrift, class Block>
 }
 
 template <bool kKick, bool kDrift>
-void finish_lanes_avx512(const FinishArrays& a, const FinishParams& p, int begin, int end,
-                         FinishTally& tally) {
-  const PassConstants c(p);
+void finish_lanes_avx512(const FinishArrays& a, const FinishParams& p,
+                         const std::pair<int, int>* runs, int run_count, FinishTally& tally) {
+  const PassConstants c(p);  // once per pass: a thread's rows can come in dozens of runs
   V max_d2 = lane_splat<V>(tally.max_d2);
   int bad = tally.bad;
-  int i = begin;
-  for (; i + 8 <= end; i += 8) finish_block<kKick, kDrift>(a, p, c, i, 8, FullBlock{}, bad, max_d2);
-  if (i < end) finish_block<kKick, kDrift>(a, p, c, i, end - i, PartBlock(end - i), bad, max_d2);
+  for (int r = 0; r < run_count; ++r) {
+    const int end = runs[r].second;
+    int i = runs[r].first;
+    for (; i + 8 <= end; i += 8)
+      finish_block<kKick, kDrift>(a, p, c, i, 8, FullBlock{}, bad, max_d2);
+    if (i < end) finish_block<kKick, kDrift>(a, p, c, i, end - i, PartBlock(end - i), bad, max_d2);
+  }
   if constexpr (kDrift) {
     tally.bad = bad;
     for (int e = 0; e < 8; ++e) tally.max_d2 = std::max(tally.max_d2, max_d2[e]);
@@ -218,16 +222,16 @@ bool finish_lanes_available() {
   return avx512;
 }
 
-void finish_lanes(const FinishArrays& a, const FinishParams& p, int begin, int end, bool kick,
-                  bool drift, FinishTally& tally) {
+void finish_lanes(const FinishArrays& a, const FinishParams& p, const std::pair<int, int>* runs,
+                  int run_count, bool kick, bool drift, FinishTally& tally) {
   if (kick && drift)
-    finish_lanes_avx512<true, true>(a, p, begin, end, tally);
+    finish_lanes_avx512<true, true>(a, p, runs, run_count, tally);
   else if (drift)
-    finish_lanes_avx512<false, true>(a, p, begin, end, tally);
+    finish_lanes_avx512<false, true>(a, p, runs, run_count, tally);
   else if (kick)
-    finish_lanes_avx512<true, false>(a, p, begin, end, tally);
+    finish_lanes_avx512<true, false>(a, p, runs, run_count, tally);
   else
-    finish_lanes_avx512<false, false>(a, p, begin, end, tally);
+    finish_lanes_avx512<false, false>(a, p, runs, run_count, tally);
 }
 
 }  // namespace repose

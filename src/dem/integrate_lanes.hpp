@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 
 #include "dem/vec3.hpp"
 
@@ -38,11 +39,11 @@ struct FinishTally {
 // Whether this machine runs finish_lanes (AVX-512); when not, the caller's loop does all.
 bool finish_lanes_available();
 
-// Rows [begin, end): the force sum plus gravity, then with kick the closing half kick, with
-// drift the opening half kick and drift and its checks (into tally). Without drift the force
-// and torque are stored. The sums are cleared. Frozen rows get no gravity and have zero
-// inverse mass.
-void finish_lanes(const FinishArrays& a, const FinishParams& p, int begin, int end, bool kick,
-                  bool drift, FinishTally& tally);
+// The rows of the runs [first, second): the force sum plus gravity, then with kick the closing
+// half kick, with drift the opening half kick and drift and its checks (into tally). Without
+// drift the force and torque are stored. The sums are cleared. Frozen rows get no gravity
+// and have zero inverse mass.
+void finish_lanes(const FinishArrays& a, const FinishParams& p, const std::pair<int, int>* runs,
+                  int run_count, bool kick, bool drift, FinishTally& tally);
 
 }  // namespace repose

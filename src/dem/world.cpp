@@ -269,14 +269,15 @@ void World::integrate_rows(const std::pair<int, int>* runs, int run_count, doubl
   const FinishParams params{g, kick_h, h, dt, lo, hi};
   // One pass, each value loaded and stored once; the operations and their order are those
   // of the separate passes (E24), so the bits are too.
-  for (int run = 0; run < run_count; ++run) {
-    if (lanes) {
-      FinishTally tally{bad, max_d2};
-      finish_lanes(arrays, params, runs[run].first, runs[run].second, kKick, kDrift, tally);
-      bad = tally.bad;
-      max_d2 = tally.max_d2;
-      continue;
-    }
+  if (lanes) {
+    FinishTally tally{bad, max_d2};
+    finish_lanes(arrays, params, runs, run_count, kKick, kDrift, tally);
+    bad = tally.bad;
+    max_d2 = tally.max_d2;
+  }
+  // One row at a time: without AVX-512, with lane_finish off, and for the drift-only pass.
+  const int loop_runs = lanes ? 0 : run_count;
+  for (int run = 0; run < loop_runs; ++run) {
     for (int i = runs[run].first; i < runs[run].second; ++i) {
       Vec3 f, tq;
       if constexpr (kSum) {
