@@ -1,8 +1,8 @@
 // The finish of a force pass eight particles at a time (World::integrate_rows): the force
 // sum plus gravity, the closing half kick and the next step's opening half kick and drift
-// (physics.md E24). Each value
-// is computed by the same IEEE operations in the same order as the one-particle loop, so the
-// bits are the same; only the loads, stores and checks are done eight particles at a time.
+// (physics.md E24). Each value is computed by the same IEEE operations in the same order as
+// the one-particle loop, so the bits are the same; only the loads, stores and checks are
+// done eight particles at a time.
 #pragma once
 
 #include <cstdint>
