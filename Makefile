@@ -31,7 +31,7 @@ bench: build
 	./$(BUILD_DIR)/repose bench --out $(BUILD_DIR)/bench.json
 
 format:
-	clang-format -i $$(git ls-files '*.cpp' '*.hpp')
+	clang-format -i $$(git ls-files '*.cpp' '*.hpp' '*.inc')
 
 clean:
 	rm -rf $(BUILD_DIR)

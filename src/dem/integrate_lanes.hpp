@@ -1,8 +1,8 @@
-// The finish of a force pass eight particles at a time (World::integrate_rows): the force
-// sum plus gravity, the closing half kick and the next step's opening half kick and drift
-// (physics.md E24). Each value is computed by the same IEEE operations in the same order as
-// the one-particle loop, so the bits are the same; only the loads, stores and checks are
-// done eight particles at a time.
+// The finish of a force pass several particles at a time (World::integrate_rows): eight
+// with AVX-512, four with AVX2. It is the force sum plus gravity, the closing half kick and
+// the next step's opening half kick and drift (physics.md E24). Each value is computed by
+// the same IEEE operations in the same order as the one-particle loop, so the bits are the
+// same; only the loads, stores and checks are done several particles at a time.
 #pragma once
 
 #include <cstdint>
@@ -36,14 +36,22 @@ struct FinishTally {
   double max_d2;
 };
 
-// Whether this machine runs finish_lanes (AVX-512); when not, the caller's loop does all.
-bool finish_lanes_available();
+// How many rows at a time: the most this machine runs (eight with AVX-512, else four with
+// AVX2), four where it has AVX2 (so that a test on an AVX-512 machine checks both widths),
+// or one (the caller's one-row loop).
+enum class FinishLanes { widest, four, one };
+
+// The rows per block finish_lanes takes for `wanted` on this machine: 8, 4, or 0 when it has
+// no such instruction set (then the caller's loop does all).
+int finish_lanes_width(FinishLanes wanted);
 
 // The rows of the runs [first, second): the force sum plus gravity, then with kick the closing
 // half kick, with drift the opening half kick and drift and its checks (into tally). Without
 // drift the force and torque are stored. The sums are cleared. Frozen rows get no gravity
 // and have zero inverse mass.
-void finish_lanes(const FinishArrays& a, const FinishParams& p, const std::pair<int, int>* runs,
-                  int run_count, bool kick, bool drift, FinishTally& tally);
+// `width` is a nonzero value of finish_lanes_width.
+void finish_lanes(int width, const FinishArrays& a, const FinishParams& p,
+                  const std::pair<int, int>* runs, int run_count, bool kick, bool drift,
+                  FinishTally& tally);
 
 }  // namespace repose

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdint>
 #include <type_traits>
+#include <utility>
 
 namespace repose {
 
@@ -62,6 +63,17 @@ template <MaskLanes M>
   std::int64_t any = 0;
   for (int k = 0; k < lane_count<M>; ++k) any |= m[k];
   return any != 0;
+}
+
+// The lane type L (integer lanes) whose lane e is f(e), for e from 0 to n - 1: a table of
+// shuffle indices or shifts, computed at compile time.
+template <class L, int n, class F, std::size_t... e>
+constexpr L lane_table(F f, std::index_sequence<e...>) {
+  return L{static_cast<std::int64_t>(f(static_cast<int>(e)))...};
+}
+template <class L, int n, class F>
+constexpr L lane_table(F f) {
+  return lane_table<L, n>(f, std::make_index_sequence<n>{});
 }
 
 // The value of a lane type with every lane equal to s.

@@ -260,8 +260,9 @@ void World::integrate_rows(const std::pair<int, int>* runs, int run_count, doubl
   // particle would bounce that cache line between the cores.
   int bad = d.bad;
   double max_d2 = d.max_d2;
-  // The summing passes take eight rows at a time in lanes, with the same operations.
-  const bool lanes = kSum && settings_.lane_finish && finish_lanes_available();
+  // The summing passes take several rows at a time in lanes, with the same operations.
+  const int width = kSum ? finish_lanes_width(settings_.finish_lanes) : 0;
+  const bool lanes = width > 0;
   const FinishArrays arrays{
       p.position.data(), p.velocity.data(),    p.omega.data(),     p.force.data(),
       p.torque.data(),   force_sum_.data(),    torque_sum_.data(), p.mass.data(),
@@ -271,11 +272,11 @@ void World::integrate_rows(const std::pair<int, int>* runs, int run_count, doubl
   // of the separate passes (E24), so the bits are too.
   if (lanes) {
     FinishTally tally{bad, max_d2};
-    finish_lanes(arrays, params, runs, run_count, kKick, kDrift, tally);
+    finish_lanes(width, arrays, params, runs, run_count, kKick, kDrift, tally);
     bad = tally.bad;
     max_d2 = tally.max_d2;
   }
-  // One row at a time: without AVX-512, with lane_finish off, and for the drift-only pass.
+  // One row at a time: without AVX2, with FinishLanes::one, and for the drift-only pass.
   const int loop_runs = lanes ? 0 : run_count;
   for (int run = 0; run < loop_runs; ++run) {
     for (int i = runs[run].first; i < runs[run].second; ++i) {

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dem/contact/contact_law.hpp"
+#include "dem/integrate_lanes.hpp"
 #include "dem/material.hpp"
 #include "dem/neighbours.hpp"
 #include "dem/particles.hpp"
@@ -39,8 +40,8 @@ struct WorldSettings {
   // last-level cache gain by it, smaller ones lose (contact_forces.cpp). Changes no bit.
   int prefetch_from_rows = 1 << 16;
   // The force pass's finish (sum, kick, drift) eight rows at a time where the machine has
-  // AVX-512 (dem/integrate_lanes.hpp); false: one row at a time. Changes no bit.
-  bool lane_finish = true;
+  // AVX-512, four with AVX2 (dem/integrate_lanes.hpp), or one row at a time. Changes no bit.
+  FinishLanes finish_lanes = FinishLanes::widest;
 };
 
 // Particle-wall candidate list of one wall: for each candidate particle, a run of
@@ -94,8 +95,8 @@ class World {
   const RowPartition& partition() const { return partition_; }
   // From how many particles on the pair pass prefetches (WorldSettings::prefetch_from_rows).
   void set_prefetch_from_rows(int rows) { settings_.prefetch_from_rows = rows; }
-  // Whether the finish of a force pass runs eight rows at a time (WorldSettings::lane_finish).
-  void set_lane_finish(bool on) { settings_.lane_finish = on; }
+  // How many rows at a time the finish of a force pass takes (WorldSettings::finish_lanes).
+  void set_finish_lanes(FinishLanes lanes) { settings_.finish_lanes = lanes; }
 
   // Checks the inputs (pairs defined, time step safe), builds the lists and computes the
   // first forces. Called by the first step(); call it early to see errors and warnings.

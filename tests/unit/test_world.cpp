@@ -127,24 +127,34 @@ TEST(World, PrefetchChangesNoBit) {
 }
 
 TEST(World, LaneFinishChangesNoBit) {
-  // The finish eight rows at a time against one at a time: frozen rows among them (a glued
+  // The finish several rows at a time against one at a time: frozen rows among them (a glued
   // base gets no gravity), run() with its fused drift, and step() that stores the forces.
-  if (!finish_lanes_available()) GTEST_SKIP() << "no AVX-512: both take the one-row loop";
-  for (int threads : {1, 2}) {
-    World lanes = demo_world(threads), plain = demo_world(threads);
-    plain.set_lane_finish(false);
-    for (World* w : {&lanes, &plain})
-      for (int i = 0; i < w->particles().size(); i += 7) w->freeze_particle(i);
-    lanes.run(3000);
-    plain.run(3000);
-    for (int s = 0; s < 5; ++s) {
-      lanes.step();
-      plain.step();
+  // Both widths where the machine has AVX-512: the widest (eight) and four.
+  bool ran = false;
+  for (FinishLanes lanes : {FinishLanes::widest, FinishLanes::four}) {
+    if (finish_lanes_width(lanes) == 0) continue;
+    if (lanes == FinishLanes::four && finish_lanes_width(FinishLanes::widest) == 4) continue;
+    ran = true;
+    for (int threads : {1, 2}) {
+      World in_lanes = demo_world(threads), plain = demo_world(threads);
+      in_lanes.set_finish_lanes(lanes);
+      plain.set_finish_lanes(FinishLanes::one);
+      for (World* w : {&in_lanes, &plain})
+        for (int i = 0; i < w->particles().size(); i += 7) w->freeze_particle(i);
+      in_lanes.run(3000);
+      plain.run(3000);
+      for (int s = 0; s < 5; ++s) {
+        in_lanes.step();
+        plain.step();
+      }
+      ASSERT_GT(plain.last_stats().contacts, 50);  // the frozen rows hang in the drop
+      ASSERT_GT(plain.max_speed(), 0.0);
+      expect_same_state(plain, in_lanes,
+                        std::to_string(finish_lanes_width(lanes)) + " lanes, " +
+                            std::to_string(threads) + " thread(s)");
     }
-    ASSERT_GT(plain.last_stats().contacts, 50);  // the frozen rows hang in the drop
-    ASSERT_GT(plain.max_speed(), 0.0);
-    expect_same_state(plain, lanes, std::to_string(threads) + " thread(s)");
   }
+  if (!ran) GTEST_SKIP() << "neither AVX2 nor AVX-512: every finish takes the one-row loop";
 }
 
 template <class F>
@@ -172,18 +182,19 @@ TEST(World, ParticleLeavingTheDomainStopsTheRunWithAClearMessage) {
 }
 
 TEST(World, TheParticleLeavingIsNamedWithTheFinishInLanesOrNot) {
-  // Rows 9 and 13 leave in the same step, inside the second block of eight rows: the
-  // lower one is named, whether the finish takes eight rows at a time or one.
-  for (bool lanes : {true, false}) {
+  // Rows 9 and 11 leave in the same step, inside the second block of eight rows and the
+  // third of four: the lower one is named, whether the finish takes eight, four or one row
+  // at a time.
+  for (FinishLanes lanes : {FinishLanes::widest, FinishLanes::four, FinishLanes::one}) {
     WorldSettings s;
     s.time_step = 1e-5;
     s.gravity = {0, 0, 0};
     s.domain_min = {-1, -1, -1};
     s.domain_max = {1, 1, 1};
-    s.lane_finish = lanes;
+    s.finish_lanes = lanes;
     World w(study::table(), s);
     for (int i = 0; i < 20; ++i) {
-      const bool fast = i == 9 || i == 13;
+      const bool fast = i == 9 || i == 11;
       w.particles().add({0.5, 0.05 * i - 0.5, 0}, 0.005, 2284.0, 0, false,
                         {fast ? 100.0 : 0.0, 0, 0});
     }
