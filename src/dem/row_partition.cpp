@@ -69,6 +69,27 @@ void RowPartition::split(const NeighbourList& list) {
           shared[r] = shared[partner[k]] = 1;
         }
   }
+  // Runs of a few rows cost more than their rows: where a shared run meets a free one,
+  // cache lines of the arrays hold rows of both, so lines the other thread reads are written
+  // before the barrier; and the finish takes the last rows of a run with masked loads and
+  // stores. Gaps are closed and runs widened (kSharedGap, kSharedBlock): the fixed-phase pile
+  // test on two threads took 8-10 % less time (docs/performance.md, tenth part). A shared row
+  // that no other thread reads is only moved after the barrier: no value changes.
+  for (int t = 0; t < nt; ++t) {
+    int last = -1;
+    for (int r = begin(t); r < end(t); ++r) {
+      if (!shared[r]) continue;
+      if (last >= 0 && r - last <= kSharedGap)
+        std::fill(shared.begin() + last + 1, shared.begin() + r, 1);
+      last = r;
+    }
+    for (int b = begin(t); b < end(t); b += kSharedBlock) {
+      const int b_end = std::min(b + kSharedBlock, end(t));
+      const auto first = shared.begin() + b, last_row = shared.begin() + b_end;
+      if (std::any_of(first, last_row, [](std::uint8_t s) { return s != 0; }))
+        std::fill(first, last_row, 1);
+    }
+  }
   shared_runs_.assign(nt, {});
   free_runs_.assign(nt, {});
   for (int t = 0; t < nt; ++t)

@@ -31,6 +31,12 @@ class RowPartition {
   // of rows (so they too are split-independent), and two threads share at most the one cache
   // line of a Vec3 array that straddles their boundary (16 x 24 bytes = 6 lines).
   static constexpr int kAlign = 16;
+  // Shared rows lie in a band around each boundary, interleaved with rows no other thread
+  // reads. Rows between two shared rows at most kSharedGap apart are shared too, and shared
+  // runs are widened to whole blocks of kSharedBlock rows (the widest finish in lanes):
+  // runs of a few rows cost more than their rows (see split).
+  static constexpr int kSharedGap = 128, kSharedBlock = 8;
+  static_assert(kAlign % kSharedBlock == 0);
 
   // Splits rows by work: `work[i]` is row i's estimated cost; thread t gets the fraction
   // share(t) of the total. Then finds each thread's ghost pairs in `list`.
@@ -45,8 +51,9 @@ class RowPartition {
   int begin(int t) const { return begin_[t]; }
   int end(int t) const { return begin_[t + 1]; }
   // Runs [first, second) of thread t's rows that other threads read during a force pass
-  // (the rows and partners of ghost pairs), ascending and disjoint. Those rows are moved
-  // after a barrier; all others as soon as their forces are summed.
+  // (the rows and partners of ghost pairs), with the gaps and blocks of kSharedGap and
+  // kSharedBlock; ascending and disjoint. Those rows are moved after a barrier; all others as
+  // soon as their forces are summed.
   const std::vector<std::pair<int, int>>& shared_runs(int t) const { return shared_runs_[t]; }
   // The rest of thread t's rows, as runs in the same form (they and the shared runs
   // together cover [begin(t), end(t)) once).
