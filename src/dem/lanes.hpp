@@ -67,13 +67,13 @@ template <MaskLanes M>
 
 // The lane type L (integer lanes) whose lane e is f(e), for e from 0 to n - 1: a table of
 // shuffle indices or shifts, computed at compile time.
-template <class L, int n, class F, std::size_t... e>
+template <class L, class F, std::size_t... e>
 constexpr L lane_table(F f, std::index_sequence<e...>) {
   return L{static_cast<std::int64_t>(f(static_cast<int>(e)))...};
 }
 template <class L, int n, class F>
 constexpr L lane_table(F f) {
-  return lane_table<L, n>(f, std::make_index_sequence<n>{});
+  return lane_table<L>(f, std::make_index_sequence<n>{});
 }
 
 // The value of a lane type with every lane equal to s.
