@@ -11,6 +11,9 @@
 #             (discarded.tsv) and run again, up to this many times (default 3)
 #   REPOSE=…  the repose binary (default build/repose; it is copied into OUT_DIR first so a
 #             concurrent rebuild cannot change it half-way)
+#   BIND=1|0  bind repose's threads to cores (OMP_PROC_BIND=true OMP_PLACES=cores; default 1),
+#             as Open MPI binds LIGGGHTS' ranks to cores by default for up to two processes
+#             (both bindings are recorded in machine.txt); 0: leave repose's threads unbound
 #
 # The test: 2000 pellets (d 10 mm, 2284 kg/m3, E 2.5e7, nu 0.25) on a steel plate at z = 0,
 # in a steel cylinder (inner diameter 0.10 m, height 0.30 m, E 2e11, nu 0.30) lifted at
@@ -31,7 +34,11 @@ REPEATS=${1:-2}
 OUT=${2:-$ROOT/runs/compare-$(date +%Y%m%d-%H%M%S)}
 SHORT=${SHORT:-0}
 REPOSE_SRC=${REPOSE:-$ROOT/build/repose}
+BIND=${BIND:-1}
 [[ $REPEATS =~ ^[1-9][0-9]*$ ]] || { echo "REPEATS must be a positive integer" >&2; exit 2; }
+[[ $BIND == 0 || $BIND == 1 ]] || { echo "BIND must be 0 or 1, not '$BIND'" >&2; exit 2; }
+OMP_BINDING=()
+((BIND)) && OMP_BINDING=(OMP_PROC_BIND=true OMP_PLACES=cores)
 
 # ---- tools ---------------------------------------------------------------------------------
 install_missing liggghts:liggghts mpirun:openmpi-bin /usr/bin/time:time jq:jq
@@ -123,7 +130,7 @@ run_ours() {  # threads repeat
   echo "[$(date +%T)] repose, $n thread(s), repeat $rep" >&2
   local j0 j1; j0=$(busy_jiffies)
   # The narrow-cylinder scenario (the presets' container changed in issue 5), pinned in full.
-  /usr/bin/time -v -o "$dir/time.txt" "$REPOSE_BIN" run "$ROOT/examples/narrow-cylinder.toml" \
+  env "${OMP_BINDING[@]}" /usr/bin/time -v -o "$dir/time.txt" "$REPOSE_BIN" run "$ROOT/examples/narrow-cylinder.toml" \
     --set container.kind=cylinder \
     --set sample.count=$COUNT --set sample.diameter=$DIAMETER --set contact.rolling=epsd2 \
     --set pairs.pellet-steel.mu_s=0.45 --set pairs.pellet-steel.mu_r=0.20 \
@@ -188,6 +195,7 @@ REPOSE_BIN=$OUT/repose
   echo "cpu: $(awk -F': ' '/model name/ { print $2; exit }' /proc/cpuinfo)"
   echo "repose: $(git -C "$ROOT" rev-parse --short HEAD 2>/dev/null || echo '?')$(git -C "$ROOT" diff --quiet HEAD -- src 2>/dev/null || echo ' (+ local changes in src/)'), binary sha256 $(sha256sum "$REPOSE_BIN" | cut -c1-12)"
   echo "liggghts: $(dpkg-query -W -f '${Version}' liggghts 2>/dev/null || echo '?'), openmpi $(dpkg-query -W -f '${Version}' openmpi-bin 2>/dev/null || echo '?')"
+  echo "binding: repose ${OMP_BINDING[*]:-unbound (BIND=0)}; LIGGGHTS ranks: $(mpirun --allow-run-as-root --oversubscribe -np 2 --report-bindings true 2>&1 | grep -o 'rank [0-9] bound to .*' | tr '\n' ';')"
   echo "steps: $SETTLE_STEPS + $LIFT_STEPS + $FINAL_STEPS = $TOTAL_STEPS (dt $DT s), SHORT=$SHORT, repeats $REPEATS"
 } | tee "$OUT/machine.txt" >&2
 
