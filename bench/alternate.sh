@@ -61,8 +61,7 @@ done
 
 echo "# bed $SIZE, $THREADS thread(s), $STEPS steps, $ROUNDS rounds: min / median ns per particle-step"
 for ((b = 1; b <= $#; ++b)); do
-  awk -F'\t' -v b="$b" 'NR > 1 && $2 == b { print $4 }' "$OUT/runs.tsv" | sort -g |
-    awk -v p="${names[b - 1]#*:}" '{ v[++n] = $1 }
-      END { m = (n % 2) ? v[(n + 1) / 2] : (v[n / 2] + v[n / 2 + 1]) / 2;
-            printf "%s\t%.1f / %.1f\n", p, v[1], m }'
+  awk -F'\t' -v b="$b" -v p="${names[b - 1]#*:}" "$AWK_MEDIAN"'
+    NR > 1 && $2 == b { list = list " " $4; if (n++ == 0 || $4 + 0 < min) min = $4 + 0 }
+    END { printf "%s\t%.1f / %.1f\n", p, min, median(list) }' "$OUT/runs.tsv"
 done

@@ -45,6 +45,16 @@ wait_idle() {
   done
 }
 
+# The awk function median(list): the median of the numbers in a space-separated list, for the
+# summary tables. Put it in front of an awk program: awk "$AWK_MEDIAN"'...'.
+AWK_MEDIAN='
+function median(list,    a, n, i, j, t) {
+  n = split(list, a, " ")
+  for (i = 2; i <= n; i++) { t = a[i]; for (j = i - 1; j >= 1 && a[j] + 0 > t + 0; j--) a[j + 1] = a[j]; a[j + 1] = t }
+  return n % 2 ? a[(n + 1) / 2] : (a[n / 2] + a[n / 2 + 1]) / 2
+}
+'
+
 # The beds of bench/liggghts-scaling.sh and bench/cache-lines.sh are settled this long, so
 # that both scripts load the same saved beds (`repose bench --beds` refuses another time).
 BED_SETTLE_TIME=0.3

@@ -235,12 +235,7 @@ done
 # the speed ratio is that of the medians, then per repeat (the two runs of a repeat were made
 # within the same minutes, which is the fairer ratio on a machine whose speed drifts); the
 # angles are mean +- std over the four directions, listed for every repeat.
-awk -F'\t' -v np="$COUNT" -v steps="$TOTAL_STEPS" '
-function median(list,    a, n, i, j, t) {
-  n = split(list, a, " ")
-  for (i = 2; i <= n; i++) { t = a[i]; for (j = i - 1; j >= 1 && a[j] + 0 > t + 0; j--) a[j + 1] = a[j]; a[j + 1] = t }
-  return n % 2 ? a[(n + 1) / 2] : (a[n / 2] + a[n / 2 + 1]) / 2
-}
+awk -F'\t' -v np="$COUNT" -v steps="$TOTAL_STEPS" "$AWK_MEDIAN"'
 function angle(m, s) { return m == "null" ? "none" : sprintf("%.2f ± %.2f", m, s) }
 NR > 1 {
   k = $1 SUBSEP $2

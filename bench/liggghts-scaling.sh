@@ -126,12 +126,7 @@ done
 # ---- the table ---------------------------------------------------------------------------------
 # Medians over the repeats of ns per particle-step; the growth is against the first size (the
 # smallest by default) of the same code and cores; the speed ratio is LIGGGHTS' median over ours.
-awk -F'\t' '
-function median(list,    a, n, i, j, t) {
-  n = split(list, a, " ")
-  for (i = 2; i <= n; i++) { t = a[i]; for (j = i - 1; j >= 1 && a[j] + 0 > t + 0; j--) a[j + 1] = a[j]; a[j + 1] = t }
-  return n % 2 ? a[(n + 1) / 2] : (a[n / 2] + a[n / 2 + 1]) / 2
-}
+awk -F'\t' "$AWK_MEDIAN"'
 NR > 1 {
   k = $1 SUBSEP $2 SUBSEP $3; ns[k] = ns[k] " " $7; runs[k] = runs[k] (runs[k] == "" ? "" : ", ") sprintf("%.1f", $7)
   if (!($3 in seen)) { seen[$3] = 1; sizes[++nsizes] = $3 }
