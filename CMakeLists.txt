@@ -94,6 +94,10 @@ if(BUILD_TESTING)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/run_image_compare.sh
     $<TARGET_FILE:repose> ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(cli_photo_errors cli_run_image_compare PROPERTIES LABELS cli)
+  # Options out of range (NaN and negative times included) exit 2 before anything runs.
+  add_test(NAME cli_option_errors
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/option_errors.sh $<TARGET_FILE:repose>)
+  set_tests_properties(cli_option_errors PROPERTIES LABELS cli)
   # docs/verification.md must be what the verification tests measure now.
   add_test(NAME verification_table_current
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/verification-table.sh --check)

@@ -2,8 +2,10 @@
 // and what it expects.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <utility>
 
@@ -29,6 +31,26 @@ inline std::pair<double, double> parse_flag_pair(const std::string& flag, const 
     throw InputError(flag + ": expected " + expected + ", got '" + text + "'");
   return {parse_flag_number(flag, text.substr(0, comma), expected),
           parse_flag_number(flag, text.substr(comma + 1), expected)};
+}
+
+// A CLI11 check: a finite number in [lo, hi]. CLI::Range alone lets "nan" through (every
+// comparison with NaN is false), and a NaN or negative time silently became a default.
+inline CLI::Validator finite_in(double lo, double hi) {
+  char range[64];
+  std::snprintf(range, sizeof range, "[%g, %g]", lo, hi);
+  const std::string allowed = range;
+  return CLI::Validator(
+      [lo, hi, allowed](std::string& text) -> std::string {
+        double v = 0;
+        const char* begin = text.data() + (text.starts_with('+') ? 1 : 0);
+        const char* end = text.data() + text.size();
+        const auto [stop, ec] = std::from_chars(begin, end, v);
+        if (begin == end || ec != std::errc() || stop != end || !std::isfinite(v) || v < lo ||
+            v > hi)
+          return "'" + text + "' is not a finite number in " + allowed;
+        return {};
+      },
+      "FINITE in " + allowed);
 }
 
 }  // namespace repose::cli

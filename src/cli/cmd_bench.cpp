@@ -4,6 +4,7 @@
 #include <string>
 
 #include "bench/bench_runner.hpp"
+#include "cli/arg_parsing.hpp"
 #include "cli/commands.hpp"
 #include "io/atomic_file.hpp"
 
@@ -24,10 +25,12 @@ void register_bench(CLI::App& app) {
                 "is reported")
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
-  c->add_option("--settle-time", o->settle_time, "settling before timing (s)")
+  c->add_option("--settle-time", o->settle_time, "settling before timing (s), more than 0")
+      ->check(finite_in(1e-6, 100.0))
       ->capture_default_str();
   c->add_option("--sort-interval", o->sort_interval,
                 "spatial re-sort of the particle rows every N list builds (0: never)")
+      ->check(CLI::Range(0, 1000000))
       ->capture_default_str();
   c->add_flag("!--lattice-order", o->shuffle_rows,
               "keep the rows in lattice order (default: random, as random insertion leaves them)");

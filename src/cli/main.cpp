@@ -21,7 +21,9 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // Help and version exit 0; a bad command line (unknown flag, value out of range) is bad
+    // input like any other, so it exits 2 and not with CLI11's own codes (105 and up).
+    return app.exit(e) == 0 ? 0 : 2;
   } catch (const repose::InputError& e) {
     std::fprintf(stderr, "repose: input error: %s\n", e.what());
     return 2;
