@@ -76,6 +76,19 @@ TEST(ImageCompare, ReadsBothFilesAndNamesWhatIsMissing) {
   BellCurve flat = sim;
   flat.c = 0;
   testing::expect_input_error([&] { compare_bells(flat, sim); }, {"c > 0"});
+  // Values no lab pile has are refused, naming the file and the range (they once gave a
+  // NaN RMS difference and an angle difference of 414 degrees with exit 0).
+  BellCurve huge = sim;
+  huge.source = "lab/photo.json";
+  huge.c = 1e300;
+  testing::expect_input_error([&] { compare_bells(sim, huge); },
+                              {"lab/photo.json", "width c", "allowed range"});
+  BellCurve steep = sim;
+  steep.angle_deg = -400;
+  testing::expect_input_error([&] { compare_bells(steep, sim); }, {"angle = -400 deg", "[0, 90]"});
+  BellCurve nan_offset = sim;
+  nan_offset.d = std::nan("");
+  testing::expect_input_error([&] { compare_bells(sim, nan_offset); }, {"offset d"});
 }
 
 }  // namespace

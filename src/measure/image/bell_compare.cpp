@@ -27,13 +27,32 @@ const nlohmann::json& field(const nlohmann::json& j, const char* key, const std:
   return j.at(key);
 }
 
+// A bell and angles a lab pile can have: a read file with c = 1e300 or an angle of -400
+// degrees once gave "RMS difference -nan mm, 100 % inside the band" with exit 0.
+void check_bell(const BellCurve& b) {
+  auto in = [&](const char* what, double v, double lo, double hi, bool open_low, const char* unit) {
+    if (std::isfinite(v) && (open_low ? v > lo : v >= lo) && v <= hi) return;
+    std::string m = b.source + ": " + what + " = ";
+    append_number(m, v);
+    m += std::string(" ") + unit + " is outside the allowed range " + (open_low ? "(" : "[");
+    append_number(m, lo);
+    m += ", ";
+    append_number(m, hi);
+    throw InputError(m + "]");
+  };
+  constexpr double kMaxMm = 10000.0;  // 10 m: far beyond any lab pile
+  in("the bell's height a (needs a > 0)", b.a, 0.0, kMaxMm, true, "mm");
+  in("the bell's width c (needs c > 0)", b.c, 0.0, kMaxMm, true, "mm");
+  in("the bell's offset d", b.d, -kMaxMm, kMaxMm, false, "mm");
+  in("the angle", b.angle_deg, 0.0, 90.0, false, "deg");
+  in("the bell's inflection angle", b.gaussian_angle_deg, 0.0, 90.0, false, "deg");
+}
+
 }  // namespace
 
 BellComparison compare_bells(const BellCurve& sim, const BellCurve& lab, int points) {
-  for (const BellCurve* b : {&sim, &lab})
-    if (!(b->a > 0 && b->c > 0))
-      throw InputError(b->source + ": the bell needs a > 0 and c > 0 (a = " + std::to_string(b->a) +
-                       ", c = " + std::to_string(b->c) + " mm)");
+  check_bell(sim);
+  check_bell(lab);
   BellComparison r;
   r.angle_difference = sim.angle_deg - lab.angle_deg;
   r.gaussian_angle_difference = sim.gaussian_angle_deg - lab.gaussian_angle_deg;
