@@ -67,9 +67,9 @@ std::string plot_script(const std::string& title, const SpeedStudyOptions& o) {
   return "# Angle of repose against lift speed: each run (points) and the mean over seeds\n"
          "# (line); the band of the spread shaded. Data: speed.csv, speed-mean.csv.\n"
          "set datafile separator ','\n"
-         "set title '" +
-         title +
-         "' noenhanced\n"
+         "set title " +
+         gnuplot_quote(title) +
+         " noenhanced\n"
          "set xlabel 'lift speed (m/s)'\n"
          "set ylabel 'angle of repose (deg)'\n"
          "set grid\n"
@@ -172,8 +172,8 @@ void run_speed_study_command(const SpeedStudyArgs& a) {
     j["runs"].push_back(row);
   }
   write_file_atomically(folder.file("study.json"), j.dump(2) + "\n");
-  const PlotOutcome plot = render_gnuplot(folder.path(), "speed",
-                                          plot_script(base.name + ": angle against lift speed", o));
+  const PlotOutcome plot = render_gnuplot(
+      folder.path(), "speed", plot_script(base.name + ": angle against lift speed", o), out);
 
   std::printf(
       "\n  speed (m/s)  runs  mean (deg)  std over seeds  min     max     silhouettes (deg)\n");

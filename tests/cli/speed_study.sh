@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `repose speed-study` as a user calls it: bad speeds exit 2 and leave nothing behind; a tiny
 # study (2 speeds x 2 seeds, 120 pellets) writes speed.csv with its stable columns, the
-# per-speed means, study.json with the spread, the plot with its script and every run's files.
+# per-speed means, study.json with the spread, the plot with its script and every run's files;
+# a scenario name with a quote is printed in the plot's title, never run by gnuplot.
 set -euo pipefail
 repose=$1
 dir=$(mktemp -d)
@@ -18,6 +19,7 @@ grep -q -- "--speeds" "$dir/err" || { echo "message does not name the flag:"; ca
 "$repose" speed-study P-Steel --speeds 0.3,0.6 --seeds 2 --jobs 2 \
   --set sample.count=120 --set container.kind=cylinder --set container.inner_diameter=0.08 \
   --set container.height=0.12 --set protocol.final_time=0.8 --set output.vtk=false \
+  --set "name=x' noenhanced; system('touch $dir/INJECTED'); set title 'y" \
   --out "$dir/study" > "$dir/log"
 [ "$(head -1 "$dir/study/speed.csv")" = "speed,seed,angle_mean,angle_std,wall_seconds,image_angle_mean" ] ||
   { echo "speed.csv header:"; head -1 "$dir/study/speed.csv"; exit 1; }
@@ -30,4 +32,7 @@ grep -q '"spread"' "$dir/study/study.json" || { echo "study.json lacks spread"; 
 [ "$(ls "$dir/study/runs" | wc -l)" -eq 4 ] || { echo "run folders"; exit 1; }
 [ -s "$dir/study/runs/speed-0.300-seed-1/result.json" ] || { echo "run result"; exit 1; }
 grep -q "spread" "$dir/log" || { echo "no spread printed"; cat "$dir/log"; exit 1; }
+[ ! -e "$dir/INJECTED" ] || { echo "a quote in the scenario name ran a gnuplot command"; exit 1; }
+grep -qF "set title 'x'' noenhanced; system(''touch" "$dir/study/speed.gp" ||
+  { echo "speed.gp title not quoted:"; grep title "$dir/study/speed.gp"; exit 1; }
 echo "speed-study ok"
