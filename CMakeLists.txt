@@ -87,6 +87,11 @@ if(BUILD_TESTING)
   set_tests_properties(cli_speed_study PROPERTIES LABELS cli)
   add_test(NAME cli_run_and_measure
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/run_and_measure.sh $<TARGET_FILE:repose>)
+  # Output folders: never delete a user's NAME.partial; --out DIR/, ., .. and "" handled up front.
+  add_test(NAME cli_output_folders
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/output_folders.sh $<TARGET_FILE:repose>
+    ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(cli_output_folders PROPERTIES LABELS cli)
   # Issue 6: photo and compare refuse bad input cleanly; a run's silhouettes feed compare.
   add_test(NAME cli_photo_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/photo_errors.sh
     $<TARGET_FILE:repose> ${CMAKE_CURRENT_SOURCE_DIR})

@@ -5,6 +5,7 @@
 
 #include "bench/bench_runner.hpp"
 #include "cli/commands.hpp"
+#include "cli/staged_folder.hpp"
 #include "io/atomic_file.hpp"
 
 namespace repose::cli {
@@ -36,6 +37,7 @@ void register_bench(CLI::App& app) {
                 "settle the bed and save it there (a loaded bed gets 200 untimed steps first)");
   c->add_option("--out", *out, "JSON result file")->capture_default_str();
   c->callback([o, out]() {
+    check_output_file(*out, "--out");
     const auto runs = run_bed_benchmark(*o);
     write_file_atomically(*out, bench_to_json(*o, runs).dump(2) + "\n");
     std::printf("wrote %s\n", out->c_str());

@@ -26,7 +26,8 @@ struct CompareArgs {
   std::string run_dir;
   std::vector<std::string> lab;  // photos, or one photo.json
   PhotoArgs photo;
-  std::string out;  // default RUN_DIR/compare
+  std::string out;         // default RUN_DIR/compare
+  bool out_given = false;  // --out "" is refused, not the default
 };
 
 nlohmann::json read_json(const std::string& path) {
@@ -78,8 +79,8 @@ void run_compare(const CompareArgs& a) {
   const BellCurve lab = bell_from_photo_json(photo, lab_source);
   const BellComparison c = compare_bells(sim, lab);
 
-  const std::string out = a.out.empty() ? (fs::path(a.run_dir) / "compare").string() : a.out;
-  StagedFolder folder(out, "--out");
+  StagedFolder folder(a.out_given ? a.out : (fs::path(a.run_dir) / "compare").string(), "--out");
+  const std::string& out = folder.final_path();
   nlohmann::json j = comparison_to_json(c, sim, lab);
   if (!from_json) {
     const std::vector<std::string> overlays = overlay_file_names(set.files);
@@ -124,8 +125,11 @@ void register_compare(CLI::App& app) {
                 "photo.json")
       ->required();
   add_photo_options(c, a->photo);
-  c->add_option("--out", a->out, "output folder (default RUN_DIR/compare)");
-  c->callback([a]() { run_compare(*a); });
+  CLI::Option* out_opt = c->add_option("--out", a->out, "output folder (default RUN_DIR/compare)");
+  c->callback([a, out_opt]() {
+    a->out_given = out_opt->count() > 0;
+    run_compare(*a);
+  });
 }
 
 }  // namespace repose::cli

@@ -22,7 +22,8 @@ namespace fs = std::filesystem;
 struct PhotoCommandArgs {
   std::vector<std::string> images;
   PhotoArgs photo;
-  std::string out;  // default: <first image without its extension>-photo
+  std::string out;         // default: <first image without its extension>-photo
+  bool out_given = false;  // --out "" is refused, not the default
 };
 
 void print_view(const std::string& file, const PileImageMeasurement& m) {
@@ -37,10 +38,11 @@ void run_photo(const PhotoCommandArgs& a) {
   const PhotoScale scale = photo_scale(a.photo);
   const PileImageOptions options = photo_image_options(a.photo);
   std::string out = a.out;
-  if (out.empty()) out = (fs::path(a.images.front()).replace_extension()).string() + "-photo";
+  if (!a.out_given) out = (fs::path(a.images.front()).replace_extension()).string() + "-photo";
   // Everything is measured before anything is written: bad input leaves no folder behind.
   const PhotoSet set = measure_photo_files(a.images, scale, options);
   StagedFolder folder(out, "--out");
+  out = folder.final_path();
   const std::vector<std::string> overlays = overlay_file_names(set.files);
   nlohmann::json j = photo_to_json(set.views, set.files);
   for (std::size_t k = 0; k < set.views.size(); ++k) {
@@ -77,8 +79,12 @@ void register_photo(CLI::App& app) {
       "Angle of repose and Gaussian bell of a pile from side-view photos (PNG, JPEG, TIFF)");
   c->add_option("images", a->images, "one or more pictures of the same pile")->required();
   add_photo_options(c, a->photo);
-  c->add_option("--out", a->out, "output folder (default <first image>-photo)");
-  c->callback([a]() { run_photo(*a); });
+  CLI::Option* out_opt =
+      c->add_option("--out", a->out, "output folder (default <first image>-photo)");
+  c->callback([a, out_opt]() {
+    a->out_given = out_opt->count() > 0;
+    run_photo(*a);
+  });
 }
 
 }  // namespace repose::cli

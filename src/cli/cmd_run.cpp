@@ -1,6 +1,6 @@
 // `repose run <preset|file.toml> [--set k=v]... [--out DIR] [--threads N] [--quiet]`:
-// one lifting-cylinder test, end to end. Files are written into DIR.partial and the folder
-// is renamed to DIR at the end, so a failed run never leaves a half-written result.
+// one lifting-cylinder test, end to end. Files are written into a staging folder that is
+// renamed to DIR at the end (StagedFolder), so a failed run never leaves a half-written result.
 #include <unistd.h>
 
 #include <chrono>
@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "cli/commands.hpp"
+#include "cli/staged_folder.hpp"
 #include "dem/errors.hpp"
 #include "io/atomic_file.hpp"
 #include "io/result_files.hpp"
@@ -24,12 +25,11 @@
 namespace repose::cli {
 namespace {
 
-namespace fs = std::filesystem;
-
 struct RunArgs {
   std::string scenario;
   std::vector<std::string> overrides;
   std::string out;
+  bool out_given = false;  // --out "" is refused, not the default
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   bool quiet = false;
 };
@@ -52,12 +52,9 @@ void print_progress(const ProgressInfo& p, bool tty) {
 
 void run(const RunArgs& a) {
   const Scenario s = load_scenario(a.scenario, a.overrides);
-  const std::string out = a.out.empty() ? default_out_dir(s.name) : a.out;
-  if (fs::exists(out) && !(fs::is_directory(out) && fs::is_empty(out)))
-    throw InputError("output folder '" + out + "' exists and is not empty; choose another --out");
-  const std::string staging = out + ".partial";
-  fs::remove_all(staging);  // a leftover of an interrupted run of ours
-  fs::create_directories(staging);
+  StagedFolder folder(a.out_given ? a.out : default_out_dir(s.name), "--out");
+  const std::string& out = folder.final_path();
+  const std::string& staging = folder.path();
 
   const bool tty = !a.quiet && isatty(fileno(stdout));
   RunOptions o;
@@ -80,8 +77,7 @@ void run(const RunArgs& a) {
     r = run_pile_test(s, o);
   } catch (...) {
     if (tty) std::printf("\n");
-    fs::remove_all(staging);
-    throw;
+    throw;  // the staging folder goes with `folder`
   }
   if (tty) std::printf("\n");
   nlohmann::json result = result_to_json(r, a.threads);
@@ -91,8 +87,7 @@ void run(const RunArgs& a) {
   write_file_atomically(staging + "/result.json", result.dump(2) + "\n");
   write_file_atomically(staging + "/profile.csv", profile_csv(r.measurement));
   write_file_atomically(staging + "/final.csv", final_csv(r));
-  if (fs::exists(out)) fs::remove(out);  // an empty folder given by the user
-  fs::rename(staging, out);
+  folder.commit();
 
   const PileMeasurement& m = r.measurement;
   std::printf("angle of repose (profile method, %s):", s.name.c_str());
@@ -126,10 +121,14 @@ void register_run(CLI::App& app) {
       ->required();
   c->add_option("--set", a->overrides, "override a scenario key, e.g. pairs.pellet-steel.mu_s=0.45")
       ->allow_extra_args(false);  // one key=value per --set; the scenario may follow
-  c->add_option("--out", a->out, "output folder (default runs/<name>-<timestamp>)");
+  CLI::Option* out_opt =
+      c->add_option("--out", a->out, "output folder (default runs/<name>-<timestamp>)");
   c->add_option("--threads", a->threads, "OpenMP threads")->capture_default_str();
   c->add_flag("--quiet", a->quiet, "no progress display");
-  c->callback([a]() { run(*a); });
+  c->callback([a, out_opt]() {
+    a->out_given = out_opt->count() > 0;
+    run(*a);
+  });
 }
 
 }  // namespace repose::cli

@@ -28,6 +28,7 @@ struct SpeedStudyArgs {
   int seeds = 2;
   int jobs = 0;
   std::string out;
+  bool out_given = false;  // --out "" is refused, not the default
   bool quiet = false;
 };
 
@@ -94,13 +95,14 @@ void run_speed_study_command(const SpeedStudyArgs& a) {
   if (a.jobs < 0 || a.jobs > 1024)
     throw InputError("--jobs = " + std::to_string(a.jobs) + " is out of range; allowed [0, 1024]");
   std::string out = a.out;
-  if (out.empty()) {
+  if (!a.out_given) {
     char stamp[32];
     const std::time_t now = std::time(nullptr);
     std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
     out = "runs/speed-" + base.name + "-" + stamp;
   }
   StagedFolder folder(out, "--out");
+  out = folder.final_path();
   const std::size_t total = o.speeds.size() * static_cast<std::size_t>(o.seeds);
   if (!a.quiet)
     std::printf("repose speed-study %s: %zu speeds x %d seeds = %zu runs, output %s\n",
@@ -212,9 +214,13 @@ void register_speed_study(CLI::App& app) {
       ->allow_extra_args(false);
   c->add_option("--jobs", a->jobs, "runs at a time, one thread each (0: one per core)")
       ->capture_default_str();
-  c->add_option("--out", a->out, "output folder (default runs/speed-<name>-<timestamp>)");
+  CLI::Option* out_opt =
+      c->add_option("--out", a->out, "output folder (default runs/speed-<name>-<timestamp>)");
   c->add_flag("--quiet", a->quiet, "no line per finished run");
-  c->callback([a]() { run_speed_study_command(*a); });
+  c->callback([a, out_opt]() {
+    a->out_given = out_opt->count() > 0;
+    run_speed_study_command(*a);
+  });
 }
 
 }  // namespace repose::cli

@@ -1,43 +1,121 @@
-// An output folder written whole or not at all: files go into DIR.partial, which is renamed
-// to DIR by commit(); if commit() is never reached (an error), the staging folder is removed.
+// An output folder written whole or not at all: files go into a fresh hidden sibling
+// `.NAME.partial-XXXXXX`, which commit() renames to NAME; if commit() is never reached (an
+// error), the staging folder is removed. Nothing the command did not create is ever removed:
+// the staging name is made unique by mkdir, which fails rather than reuses an existing entry.
 #pragma once
 
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
+#include <random>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "dem/errors.hpp"
 
 namespace repose::cli {
 
+// `out` as a new output folder: trailing separators stripped and lexically normalised.
+// Throws InputError naming `flag` for paths that cannot become a new folder (empty, `.`,
+// `..`, the root) and for an existing entry that is not an empty folder; nothing is created.
+inline std::filesystem::path checked_output_folder(const std::string& out,
+                                                   const std::string& flag) {
+  namespace fs = std::filesystem;
+  fs::path p = fs::path(out).lexically_normal();
+  // lexically_normal keeps one trailing separator ("a/b/" -> "a/b/"): drop it.
+  while (p.has_relative_path() && p.filename().empty()) p = p.parent_path();
+  const std::string name = p.filename().string();
+  if (out.empty() || name.empty() || name == "." || name == "..")
+    throw InputError(flag + " '" + out +
+                     "': not a new folder name (give a folder to create, e.g. --out results/run1)");
+  if (fs::exists(p) && !(fs::is_directory(p) && fs::is_empty(p)))
+    throw InputError("output folder '" + p.string() + "' exists and is not empty; choose another " +
+                     flag);
+  return p;
+}
+
+// `out` as an output file (written by write_file_atomically): refused at once, before a long
+// command, when it names a folder (empty, ending in a separator, `.`, `..` or an existing
+// folder) rather than after the work is done.
+inline void check_output_file(const std::string& out, const std::string& flag) {
+  namespace fs = std::filesystem;
+  const fs::path p(out);
+  const std::string name = p.filename().string();
+  if (name.empty() || name == "." || name == ".." || fs::is_directory(p))
+    throw InputError(flag + " '" + out + "': a file name is needed, not a folder (e.g. " + flag +
+                     " results/bench.json)");
+}
+
 class StagedFolder {
  public:
-  // Throws InputError if `out` exists and is not an empty folder (`flag` names the option).
+  // Throws InputError (see checked_output_folder) before creating anything.
   StagedFolder(const std::string& out, const std::string& flag)
-      : out_(out), staging_(out + ".partial") {
+      : out_(checked_output_folder(out, flag).string()) {
     namespace fs = std::filesystem;
-    if (fs::exists(out_) && !(fs::is_directory(out_) && fs::is_empty(out_)))
-      throw InputError("output folder '" + out_ + "' exists and is not empty; choose another " +
-                       flag);
-    fs::remove_all(staging_);  // a leftover of an interrupted command of ours
-    fs::create_directories(staging_);
+    const fs::path parent = fs::path(out_).parent_path();
+    create_parents(parent.empty() ? fs::path(".") : parent);
+    staging_ =
+        make_unique_folder(parent / ("." + fs::path(out_).filename().string() + ".partial-"));
   }
   StagedFolder(const StagedFolder&) = delete;
   StagedFolder& operator=(const StagedFolder&) = delete;
   ~StagedFolder() {
+    if (committed_) return;
     std::error_code ignored;
-    if (!committed_) std::filesystem::remove_all(staging_, ignored);
+    std::filesystem::remove_all(staging_, ignored);  // ours: made by make_unique_folder
+    // Parent folders this command created, innermost first, only while still empty.
+    for (const auto& d : created_parents_) std::filesystem::remove(d, ignored);
   }
   const std::string& path() const { return staging_; }
+  const std::string& final_path() const { return out_; }
   std::string file(const std::string& name) const { return staging_ + "/" + name; }
+  // rename(2) replaces an empty folder and fails on a non-empty one, so a folder that
+  // someone filled meanwhile is never clobbered; the results are then kept where they are.
   void commit() {
-    namespace fs = std::filesystem;
-    if (fs::exists(out_)) fs::remove(out_);  // an empty folder given by the user
-    fs::rename(staging_, out_);
+    std::error_code ec;
+    std::filesystem::rename(staging_, out_, ec);
+    if (ec) {
+      committed_ = true;  // keep the results: the user can move them by hand
+      throw std::runtime_error("cannot rename '" + staging_ + "' to '" + out_ + "': " +
+                               ec.message() + "; the results are kept in '" + staging_ + "'");
+    }
     committed_ = true;
   }
 
  private:
+  void create_parents(const std::filesystem::path& dir) {
+    namespace fs = std::filesystem;
+    std::vector<fs::path> missing;
+    for (fs::path d = dir; !d.empty() && !fs::exists(d); d = d.parent_path()) {
+      missing.push_back(d);
+      if (d == d.parent_path()) break;
+    }
+    fs::create_directories(dir);
+    created_parents_ = missing;  // innermost first
+  }
+
+  // mkdir of prefix + six random characters; EEXIST means try another name, never reuse.
+  static std::string make_unique_folder(const std::filesystem::path& prefix) {
+    static const char alphabet[] = "abcdefghijklmnopqrstuvwxyz0123456789";
+    std::random_device device;
+    std::mt19937 rng(device());
+    std::uniform_int_distribution<int> pick(0, sizeof alphabet - 2);
+    for (int attempt = 0; attempt < 100; ++attempt) {
+      std::string name = prefix.string();
+      for (int k = 0; k < 6; ++k) name += alphabet[pick(rng)];
+      if (::mkdir(name.c_str(), 0777) == 0) return name;
+      if (errno != EEXIST)
+        throw std::runtime_error("cannot create folder '" + name + "': " + std::strerror(errno));
+    }
+    throw std::runtime_error("cannot create a staging folder '" + prefix.string() +
+                             "XXXXXX': every name tried exists");
+  }
+
   std::string out_, staging_;
+  std::vector<std::filesystem::path> created_parents_;
   bool committed_ = false;
 };
 
