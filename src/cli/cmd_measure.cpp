@@ -1,5 +1,7 @@
 // `repose measure`: the angle of repose of a final pile read from a particle file (ours, a
-// LIGGGHTS dump or a CSV export); prints the angles and writes measure.json and profile.csv.
+// LIGGGHTS dump or a CSV export); prints the angles and writes measure.json and profile.csv
+// into a new folder, by default `measure/` beside the file: never over a run's own
+// profile.csv, which must keep matching its result.json.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -8,6 +10,7 @@
 
 #include "cli/arg_parsing.hpp"
 #include "cli/commands.hpp"
+#include "cli/staged_folder.hpp"
 #include "dem/errors.hpp"
 #include "io/atomic_file.hpp"
 #include "io/particle_table_reader.hpp"
@@ -21,7 +24,8 @@ namespace {
 
 struct MeasureArgs {
   std::string file;
-  std::string out;  // empty: the file's folder
+  std::string out;         // empty: <the file's folder>/measure
+  bool out_given = false;  // --out "" is refused, not the default
   std::string axis = "auto";
   std::string base_z = "auto";
   std::string band = "0.2,0.8";
@@ -31,7 +35,13 @@ struct MeasureArgs {
   bool exclude_frozen = true;
 };
 
+std::string default_measure_folder(const std::string& file) {
+  return (std::filesystem::path(file).parent_path() / "measure").string();
+}
+
 void run_measure(const MeasureArgs& a) {
+  const std::string out = a.out_given ? a.out : default_measure_folder(a.file);
+  checked_output_folder(out, "--out");  // refuse at once, before reading the file
   const ParticleTable table = read_particle_table(a.file);
   long frozen = 0;
   for (int f : table.frozen) frozen += f != 0;
@@ -93,17 +103,15 @@ void run_measure(const MeasureArgs& a) {
   }
   for (const auto& w : m.warnings) std::printf("warning: %s\n", w.c_str());
 
-  std::filesystem::path dir = a.out;
-  if (dir.empty()) dir = std::filesystem::path(a.file).parent_path();
-  if (dir.empty()) dir = ".";
+  StagedFolder folder(out, "--out");
   nlohmann::json j = measurement_to_json(m, o);
   j["source"] = a.file;
   j["image"] = image;
-  const std::string json_path = (dir / "measure.json").string();
-  const std::string csv_path = (dir / "profile.csv").string();
-  write_file_atomically(json_path, j.dump(2) + "\n");
-  write_file_atomically(csv_path, profile_csv(m));
-  std::printf("wrote %s and %s\n", json_path.c_str(), csv_path.c_str());
+  write_file_atomically(folder.file("measure.json"), j.dump(2) + "\n");
+  write_file_atomically(folder.file("profile.csv"), profile_csv(m));
+  folder.commit();
+  std::printf("wrote %s/measure.json and %s/profile.csv\n", folder.final_path().c_str(),
+              folder.final_path().c_str());
 }
 
 }  // namespace
@@ -113,7 +121,10 @@ void register_measure(CLI::App& app) {
   CLI::App* c = app.add_subcommand(
       "measure", "Angle of repose of a final pile (our final.csv, a LIGGGHTS dump or a CSV)");
   c->add_option("file", a->file, "particle file")->required();
-  c->add_option("--out", a->out, "folder for measure.json and profile.csv (default: the file's)");
+  CLI::Option* out_opt =
+      c->add_option("--out", a->out,
+                    "new folder for measure.json and profile.csv (default: measure/ in the file's "
+                    "folder; an existing non-empty folder is refused)");
   c->add_option("--axis", a->axis, "pile axis X,Y in m, or auto (centroid)")->capture_default_str();
   c->add_option("--base-z", a->base_z, "top of the base in m, or auto")->capture_default_str();
   c->add_option("--band", a->band, "fit band LOW,HIGH as fractions of the pile height")
@@ -123,7 +134,10 @@ void register_measure(CLI::App& app) {
   c->add_flag("--diagonals", a->diagonals, "also the four 45-degree directions (all averaged)");
   c->add_flag("--exclude-frozen,!--keep-frozen", a->exclude_frozen,
               "leave out frozen (base) particles (default; --keep-frozen measures them too)");
-  c->callback([a]() { run_measure(*a); });
+  c->callback([a, out_opt]() {
+    a->out_given = out_opt->count() > 0;
+    run_measure(*a);
+  });
 }
 
 }  // namespace repose::cli

@@ -2,7 +2,7 @@
 # Output folders as a user names them: a command never deletes what it did not create (a
 # user's NAME.partial, folder or file, survives a good and a failed run), `--out DIR/` is
 # DIR, a path that cannot be a new folder (`.`, `..`, empty) is refused at once with exit 2
-# naming --out.
+# naming --out, and `repose measure` never writes over a run's own profile.csv.
 # Usage: output_folders.sh REPOSE SOURCE_DIR
 set -euo pipefail
 repose=$1
@@ -71,9 +71,20 @@ expect_refused "speed-study --out .." "--out '..'" \
   "$repose" speed-study P-Steel --speeds 0.3 --seeds 1 --set sample.count=50 --quiet --out ..
 expect_refused "compare --out ''" "--out ''" \
   "$repose" compare "$dir/mydata" "$dir/lab/photo.json" --out ""
+expect_refused "measure --out ." "--out '.'" "$repose" measure "$dir/mydata/final.csv" --out .
 expect_refused "bench --out DIR/" "--out" "$repose" bench --sizes 300 --steps 5 --out "$dir/cwd/"
 [ -z "$(ls -A "$dir/cwd")" ] || fail "refused commands wrote into the current folder: $(ls -A)"
 cd "$dir"
 no_staging_left "$dir"
 
+# measure never writes over the run's profile.csv: by default it writes RUN/measure/, and a
+# second time it refuses (exit 2, naming the folder) rather than overwrite.
+cp "$dir/mydata/profile.csv" "$dir/profile-before.csv"
+"$repose" measure "$dir/mydata/final.csv" > /dev/null
+cmp -s "$dir/mydata/profile.csv" "$dir/profile-before.csv" || fail "measure overwrote the run's profile.csv"
+[ ! -e "$dir/mydata/measure.json" ] || fail "measure wrote into the run folder"
+[ -s "$dir/mydata/measure/measure.json" ] && [ -s "$dir/mydata/measure/profile.csv" ] ||
+  fail "measure: no measure/measure.json and measure/profile.csv"
+expect_refused "measure again" "$dir/mydata/measure" "$repose" measure "$dir/mydata/final.csv"
+no_staging_left "$dir/mydata"
 echo "output folders: ok"
