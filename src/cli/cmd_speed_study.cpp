@@ -11,6 +11,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/staged_folder.hpp"
+#include "dem/errors.hpp"
 #include "io/atomic_file.hpp"
 #include "io/gnuplot_plot.hpp"
 #include "io/number_text.hpp"
@@ -86,6 +87,22 @@ std::string plot_script(const std::string& title, const SpeedStudyOptions& o) {
          "title 'silhouettes: mean over seeds'\n";
 }
 
+// A study without a single result is a failed simulation (exit 3), not a table of NaN; it
+// leaves no folder. Some failed runs only warn: the others still answer the question.
+void throw_if_every_run_failed(const SpeedStudyResult& r) {
+  for (const auto& run : r.runs)
+    if (run.ok) return;
+  std::string first;
+  if (!r.runs.empty()) {
+    char where[96];
+    std::snprintf(where, sizeof where, "speed %.3f m/s seed %llu", r.runs.front().speed,
+                  static_cast<unsigned long long>(r.runs.front().seed));
+    first = std::string("; the first (") + where + "): " + r.runs.front().error;
+  }
+  throw SimulationError("speed-study: all " + std::to_string(r.runs.size()) +
+                        " runs failed, no results written" + first);
+}
+
 void run_speed_study_command(const SpeedStudyArgs& a) {
   const Scenario base = load_scenario(a.scenario, a.overrides);
   SpeedStudyOptions o;
@@ -124,6 +141,8 @@ void run_speed_study_command(const SpeedStudyArgs& a) {
         std::fflush(stdout);
       },
       &outcomes);
+
+  throw_if_every_run_failed(r);
 
   namespace fs = std::filesystem;
   for (std::size_t k = 0; k < r.runs.size(); ++k) {
@@ -217,6 +236,10 @@ void register_speed_study(CLI::App& app) {
   CLI::Option* out_opt =
       c->add_option("--out", a->out, "output folder (default runs/speed-<name>-<timestamp>)");
   c->add_flag("--quiet", a->quiet, "no line per finished run");
+  c->footer(
+      "Exit code 0 when every run succeeded, or when only some failed (a warning names how "
+      "many; study.json has their errors); 3 when all runs failed (nothing is written); 2 for "
+      "bad input.\n");
   c->callback([a, out_opt]() {
     a->out_given = out_opt->count() > 0;
     run_speed_study_command(*a);
