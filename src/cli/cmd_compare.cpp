@@ -26,7 +26,8 @@ struct CompareArgs {
   std::string run_dir;
   std::vector<std::string> lab;  // photos, or one photo.json
   PhotoArgs photo;
-  std::string out;  // default RUN_DIR/compare
+  std::string out;         // default RUN_DIR/compare
+  bool out_given = false;  // --out "" is refused, not the default
 };
 
 nlohmann::json read_json(const std::string& path) {
@@ -45,8 +46,9 @@ std::string plot_body(const BellComparison& c, const BellCurve& sim, const BellC
                 "simulation %.2f deg, lab %.2f deg (difference %+.2f deg); RMS difference "
                 "%.2f mm",
                 sim.angle_deg, lab.angle_deg, c.angle_difference, c.rms_difference);
-  return std::string("set encoding utf8\nset datafile separator ','\n") + "set title '" + title +
-         "'\nset xlabel 'x - b (mm), each bell centred on its own b'\n"
+  return std::string("set encoding utf8\nset datafile separator ','\n") + "set title " +
+         gnuplot_quote(title) +
+         " noenhanced\nset xlabel 'x - b (mm), each bell centred on its own b'\n"
          "set ylabel 'h (mm) above its own base'\nset grid\nset key top right\n"
          "plot 'compare.csv' skip 1 using 1:4:5 with filledcurves lc rgb '#cfe0f5' "
          "title 'lab bell, slope ±1°', \\\n"
@@ -77,8 +79,8 @@ void run_compare(const CompareArgs& a) {
   const BellCurve lab = bell_from_photo_json(photo, lab_source);
   const BellComparison c = compare_bells(sim, lab);
 
-  const std::string out = a.out.empty() ? (fs::path(a.run_dir) / "compare").string() : a.out;
-  StagedFolder folder(out, "--out");
+  StagedFolder folder(a.out_given ? a.out : (fs::path(a.run_dir) / "compare").string(), "--out");
+  const std::string& out = folder.final_path();
   nlohmann::json j = comparison_to_json(c, sim, lab);
   if (!from_json) {
     const std::vector<std::string> overlays = overlay_file_names(set.files);
@@ -90,7 +92,7 @@ void run_compare(const CompareArgs& a) {
     write_file_atomically(folder.file("photo.json"), photo.dump(2) + "\n");
   }
   write_file_atomically(folder.file("compare.csv"), comparison_csv(c));
-  const PlotOutcome plot = render_gnuplot(folder.path(), "compare", plot_body(c, sim, lab));
+  const PlotOutcome plot = render_gnuplot(folder.path(), "compare", plot_body(c, sim, lab), out);
   j["plot"] = plot.rendered ? nlohmann::json("compare.png") : nlohmann::json(nullptr);
   if (!plot.rendered) j["warnings"] = {plot.message};
   write_file_atomically(folder.file("compare.json"), j.dump(2) + "\n");
@@ -123,8 +125,11 @@ void register_compare(CLI::App& app) {
                 "photo.json")
       ->required();
   add_photo_options(c, a->photo);
-  c->add_option("--out", a->out, "output folder (default RUN_DIR/compare)");
-  c->callback([a]() { run_compare(*a); });
+  CLI::Option* out_opt = c->add_option("--out", a->out, "output folder (default RUN_DIR/compare)");
+  c->callback([a, out_opt]() {
+    a->out_given = out_opt->count() > 0;
+    run_compare(*a);
+  });
 }
 
 }  // namespace repose::cli

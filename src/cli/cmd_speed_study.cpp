@@ -11,6 +11,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/staged_folder.hpp"
+#include "dem/errors.hpp"
 #include "io/atomic_file.hpp"
 #include "io/gnuplot_plot.hpp"
 #include "io/number_text.hpp"
@@ -28,6 +29,7 @@ struct SpeedStudyArgs {
   int seeds = 2;
   int jobs = 0;
   std::string out;
+  bool out_given = false;  // --out "" is refused, not the default
   bool quiet = false;
 };
 
@@ -67,9 +69,9 @@ std::string plot_script(const std::string& title, const SpeedStudyOptions& o) {
   return "# Angle of repose against lift speed: each run (points) and the mean over seeds\n"
          "# (line); the band of the spread shaded. Data: speed.csv, speed-mean.csv.\n"
          "set datafile separator ','\n"
-         "set title '" +
-         title +
-         "' noenhanced\n"
+         "set title " +
+         gnuplot_quote(title) +
+         " noenhanced\n"
          "set xlabel 'lift speed (m/s)'\n"
          "set ylabel 'angle of repose (deg)'\n"
          "set grid\n"
@@ -85,6 +87,22 @@ std::string plot_script(const std::string& title, const SpeedStudyOptions& o) {
          "title 'silhouettes: mean over seeds'\n";
 }
 
+// A study without a single result is a failed simulation (exit 3), not a table of NaN; it
+// leaves no folder. Some failed runs only warn: the others still answer the question.
+void throw_if_every_run_failed(const SpeedStudyResult& r) {
+  for (const auto& run : r.runs)
+    if (run.ok) return;
+  std::string first;
+  if (!r.runs.empty()) {
+    char where[96];
+    std::snprintf(where, sizeof where, "speed %.3f m/s seed %llu", r.runs.front().speed,
+                  static_cast<unsigned long long>(r.runs.front().seed));
+    first = std::string("; the first (") + where + "): " + r.runs.front().error;
+  }
+  throw SimulationError("speed-study: all " + std::to_string(r.runs.size()) +
+                        " runs failed, no results written" + first);
+}
+
 void run_speed_study_command(const SpeedStudyArgs& a) {
   const Scenario base = load_scenario(a.scenario, a.overrides);
   SpeedStudyOptions o;
@@ -94,13 +112,14 @@ void run_speed_study_command(const SpeedStudyArgs& a) {
   if (a.jobs < 0 || a.jobs > 1024)
     throw InputError("--jobs = " + std::to_string(a.jobs) + " is out of range; allowed [0, 1024]");
   std::string out = a.out;
-  if (out.empty()) {
+  if (!a.out_given) {
     char stamp[32];
     const std::time_t now = std::time(nullptr);
     std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
     out = "runs/speed-" + base.name + "-" + stamp;
   }
   StagedFolder folder(out, "--out");
+  out = folder.final_path();
   const std::size_t total = o.speeds.size() * static_cast<std::size_t>(o.seeds);
   if (!a.quiet)
     std::printf("repose speed-study %s: %zu speeds x %d seeds = %zu runs, output %s\n",
@@ -122,6 +141,8 @@ void run_speed_study_command(const SpeedStudyArgs& a) {
         std::fflush(stdout);
       },
       &outcomes);
+
+  throw_if_every_run_failed(r);
 
   namespace fs = std::filesystem;
   for (std::size_t k = 0; k < r.runs.size(); ++k) {
@@ -172,8 +193,8 @@ void run_speed_study_command(const SpeedStudyArgs& a) {
     j["runs"].push_back(row);
   }
   write_file_atomically(folder.file("study.json"), j.dump(2) + "\n");
-  const PlotOutcome plot = render_gnuplot(folder.path(), "speed",
-                                          plot_script(base.name + ": angle against lift speed", o));
+  const PlotOutcome plot = render_gnuplot(
+      folder.path(), "speed", plot_script(base.name + ": angle against lift speed", o), out);
 
   std::printf(
       "\n  speed (m/s)  runs  mean (deg)  std over seeds  min     max     silhouettes (deg)\n");
@@ -212,9 +233,17 @@ void register_speed_study(CLI::App& app) {
       ->allow_extra_args(false);
   c->add_option("--jobs", a->jobs, "runs at a time, one thread each (0: one per core)")
       ->capture_default_str();
-  c->add_option("--out", a->out, "output folder (default runs/speed-<name>-<timestamp>)");
+  CLI::Option* out_opt =
+      c->add_option("--out", a->out, "output folder (default runs/speed-<name>-<timestamp>)");
   c->add_flag("--quiet", a->quiet, "no line per finished run");
-  c->callback([a]() { run_speed_study_command(*a); });
+  c->footer(
+      "Exit code 0 when every run succeeded, or when only some failed (a warning names how "
+      "many; study.json has their errors); 3 when all runs failed (nothing is written); 2 for "
+      "bad input.\n");
+  c->callback([a, out_opt]() {
+    a->out_given = out_opt->count() > 0;
+    run_speed_study_command(*a);
+  });
 }
 
 }  // namespace repose::cli
