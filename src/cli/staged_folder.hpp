@@ -1,15 +1,15 @@
 // An output folder written whole or not at all: files go into a fresh hidden sibling
 // `.NAME.partial-XXXXXX`, which commit() renames to NAME; if commit() is never reached (an
 // error), the staging folder is removed. Nothing the command did not create is ever removed:
-// the staging name is made unique by mkdir, which fails rather than reuses an existing entry.
+// the staging name is made unique by mkdtemp, which never reuses an existing entry.
 #pragma once
 
+#include <stdlib.h>
 #include <sys/stat.h>
 
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -97,21 +97,18 @@ class StagedFolder {
     created_parents_ = missing;  // innermost first
   }
 
-  // mkdir of prefix + six random characters; EEXIST means try another name, never reuse.
+  // mkdtemp(3): prefix + six random characters; an existing entry of that name makes it try
+  // another, never reuse it. It creates the folder with mode 0700; the results folder gets
+  // the usual mode (0777 less the umask), as mkdir would give it.
   static std::string make_unique_folder(const std::filesystem::path& prefix) {
-    static const char alphabet[] = "abcdefghijklmnopqrstuvwxyz0123456789";
-    std::random_device device;
-    std::mt19937 rng(device());
-    std::uniform_int_distribution<int> pick(0, sizeof alphabet - 2);
-    for (int attempt = 0; attempt < 100; ++attempt) {
-      std::string name = prefix.string();
-      for (int k = 0; k < 6; ++k) name += alphabet[pick(rng)];
-      if (::mkdir(name.c_str(), 0777) == 0) return name;
-      if (errno != EEXIST)
-        throw std::runtime_error("cannot create folder '" + name + "': " + std::strerror(errno));
-    }
-    throw std::runtime_error("cannot create a staging folder '" + prefix.string() +
-                             "XXXXXX': every name tried exists");
+    std::string name = prefix.string() + "XXXXXX";
+    if (::mkdtemp(name.data()) == nullptr)
+      throw std::runtime_error("cannot create a staging folder '" + name +
+                               "': " + std::strerror(errno));
+    const mode_t mask = ::umask(0);
+    ::umask(mask);
+    ::chmod(name.c_str(), 0777 & ~mask);
+    return name;
   }
 
   std::string out_, staging_;
