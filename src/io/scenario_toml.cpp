@@ -322,6 +322,21 @@ void apply_override(toml::table& root, const std::string& assignment) {
   t->insert_or_assign(path.back(), *parsed.get("v"));
 }
 
+// A scenario file that sets nothing (empty, only a BOM, blanks or comments) is almost surely
+// a wrong or truncated file; the defaults are not what its author meant.
+void refuse_empty(const std::string& text, const std::string& what) {
+  toml::table t;
+  try {
+    t = toml::parse(text, what);
+  } catch (const toml::parse_error&) {
+    return;  // parse_scenario reports it with line and column
+  }
+  if (t.empty())
+    throw InputError("'" + what +
+                     "' holds no keys (empty, or only comments); a scenario file "
+                     "must set at least one key, e.g. name = \"custom\"");
+}
+
 }  // namespace
 
 Scenario parse_scenario(const std::string& text, const std::string& source,
@@ -363,10 +378,14 @@ Scenario load_scenario(const std::string& what, const std::vector<std::string>& 
     for (const auto& p : presets()) names += (names.empty() ? "" : ", ") + p.name;
     throw InputError("'" + what + "' is neither a preset (" + names + ") nor a readable file");
   }
+  // A directory reads as empty and would run the defaults; so would a device or a pipe.
+  if (!std::filesystem::is_regular_file(what))
+    throw InputError("'" + what + "' is not a regular file; give a scenario .toml or a preset");
   std::ifstream in(what, std::ios::binary);
   std::stringstream ss;
   ss << in.rdbuf();
   if (!in && !in.eof()) throw InputError("cannot read '" + what + "'");
+  refuse_empty(ss.str(), what);
   return parse_scenario(ss.str(), what, overrides);
 }
 

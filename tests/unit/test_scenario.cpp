@@ -1,12 +1,16 @@
 // Scenario reading: defaults, presets, overrides with dotted keys (pairs in either order),
 // and refusal of unknown keys, wrong types and out-of-range values with source and key.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "dem/errors.hpp"
 #include "io/scenario_toml.hpp"
 #include "pile/presets.hpp"
+#include "support/expect_error.hpp"
 
 namespace repose {
 namespace {
@@ -137,6 +141,27 @@ TEST(Scenario, ContainerErrorsNameTheKeyAndRange) {
   EXPECT_TRUE(has(m, "'cylinder' is now 'container'")) << m;
   m = error_of("", {"cylinder.inner_diameter=0.1"});
   EXPECT_TRUE(has(m, "'cylinder' is now 'container'")) << m;
+}
+
+using repose::testing::expect_input_error;
+
+// A scenario file must be a regular file that sets something; a directory or an empty
+// file is a mistake, not a request for the defaults.
+TEST(Scenario, FileMustBeARegularFileWithKeys) {
+  namespace fs = std::filesystem;
+  const fs::path dir =
+      fs::temp_directory_path() / ("repose-scenario-test-" + std::to_string(::getpid()));
+  fs::create_directories(dir / "adir");
+  expect_input_error([&] { load_scenario((dir / "adir").string()); },
+                     {(dir / "adir").string(), "not a regular file"});
+  for (const std::string text : {"", "\xEF\xBB\xBF", "  \n\t\n", "# only a comment\n\n"}) {
+    const fs::path f = dir / "empty.toml";
+    std::ofstream(f, std::ios::binary) << text;
+    expect_input_error([&] { load_scenario(f.string()); }, {f.string(), "holds no keys"});
+  }
+  std::ofstream(dir / "one.toml") << "seed = 3\n";
+  EXPECT_EQ(load_scenario((dir / "one.toml").string()).seed, 3u);
+  fs::remove_all(dir);
 }
 
 }  // namespace
