@@ -31,6 +31,22 @@ void one_of(const std::string& v, const std::string& key, std::initializer_list<
   throw InputError("key '" + key + "' = \"" + v + "\" is not allowed; allowed: " + list);
 }
 
+// Each band edge on its own first, so a bad value is blamed on its key; then their order,
+// naming both.
+void validate_measure(const MeasureSpec& m) {
+  positive(m.slab_half_width, "measure.slab_half_width", "diameters");
+  positive(m.bin_width, "measure.bin_width", "diameters");
+  require(std::isfinite(m.band_low) && m.band_low >= 0 && m.band_low < 1, "measure.band_low",
+          m.band_low, "[0, 1) and below measure.band_high");
+  require(std::isfinite(m.band_high) && m.band_high > 0 && m.band_high <= 1, "measure.band_high",
+          m.band_high, "(0, 1] and above measure.band_low");
+  if (m.band_low < m.band_high) return;
+  std::ostringstream msg;
+  msg << "keys 'measure.band_low' = " << m.band_low << " and 'measure.band_high' = " << m.band_high
+      << " are out of order; allowed 0 <= band_low < band_high <= 1";
+  throw InputError(msg.str());
+}
+
 }  // namespace
 
 const Material* Scenario::find_material(const std::string& n) const {
@@ -137,11 +153,7 @@ void validate_scenario(const Scenario& s) {
   if (!p.rest_detection && p.lift_distance == 0)
     throw InputError(
         "key 'protocol.lift_distance' must be set (m) when protocol.rest_detection = false");
-  positive(s.measure.slab_half_width, "measure.slab_half_width", "diameters");
-  positive(s.measure.bin_width, "measure.bin_width", "diameters");
-  require(s.measure.band_low >= 0 && s.measure.band_low < s.measure.band_high, "measure.band_low",
-          s.measure.band_low, "[0, measure.band_high)");
-  require(s.measure.band_high <= 1, "measure.band_high", s.measure.band_high, "(band_low, 1]");
+  validate_measure(s.measure);
   non_negative(s.output.vtk_interval, "output.vtk_interval", "s (0: final frame only)");
 }
 

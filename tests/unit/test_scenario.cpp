@@ -78,7 +78,8 @@ TEST(Scenario, BadInputNamesSourceKeyAndRange) {
   m = error_of("[protocol]\nlift_speed = -0.4\n");
   EXPECT_TRUE(has(m, "protocol.lift_speed") && has(m, "(0, 10]")) << m;
   m = error_of("", {"pairs.pellet-steel.restitution=1.5"});
-  EXPECT_TRUE(has(m, "command line (--set)") && has(m, "(0, 1]")) << m;
+  EXPECT_TRUE(has(m, "command line (--set pairs.pellet-steel.restitution=1.5)") && has(m, "(0, 1]"))
+      << m;
   m = error_of("", {"contact.rolling=spring"});
   EXPECT_TRUE(has(m, "contact.rolling") && has(m, "epsd")) << m;
   m = error_of("[sample\n");
@@ -145,6 +146,19 @@ TEST(Scenario, ContainerErrorsNameTheKeyAndRange) {
 
 using repose::testing::expect_input_error;
 
+bool mentions(const std::string& msg, const std::string& part) {
+  return msg.find(part) != std::string::npos;
+}
+
+std::string preset_error(std::vector<std::string> overrides) {
+  try {
+    load_scenario("P-Steel", overrides);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
 // A scenario file must be a regular file that sets something; a directory or an empty
 // file is a mistake, not a request for the defaults.
 TEST(Scenario, FileMustBeARegularFileWithKeys) {
@@ -162,6 +176,30 @@ TEST(Scenario, FileMustBeARegularFileWithKeys) {
   std::ofstream(dir / "one.toml") << "seed = 3\n";
   EXPECT_EQ(load_scenario((dir / "one.toml").string()).seed, 3u);
   fs::remove_all(dir);
+}
+
+// An error names where the offending value came from: the --set that gave it, or the file.
+TEST(Scenario, ErrorsBlameTheSourceOfTheKey) {
+  std::string m = preset_error({"protocl.lift_speed=0.4"});
+  EXPECT_TRUE(mentions(m, "command line (--set protocl.lift_speed=0.4)") &&
+              !mentions(m, "preset P-Steel"))
+      << m;
+  m = preset_error({"pairs.steel-pellet.mu_s=-1"});
+  EXPECT_TRUE(mentions(m, "command line (--set pairs.steel-pellet.mu_s=-1)") &&
+              mentions(m, "mu_s") && !mentions(m, "preset P-Steel"))
+      << m;
+  m = preset_error({"measure.band_high=nan"});
+  EXPECT_TRUE(mentions(m, "command line (--set measure.band_high=nan)") &&
+              mentions(m, "'measure.band_high'") && !mentions(m, "preset P-Steel"))
+      << m;
+  // A bad key of the file is blamed on the file even when a --set is given too.
+  m = error_of("[sample]\ncount = -1\n", {"seed=2"});
+  EXPECT_TRUE(mentions(m, "test.toml") && !mentions(m, "--set")) << m;
+  // A cross-key check names both keys and both sources.
+  m = error_of("[measure]\nband_low = 0.5\n", {"measure.band_high=0.4"});
+  EXPECT_TRUE(mentions(m, "test.toml") && mentions(m, "--set measure.band_high=0.4") &&
+              mentions(m, "'measure.band_low'") && mentions(m, "'measure.band_high'"))
+      << m;
 }
 
 }  // namespace
