@@ -1,6 +1,8 @@
 // Range checks of a scenario; every message names the key and the allowed range.
 #include "pile/scenario.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <sstream>
 
@@ -29,6 +31,20 @@ void one_of(const std::string& v, const std::string& key, std::initializer_list<
     list += list.empty() ? o : std::string(", ") + o;
   }
   throw InputError("key '" + key + "' = \"" + v + "\" is not allowed; allowed: " + list);
+}
+
+// The name becomes the output folder runs/<name>-<timestamp>: it must stay one plain folder
+// name (no path separators, no leading dot so never "." or "..") of a length any file
+// system takes.
+void validate_name(const std::string& name) {
+  const bool chars_ok = std::all_of(name.begin(), name.end(), [](char ch) {
+    return std::isalnum(static_cast<unsigned char>(ch)) || ch == '-' || ch == '_' || ch == '.' ||
+           ch == '+';
+  });
+  if (chars_ok && !name.empty() && name.size() <= 100 && name[0] != '.') return;
+  throw InputError("key 'name' = \"" + name.substr(0, 40) + (name.size() > 40 ? "..." : "") +
+                   "\" is not allowed; allowed: 1 to 100 characters, letters, digits, '-', '_', "
+                   "'.' and '+', not starting with '.' (it names the folder runs/<name>-<time>)");
 }
 
 // Each band edge on its own first, so a bad value is blamed on its key; then their order,
@@ -62,6 +78,7 @@ const PairSpec* Scenario::find_pair(const std::string& x, const std::string& y) 
 }
 
 void validate_scenario(const Scenario& s) {
+  validate_name(s.name);
   for (const auto& m : s.materials) {
     if (m.name.find('-') != std::string::npos || m.name.find('.') != std::string::npos)
       throw InputError("material name '" + m.name +

@@ -159,6 +159,23 @@ std::string preset_error(std::vector<std::string> overrides) {
   return "";
 }
 
+// The name becomes a folder under runs/: it must not leave it, nor be too long for one.
+TEST(Scenario, NameMustBeASafeFolderName) {
+  for (const std::string bad : {"../../escape/x", "a/b", "a\\b", ".hidden", "", "a;b", "a b"}) {
+    const std::string m = error_of("", {"name=" + bad});
+    EXPECT_TRUE(mentions(m, "command line (--set name=") && mentions(m, "'name'") &&
+                mentions(m, "letters, digits"))
+        << bad << ": " << m;
+  }
+  std::string m = error_of("", {"name=" + std::string(300, 'x')});
+  EXPECT_TRUE(mentions(m, "'name'") && mentions(m, "1 to 100 characters")) << m;
+  m = error_of("name = \"../up\"\n");
+  EXPECT_TRUE(mentions(m, "test.toml") && mentions(m, "'name'")) << m;
+  for (const std::string good : {"P-Steel", "S-S", "P-Steel-narrow-cylinder", "run_2.b+c"})
+    EXPECT_EQ(parse_scenario("", "t.toml", {"name=" + good}).name, good);
+  EXPECT_EQ(parse_scenario("", "t.toml", {"name=" + std::string(100, 'x')}).name.size(), 100u);
+}
+
 // A scenario file must be a regular file that sets something; a directory or an empty
 // file is a mistake, not a request for the defaults.
 TEST(Scenario, FileMustBeARegularFileWithKeys) {
