@@ -178,10 +178,17 @@ double build_particle_base(const Scenario& s, World& w, ProtocolRunner& run, dou
   const int mat = w.materials().id(b.material);
   const double density = w.materials().material(mat).density;
   const double thickness = b.layer_thickness > 0 ? b.layer_thickness : b.diameter;
-  // A dense random monolayer covers about 82 % of the plate.
   const double layers = std::max(1.0, thickness / b.diameter);
-  const int count = static_cast<int>(
-      std::ceil(0.82 * layers * radius * radius / (0.25 * b.diameter * b.diameter)));
+  // The scenario checks estimate the automatic radius; the drawn sample may need a little
+  // more, so the count is checked again before it is cast.
+  const double wanted = base_particle_count(b, radius);
+  if (!(wanted <= kMaxParticles)) {
+    std::ostringstream m;
+    m << "key 'base.diameter' = " << b.diameter << " m makes a base layer of " << wanted
+      << " particles over radius " << radius << " m; allowed at most " << kMaxParticles;
+    throw InputError(m.str());
+  }
+  const int count = static_cast<int>(wanted);
   std::vector<double> radii(count, 0.5 * b.diameter);
   const auto centres = insert_without_overlap(radii, radius, 0.0, 0.25, rng);
   const int first = w.particles().size();
@@ -246,7 +253,7 @@ PileResult run_pile_test(const Scenario& s, const RunOptions& o) {
   }
   // Footprint of a 15-degree cone of the bulk (packing 0.6): generous for every group.
   const double footprint = std::cbrt(3.0 * volume / 0.6 / (M_PI * std::tan(15.0 * M_PI / 180)));
-  const double base_radius = s.base.radius > 0 ? s.base.radius : footprint + 3 * d_max;
+  const double base_radius = s.base.radius > 0 ? s.base.radius : base_auto_radius(volume, d_max);
   const double reach = std::max({base_radius, footprint, s.container.widest_diameter()}) * 3 + 0.5;
   ws.domain_min = {-reach, -reach, -0.5};
   ws.domain_max = {reach, reach, 10.0};

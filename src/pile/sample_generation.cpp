@@ -3,11 +3,35 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <unordered_map>
 
 #include "dem/errors.hpp"
 
 namespace repose {
+
+namespace {
+
+// Draws of the truncated normal before giving up on one diameter: the scenario checks keep
+// the acceptance above 4 %, so this is reached only by a spec that skipped them.
+constexpr int kMaxRejections = 1000000;
+
+[[noreturn]] void hopeless_normal(const SampleSpec& s) {
+  std::ostringstream m;
+  m << "key 'sample.diameter_std' = " << s.diameter_std << " m: no diameter in [" << s.diameter_min
+    << ", " << s.diameter_max << "] m after " << kMaxRejections
+    << " draws of the normal distribution; allowed (0, 10 x (diameter_max - diameter_min)] m";
+  throw InputError(m.str());
+}
+
+[[noreturn]] void too_many_for_mass(const SampleSpec& s) {
+  std::ostringstream m;
+  m << "key 'sample.mass' = " << s.mass << " kg needs more than " << kMaxParticles
+    << " particles; allowed at most " << kMaxParticles << " (as for sample.count)";
+  throw InputError(m.str());
+}
+
+}  // namespace
 
 std::vector<double> draw_sample_diameters(const SampleSpec& s, double density,
                                           std::mt19937_64& rng) {
@@ -16,10 +40,11 @@ std::vector<double> draw_sample_diameters(const SampleSpec& s, double density,
       return std::uniform_real_distribution<double>(s.diameter_min, s.diameter_max)(rng);
     if (s.distribution == "normal") {
       std::normal_distribution<double> g(s.diameter_mean, s.diameter_std);
-      for (;;) {  // truncated to [min, max] by rejection
+      for (int k = 0; k < kMaxRejections; ++k) {  // truncated to [min, max] by rejection
         const double d = g(rng);
         if (d >= s.diameter_min && d <= s.diameter_max) return d;
       }
+      hopeless_normal(s);
     }
     return s.diameter;
   };
@@ -29,6 +54,7 @@ std::vector<double> draw_sample_diameters(const SampleSpec& s, double density,
   } else {
     double mass = 0;
     while (mass < s.mass) {
+      if (d.size() >= static_cast<std::size_t>(kMaxParticles)) too_many_for_mass(s);
       d.push_back(draw());
       mass += density * M_PI / 6.0 * d.back() * d.back() * d.back();
     }
@@ -38,8 +64,12 @@ std::vector<double> draw_sample_diameters(const SampleSpec& s, double density,
 
 std::vector<Vec3> insert_without_overlap(const std::vector<double>& radii, double radius,
                                          double z_bottom, double fraction, std::mt19937_64& rng) {
-  if (!radii.empty() && radius <= *std::max_element(radii.begin(), radii.end()))
-    throw InputError("insertion region narrower than a particle");
+  if (!radii.empty() && radius <= *std::max_element(radii.begin(), radii.end())) {
+    std::ostringstream m;
+    m << "insertion region (radius " << radius << " m) narrower than a particle (radius "
+      << *std::max_element(radii.begin(), radii.end()) << " m)";
+    throw InputError(m.str());
+  }
   return insert_without_overlap(
       radii, [radius](double, double r) { return radius - r; }, radius, z_bottom, fraction, rng);
 }

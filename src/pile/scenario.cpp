@@ -5,12 +5,22 @@
 #include <cctype>
 #include <cmath>
 #include <sstream>
+#include <vector>
 
 #include "dem/contact/contact_law.hpp"
 #include "dem/errors.hpp"
+#include "dem/timestep.hpp"
+#include "dem/world.hpp"
 
 namespace repose {
 namespace {
+
+// A number as the messages print it (6 significant digits, no trailing zeros).
+std::string text(double v) {
+  std::ostringstream m;
+  m << v;
+  return m.str();
+}
 
 void require(bool ok, const std::string& key, double value, const std::string& allowed) {
   if (ok) return;
@@ -32,6 +42,11 @@ void one_of(const std::string& v, const std::string& key, std::initializer_list<
   }
   throw InputError("key '" + key + "' = \"" + v + "\" is not allowed; allowed: " + list);
 }
+// A length of the lab set-up: the domain ends at z = 10 m, and nothing larger is a lab test.
+void lab_length(double v, const std::string& key, bool zero_ok, const char* note = "") {
+  const std::string range = std::string(zero_ok ? "[0, " : "(0, ") + "10] m" + note;
+  require(std::isfinite(v) && (zero_ok ? v >= 0 : v > 0) && v <= kMaxLabLength, key, v, range);
+}
 
 // The name becomes the output folder runs/<name>-<timestamp>: it must stay one plain folder
 // name (no path separators, no leading dot so never "." or "..") of a length any file
@@ -45,6 +60,66 @@ void validate_name(const std::string& name) {
   throw InputError("key 'name' = \"" + name.substr(0, 40) + (name.size() > 40 ? "..." : "") +
                    "\" is not allowed; allowed: 1 to 100 characters, letters, digits, '-', '_', "
                    "'.' and '+', not starting with '.' (it names the folder runs/<name>-<time>)");
+}
+
+// The truncated normal is drawn by rejection: with the spread at most 10 x the truncation
+// width, at least 4 % of the draws land in [min, max] even with the mean at one end, and
+// wider spreads are practically uniform anyway.
+void validate_normal(const SampleSpec& a) {
+  require(a.diameter_max > a.diameter_min, "sample.diameter_max", a.diameter_max,
+          "(sample.diameter_min, inf) m for distribution = \"normal\"");
+  require(a.diameter_mean >= a.diameter_min && a.diameter_mean <= a.diameter_max,
+          "sample.diameter_mean", a.diameter_mean, "[diameter_min, diameter_max] m");
+  const double widest = kMaxStdPerWidth * (a.diameter_max - a.diameter_min);
+  require(std::isfinite(a.diameter_std) && a.diameter_std > 0 && a.diameter_std <= widest,
+          "sample.diameter_std", a.diameter_std,
+          "(0, 10 x (diameter_max - diameter_min)] = (0, " + text(widest) +
+              "] m; wider is practically uniform: use distribution = \"uniform\"");
+}
+
+// Mean volume of one sample particle (m^3), exact for fixed and uniform sizes, the mean's for
+// normal ones (close enough to size the sample).
+double mean_particle_volume(const SampleSpec& a) {
+  if (a.distribution == "fixed") return M_PI / 6 * a.diameter * a.diameter * a.diameter;
+  if (a.distribution == "normal") return M_PI / 6 * std::pow(a.diameter_mean, 3);
+  const double lo = a.diameter_min, hi = a.diameter_max;  // E[d^3] of a uniform d
+  if (hi == lo) return M_PI / 6 * lo * lo * lo;
+  return M_PI / 6 * (std::pow(hi, 4) - std::pow(lo, 4)) / (4 * (hi - lo));
+}
+
+// A sample given by mass must not need more particles than one given by count may have.
+void validate_mass(const SampleSpec& a, double density) {
+  positive(a.mass, "sample.mass", "kg (needed when sample.count = 0)");
+  const double count = a.mass / (density * mean_particle_volume(a));
+  if (count <= kMaxParticles) return;
+  std::ostringstream m;
+  m << "key 'sample.mass' = " << a.mass << " kg needs about " << count << " particles of '"
+    << a.material << "'; allowed at most " << kMaxParticles << " (as for sample.count), i.e. "
+    << kMaxParticles * density * mean_particle_volume(a) << " kg";
+  throw InputError(m.str());
+}
+
+// The particle base: its extent and the number of particles that cover it, with the automatic
+// radius estimated as run_pile_test computes it (footprint of the sample + 3 diameters).
+void validate_particle_base(const Scenario& s, double sample_volume, double dmax) {
+  const BaseSpec& b = s.base;
+  require(std::isfinite(b.diameter) && b.diameter > 0 && b.diameter <= 1, "base.diameter",
+          b.diameter, "(0, 1] m");
+  lab_length(b.layer_thickness, "base.layer_thickness", true, " (0: one diameter)");
+  lab_length(b.radius, "base.radius", true, " (0: automatic)");
+  if (b.radius > 0)
+    require(b.radius > 0.5 * b.diameter, "base.radius", b.radius,
+            "(base.diameter / 2, 10] m: the layer must hold one particle of 'base.diameter' = " +
+                text(b.diameter) + " m");
+  const double radius = b.radius > 0 ? b.radius : base_auto_radius(sample_volume, dmax);
+  const double count = base_particle_count(b, radius);
+  if (count <= kMaxParticles) return;
+  std::ostringstream m;
+  m << "key 'base.diameter' = " << b.diameter << " m makes a base layer of about " << count
+    << " particles over radius " << radius << " m ("
+    << (b.radius > 0 ? "'base.radius'" : "base.radius auto") << "); allowed at most "
+    << kMaxParticles << ": use larger base particles, a thinner layer or a smaller base.radius";
+  throw InputError(m.str());
 }
 
 // Each band edge on its own first, so a bad value is blamed on its key; then their order,
@@ -63,7 +138,51 @@ void validate_measure(const MeasureSpec& m) {
   throw InputError(msg.str());
 }
 
+// A fixed step is checked against the Rayleigh time of the smallest particle of each
+// material present, as World::prepare does, but here where the keys' sources are known.
+void validate_time_step(const Scenario& s) {
+  if (s.time_step == 0) return;  // auto
+  const SampleSpec& a = s.sample;
+  struct Smallest {
+    std::string material, diameter_key;
+    double diameter;
+  };
+  std::vector<Smallest> bodies = {
+      {a.material, a.distribution == "fixed" ? "sample.diameter" : "sample.diameter_min",
+       a.distribution == "fixed" ? a.diameter : a.diameter_min}};
+  if (s.base.kind == "particles")
+    bodies.push_back({s.base.material, "base.diameter", s.base.diameter});
+  const double fraction = WorldSettings{}.max_rayleigh_fraction;
+  for (const Smallest& body : bodies) {
+    const double bound =
+        fraction * rayleigh_time(*s.find_material(body.material), 0.5 * body.diameter);
+    if (s.time_step <= bound) continue;
+    const std::string m = "materials." + body.material + ".";
+    std::ostringstream msg;
+    msg << "key 'time_step' = " << s.time_step << " s exceeds the safe bound " << bound
+        << " s, the Rayleigh time of " << body.material << " particles of " << body.diameter
+        << " m (from '" << m << "density', '" << m << "youngs_modulus', '" << m
+        << "poisson_ratio' and '" << body.diameter_key << "'); allowed (0, " << bound
+        << "] s or \"auto\"";
+    throw InputError(msg.str());
+  }
+}
+
 }  // namespace
+
+double base_auto_radius(double sample_volume, double dmax) {
+  // Footprint of a 15-degree cone of the bulk (packing 0.6): generous for every group.
+  const double footprint =
+      std::cbrt(3.0 * sample_volume / 0.6 / (M_PI * std::tan(15.0 * M_PI / 180)));
+  return footprint + 3 * dmax;
+}
+
+double base_particle_count(const BaseSpec& b, double radius) {
+  const double thickness = b.layer_thickness > 0 ? b.layer_thickness : b.diameter;
+  const double layers = std::max(1.0, thickness / b.diameter);
+  // A dense random monolayer covers about 82 % of the plate.
+  return std::ceil(0.82 * layers * radius * radius / (0.25 * b.diameter * b.diameter));
+}
 
 const Material* Scenario::find_material(const std::string& n) const {
   for (const auto& m : materials)
@@ -84,6 +203,9 @@ void validate_scenario(const Scenario& s) {
       throw InputError("material name '" + m.name +
                        "' must not contain '-' or '.' (pairs are named a-b)");
     validate_material(m);
+    // Stiffer than any solid (diamond is 1.2e12 Pa) only makes the time step vanish.
+    require(m.youngs_modulus <= kMaxYoungsModulus, "materials." + m.name + ".youngs_modulus",
+            m.youngs_modulus, "(0, 1e13] Pa");
   }
   for (const auto& p : s.pairs) {
     if (!s.find_material(p.a) || !s.find_material(p.b))
@@ -103,11 +225,11 @@ void validate_scenario(const Scenario& s) {
           "contact.rolling_viscosity", s.contact.rolling_viscosity, "[0, 10]");
 
   const SampleSpec& a = s.sample;
-  if (!s.find_material(a.material))
+  const Material* sample_material = s.find_material(a.material);
+  if (!sample_material)
     throw InputError("key 'sample.material' = \"" + a.material + "\" is not a defined material");
-  require(a.count >= 0 && a.count <= 2000000, "sample.count", a.count,
+  require(a.count >= 0 && a.count <= kMaxParticles, "sample.count", a.count,
           "[0, 2000000] (0: from mass)");
-  if (a.count == 0) positive(a.mass, "sample.mass", "kg (needed when sample.count = 0)");
   one_of(a.distribution, "sample.distribution", {"fixed", "uniform", "normal"});
   if (a.distribution == "fixed") {
     positive(a.diameter, "sample.diameter", "m");
@@ -115,16 +237,13 @@ void validate_scenario(const Scenario& s) {
     positive(a.diameter_min, "sample.diameter_min", "m");
     require(a.diameter_max >= a.diameter_min && std::isfinite(a.diameter_max),
             "sample.diameter_max", a.diameter_max, "[sample.diameter_min, inf) m");
-    if (a.distribution == "normal") {
-      require(a.diameter_mean >= a.diameter_min && a.diameter_mean <= a.diameter_max,
-              "sample.diameter_mean", a.diameter_mean, "[diameter_min, diameter_max] m");
-      positive(a.diameter_std, "sample.diameter_std", "m");
-    }
+    if (a.distribution == "normal") validate_normal(a);
   }
+  if (a.count == 0) validate_mass(a, sample_material->density);
 
   const ContainerSpec& c = s.container;
   one_of(c.kind, "container.kind", {"cylinder", "funnel"});
-  positive(c.wall_thickness, "container.wall_thickness", "m");
+  lab_length(c.wall_thickness, "container.wall_thickness", false);
   if (!s.find_material(c.material))
     throw InputError("key 'container.material' = \"" + c.material + "\" is not a defined material");
   const double dmax = a.distribution == "fixed" ? a.diameter : a.diameter_max;
@@ -135,12 +254,13 @@ void validate_scenario(const Scenario& s) {
             "[3 x the largest sample diameter, inf) m");
     require(std::isfinite(c.top_diameter) && c.top_diameter > c.outlet_diameter,
             "container.top_diameter", c.top_diameter, "(container.outlet_diameter, inf) m");
-    positive(c.cone_height, "container.cone_height", "m");
-    non_negative(c.neck_height, "container.neck_height", "m");
-    non_negative(c.outlet_gap, "container.outlet_gap", "m");
+    lab_length(c.top_diameter, "container.top_diameter", false);
+    lab_length(c.cone_height, "container.cone_height", false);
+    lab_length(c.neck_height, "container.neck_height", true);
+    lab_length(c.outlet_gap, "container.outlet_gap", true);
   } else {
-    positive(c.inner_diameter, "container.inner_diameter", "m");
-    positive(c.height, "container.height", "m");
+    lab_length(c.inner_diameter, "container.inner_diameter", false);
+    lab_length(c.height, "container.height", false);
     require(c.inner_diameter >= 2.0 * dmax, "container.inner_diameter", c.inner_diameter,
             "[2 x the largest sample diameter, inf) m");
   }
@@ -150,10 +270,11 @@ void validate_scenario(const Scenario& s) {
   if (!s.find_material(b.material))
     throw InputError("key 'base.material' = \"" + b.material + "\" is not a defined material");
   if (b.kind == "particles") {
-    positive(b.diameter, "base.diameter", "m");
-    non_negative(b.layer_thickness, "base.layer_thickness", "m (0: one diameter)");
-    non_negative(b.radius, "base.radius", "m (0: automatic)");
+    const double volume =
+        a.count > 0 ? a.count * mean_particle_volume(a) : a.mass / sample_material->density;
+    validate_particle_base(s, volume, dmax);
   }
+  validate_time_step(s);
 
   const ProtocolSpec& p = s.protocol;
   positive(p.rest_speed, "protocol.rest_speed", "m/s");

@@ -126,7 +126,21 @@ struct Scenario {
   const PairSpec* find_pair(const std::string& a, const std::string& b) const;  // either order
 };
 
+// Limits of the checks: the most particles of a sample (or a particle base), the largest
+// length of the set-up (the domain's top is at z = 10 m), the widest normal spread per
+// truncation width (keeps rejection cheap), the stiffest material.
+constexpr int kMaxParticles = 2000000;
+constexpr double kMaxLabLength = 10.0;      // m
+constexpr double kMaxStdPerWidth = 10.0;    // diameter_std / (diameter_max - diameter_min)
+constexpr double kMaxYoungsModulus = 1e13;  // Pa
+
 // Throws InputError naming the key (e.g. "sample.count") and the allowed range.
 void validate_scenario(const Scenario& s);
+
+// The automatic radius of a particle base for a sample of this solid volume (m^3) and
+// largest diameter (m), and the number of particles that cover a base of this radius (not
+// rounded to int: it may be huge for a bad input).
+double base_auto_radius(double sample_volume, double dmax);
+double base_particle_count(const BaseSpec& b, double radius);
 
 }  // namespace repose

@@ -7,6 +7,7 @@
 
 #include "pile/container.hpp"
 #include "pile/sample_generation.hpp"
+#include "support/expect_error.hpp"
 
 namespace repose {
 namespace {
@@ -107,6 +108,30 @@ TEST(SampleGeneration, FunnelFillsClearOfItsWallsFromTheOutletUp) {
   // litres) need more than the 3.2 litres of the funnel, so the column goes on above it.
   EXPECT_GT(in_neck, 5);
   EXPECT_GT(above_top, 100);
+}
+
+// Draws that cannot succeed stop with a message instead of spinning or exhausting memory,
+// even for a spec that skipped the scenario checks.
+TEST(SampleGeneration, HopelessDrawsStopWithTheKey) {
+  SampleSpec s;
+  s.count = 1;
+  s.distribution = "normal";
+  s.diameter_std = 1e6;  // almost no draw lands in [0.008, 0.013]
+  std::mt19937_64 rng(1);
+  testing::expect_input_error([&] { draw_sample_diameters(s, 2284.0, rng); },
+                              {"sample.diameter_std", "[0.008, 0.013]"});
+  SampleSpec m;
+  m.count = 0;
+  m.mass = 1e12;
+  testing::expect_input_error([&] { draw_sample_diameters(m, 2284.0, rng); },
+                              {"sample.mass", "2000000"});
+}
+
+TEST(SampleGeneration, InsertionRegionNarrowerThanAParticleGivesBothSizes) {
+  std::mt19937_64 rng(1);
+  testing::expect_input_error(
+      [&] { insert_without_overlap(std::vector<double>(3, 0.005), 0.001, 0.0, 0.3, rng); },
+      {"insertion region", "radius 0.001 m", "0.005 m"});
 }
 
 }  // namespace

@@ -130,9 +130,9 @@ TEST(Scenario, ContainerErrorsNameTheKeyAndRange) {
   m = error_of(funnel, {"container.top_diameter=0.05"});
   EXPECT_TRUE(has(m, "container.top_diameter") && has(m, "(container.outlet_diameter, inf)")) << m;
   m = error_of(funnel, {"container.cone_height=0"});
-  EXPECT_TRUE(has(m, "container.cone_height") && has(m, "(0, inf)")) << m;
+  EXPECT_TRUE(has(m, "container.cone_height") && has(m, "(0, 10] m")) << m;
   m = error_of(funnel, {"container.outlet_gap=-0.01"});
-  EXPECT_TRUE(has(m, "container.outlet_gap") && has(m, "[0, inf)")) << m;
+  EXPECT_TRUE(has(m, "container.outlet_gap") && has(m, "[0, 10] m")) << m;
   m = error_of("[container]\nkind = \"bucket\"\n");
   EXPECT_TRUE(has(m, "container.kind") && has(m, "cylinder, funnel")) << m;
   m = error_of("[container]\ndepth = 1\n");
@@ -217,6 +217,68 @@ TEST(Scenario, ErrorsBlameTheSourceOfTheKey) {
   EXPECT_TRUE(mentions(m, "test.toml") && mentions(m, "--set measure.band_high=0.4") &&
               mentions(m, "'measure.band_low'") && mentions(m, "'measure.band_high'"))
       << m;
+}
+
+// A normal distribution wider than its truncation is refused (rejection would take ages).
+TEST(Scenario, DiameterStdIsBoundedByTheTruncation) {
+  std::string m = preset_error({"sample.distribution=normal", "sample.diameter_std=1e6"});
+  EXPECT_TRUE(mentions(m, "'sample.diameter_std'") &&
+              mentions(m, "--set sample.diameter_std=1e6") &&
+              mentions(m, "10 x (diameter_max - diameter_min)"))
+      << m;
+  m = preset_error({"sample.distribution=normal", "sample.diameter_max=0.008"});
+  EXPECT_TRUE(mentions(m, "'sample.diameter_max'")) << m;
+  EXPECT_EQ(load_scenario("P-Steel", {"sample.distribution=normal", "sample.diameter_std=0.04"})
+                .sample.diameter_std,
+            0.04);
+}
+
+TEST(Scenario, MassImpliesACountWithinTheLimit) {
+  const std::string m = preset_error({"sample.count=0", "sample.mass=1e12"});
+  EXPECT_TRUE(mentions(m, "'sample.mass'") && mentions(m, "2000000") &&
+              mentions(m, "--set sample.mass=1e12"))
+      << m;
+  EXPECT_EQ(load_scenario("P-Steel", {"sample.count=0", "sample.mass=4"}).sample.mass, 4.0);
+}
+
+TEST(Scenario, ContainerAndBaseSizesHaveLabRanges) {
+  std::string m = preset_error({"container.inner_diameter=1e300"});
+  EXPECT_TRUE(mentions(m, "'container.inner_diameter'") && mentions(m, "10] m")) << m;
+  m = preset_error({"container.height=20"});
+  EXPECT_TRUE(mentions(m, "'container.height'") && mentions(m, "10] m")) << m;
+  m = preset_error({"base.kind=particles", "base.diameter=1e-9"});
+  EXPECT_TRUE(mentions(m, "'base.diameter'") && mentions(m, "2000000") &&
+              mentions(m, "--set base.diameter=1e-9"))
+      << m;
+  m = preset_error({"base.kind=particles", "base.radius=0.001"});
+  EXPECT_TRUE(mentions(m, "'base.radius'") && mentions(m, "base.diameter") &&
+              mentions(m, "--set base.radius=0.001"))
+      << m;
+  EXPECT_EQ(
+      load_scenario("P-Steel", {"base.kind=particles", "base.material=pellet", "base.radius=0.12"})
+          .base.radius,
+      0.12);
+}
+
+// Checks the engine makes at run time are made here too, where the source is known.
+TEST(Scenario, TimeStepAndStiffnessAreCheckedWithTheirSource) {
+  std::string m = preset_error({"time_step=1e-3"});
+  EXPECT_TRUE(mentions(m, "command line (--set time_step=1e-3)") && mentions(m, "'time_step'") &&
+              mentions(m, "Rayleigh"))
+      << m;
+  m = preset_error({"materials.pellet.youngs_modulus=1e300"});
+  EXPECT_TRUE(mentions(m, "'materials.pellet.youngs_modulus'") &&
+              mentions(m, "--set materials.pellet.youngs_modulus=1e300") &&
+              !mentions(m, "recommended 0 s"))
+      << m;
+  // A stiffer pellet shortens the Rayleigh time below the preset's step: both are named.
+  m = preset_error({"materials.pellet.youngs_modulus=2.5e11"});
+  EXPECT_TRUE(mentions(m, "'time_step'") && mentions(m, "preset P-Steel") &&
+              mentions(m, "--set materials.pellet.youngs_modulus=2.5e11"))
+      << m;
+  EXPECT_EQ(load_scenario("P-Steel", {"time_step=auto", "materials.pellet.youngs_modulus=2.5e11"})
+                .time_step,
+            0.0);
 }
 
 }  // namespace
