@@ -1,12 +1,16 @@
 // Scenario reading: defaults, presets, overrides with dotted keys (pairs in either order),
 // and refusal of unknown keys, wrong types and out-of-range values with source and key.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "dem/errors.hpp"
 #include "io/scenario_toml.hpp"
 #include "pile/presets.hpp"
+#include "support/expect_error.hpp"
 
 namespace repose {
 namespace {
@@ -74,7 +78,8 @@ TEST(Scenario, BadInputNamesSourceKeyAndRange) {
   m = error_of("[protocol]\nlift_speed = -0.4\n");
   EXPECT_TRUE(has(m, "protocol.lift_speed") && has(m, "(0, 10]")) << m;
   m = error_of("", {"pairs.pellet-steel.restitution=1.5"});
-  EXPECT_TRUE(has(m, "command line (--set)") && has(m, "(0, 1]")) << m;
+  EXPECT_TRUE(has(m, "command line (--set pairs.pellet-steel.restitution=1.5)") && has(m, "(0, 1]"))
+      << m;
   m = error_of("", {"contact.rolling=spring"});
   EXPECT_TRUE(has(m, "contact.rolling") && has(m, "epsd")) << m;
   m = error_of("[sample\n");
@@ -125,9 +130,9 @@ TEST(Scenario, ContainerErrorsNameTheKeyAndRange) {
   m = error_of(funnel, {"container.top_diameter=0.05"});
   EXPECT_TRUE(has(m, "container.top_diameter") && has(m, "(container.outlet_diameter, inf)")) << m;
   m = error_of(funnel, {"container.cone_height=0"});
-  EXPECT_TRUE(has(m, "container.cone_height") && has(m, "(0, inf)")) << m;
+  EXPECT_TRUE(has(m, "container.cone_height") && has(m, "(0, 10] m")) << m;
   m = error_of(funnel, {"container.outlet_gap=-0.01"});
-  EXPECT_TRUE(has(m, "container.outlet_gap") && has(m, "[0, inf)")) << m;
+  EXPECT_TRUE(has(m, "container.outlet_gap") && has(m, "[0, 10] m")) << m;
   m = error_of("[container]\nkind = \"bucket\"\n");
   EXPECT_TRUE(has(m, "container.kind") && has(m, "cylinder, funnel")) << m;
   m = error_of("[container]\ndepth = 1\n");
@@ -137,6 +142,143 @@ TEST(Scenario, ContainerErrorsNameTheKeyAndRange) {
   EXPECT_TRUE(has(m, "'cylinder' is now 'container'")) << m;
   m = error_of("", {"cylinder.inner_diameter=0.1"});
   EXPECT_TRUE(has(m, "'cylinder' is now 'container'")) << m;
+}
+
+using repose::testing::expect_input_error;
+
+bool mentions(const std::string& msg, const std::string& part) {
+  return msg.find(part) != std::string::npos;
+}
+
+std::string preset_error(std::vector<std::string> overrides) {
+  try {
+    load_scenario("P-Steel", overrides);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// The name becomes a folder under runs/: it must not leave it, nor be too long for one.
+TEST(Scenario, NameMustBeASafeFolderName) {
+  for (const std::string bad : {"../../escape/x", "a/b", "a\\b", ".hidden", "", "a;b", "a b"}) {
+    const std::string m = error_of("", {"name=" + bad});
+    EXPECT_TRUE(mentions(m, "command line (--set name=") && mentions(m, "'name'") &&
+                mentions(m, "letters, digits"))
+        << bad << ": " << m;
+  }
+  std::string m = error_of("", {"name=" + std::string(300, 'x')});
+  EXPECT_TRUE(mentions(m, "'name'") && mentions(m, "1 to 100 characters")) << m;
+  m = error_of("name = \"../up\"\n");
+  EXPECT_TRUE(mentions(m, "test.toml") && mentions(m, "'name'")) << m;
+  for (const std::string good : {"P-Steel", "S-S", "P-Steel-narrow-cylinder", "run_2.b+c"})
+    EXPECT_EQ(parse_scenario("", "t.toml", {"name=" + good}).name, good);
+  EXPECT_EQ(parse_scenario("", "t.toml", {"name=" + std::string(100, 'x')}).name.size(), 100u);
+}
+
+// A scenario file must be a regular file that sets something; a directory or an empty
+// file is a mistake, not a request for the defaults.
+TEST(Scenario, FileMustBeARegularFileWithKeys) {
+  namespace fs = std::filesystem;
+  const fs::path dir =
+      fs::temp_directory_path() / ("repose-scenario-test-" + std::to_string(::getpid()));
+  fs::create_directories(dir / "adir");
+  expect_input_error([&] { load_scenario((dir / "adir").string()); },
+                     {(dir / "adir").string(), "not a regular file"});
+  for (const std::string text : {"", "\xEF\xBB\xBF", "  \n\t\n", "# only a comment\n\n"}) {
+    const fs::path f = dir / "empty.toml";
+    std::ofstream(f, std::ios::binary) << text;
+    expect_input_error([&] { load_scenario(f.string()); }, {f.string(), "holds no keys"});
+  }
+  std::ofstream(dir / "one.toml") << "seed = 3\n";
+  EXPECT_EQ(load_scenario((dir / "one.toml").string()).seed, 3u);
+  fs::remove_all(dir);
+}
+
+// An error names where the offending value came from: the --set that gave it, or the file.
+TEST(Scenario, ErrorsBlameTheSourceOfTheKey) {
+  std::string m = preset_error({"protocl.lift_speed=0.4"});
+  EXPECT_TRUE(mentions(m, "command line (--set protocl.lift_speed=0.4)") &&
+              !mentions(m, "preset P-Steel"))
+      << m;
+  m = preset_error({"pairs.steel-pellet.mu_s=-1"});
+  EXPECT_TRUE(mentions(m, "command line (--set pairs.steel-pellet.mu_s=-1)") &&
+              mentions(m, "mu_s") && !mentions(m, "preset P-Steel"))
+      << m;
+  m = preset_error({"measure.band_high=nan"});
+  EXPECT_TRUE(mentions(m, "command line (--set measure.band_high=nan)") &&
+              mentions(m, "'measure.band_high'") && !mentions(m, "preset P-Steel"))
+      << m;
+  // A bad key of the file is blamed on the file even when a --set is given too.
+  m = error_of("[sample]\ncount = -1\n", {"seed=2"});
+  EXPECT_TRUE(mentions(m, "test.toml") && !mentions(m, "--set")) << m;
+  // A cross-key check names both keys and both sources.
+  m = error_of("[measure]\nband_low = 0.5\n", {"measure.band_high=0.4"});
+  EXPECT_TRUE(mentions(m, "test.toml") && mentions(m, "--set measure.band_high=0.4") &&
+              mentions(m, "'measure.band_low'") && mentions(m, "'measure.band_high'"))
+      << m;
+}
+
+// A normal distribution wider than its truncation is refused (rejection would take ages).
+TEST(Scenario, DiameterStdIsBoundedByTheTruncation) {
+  std::string m = preset_error({"sample.distribution=normal", "sample.diameter_std=1e6"});
+  EXPECT_TRUE(mentions(m, "'sample.diameter_std'") &&
+              mentions(m, "--set sample.diameter_std=1e6") &&
+              mentions(m, "10 x (diameter_max - diameter_min)"))
+      << m;
+  m = preset_error({"sample.distribution=normal", "sample.diameter_max=0.008"});
+  EXPECT_TRUE(mentions(m, "'sample.diameter_max'")) << m;
+  EXPECT_EQ(load_scenario("P-Steel", {"sample.distribution=normal", "sample.diameter_std=0.04"})
+                .sample.diameter_std,
+            0.04);
+}
+
+TEST(Scenario, MassImpliesACountWithinTheLimit) {
+  const std::string m = preset_error({"sample.count=0", "sample.mass=1e12"});
+  EXPECT_TRUE(mentions(m, "'sample.mass'") && mentions(m, "2000000") &&
+              mentions(m, "--set sample.mass=1e12"))
+      << m;
+  EXPECT_EQ(load_scenario("P-Steel", {"sample.count=0", "sample.mass=4"}).sample.mass, 4.0);
+}
+
+TEST(Scenario, ContainerAndBaseSizesHaveLabRanges) {
+  std::string m = preset_error({"container.inner_diameter=1e300"});
+  EXPECT_TRUE(mentions(m, "'container.inner_diameter'") && mentions(m, "10] m")) << m;
+  m = preset_error({"container.height=20"});
+  EXPECT_TRUE(mentions(m, "'container.height'") && mentions(m, "10] m")) << m;
+  m = preset_error({"base.kind=particles", "base.diameter=1e-9"});
+  EXPECT_TRUE(mentions(m, "'base.diameter'") && mentions(m, "2000000") &&
+              mentions(m, "--set base.diameter=1e-9"))
+      << m;
+  m = preset_error({"base.kind=particles", "base.radius=0.001"});
+  EXPECT_TRUE(mentions(m, "'base.radius'") && mentions(m, "base.diameter") &&
+              mentions(m, "--set base.radius=0.001"))
+      << m;
+  EXPECT_EQ(
+      load_scenario("P-Steel", {"base.kind=particles", "base.material=pellet", "base.radius=0.12"})
+          .base.radius,
+      0.12);
+}
+
+// Checks the engine makes at run time are made here too, where the source is known.
+TEST(Scenario, TimeStepAndStiffnessAreCheckedWithTheirSource) {
+  std::string m = preset_error({"time_step=1e-3"});
+  EXPECT_TRUE(mentions(m, "command line (--set time_step=1e-3)") && mentions(m, "'time_step'") &&
+              mentions(m, "Rayleigh"))
+      << m;
+  m = preset_error({"materials.pellet.youngs_modulus=1e300"});
+  EXPECT_TRUE(mentions(m, "'materials.pellet.youngs_modulus'") &&
+              mentions(m, "--set materials.pellet.youngs_modulus=1e300") &&
+              !mentions(m, "recommended 0 s"))
+      << m;
+  // A stiffer pellet shortens the Rayleigh time below the preset's step: both are named.
+  m = preset_error({"materials.pellet.youngs_modulus=2.5e11"});
+  EXPECT_TRUE(mentions(m, "'time_step'") && mentions(m, "preset P-Steel") &&
+              mentions(m, "--set materials.pellet.youngs_modulus=2.5e11"))
+      << m;
+  EXPECT_EQ(load_scenario("P-Steel", {"time_step=auto", "materials.pellet.youngs_modulus=2.5e11"})
+                .time_step,
+            0.0);
 }
 
 }  // namespace
