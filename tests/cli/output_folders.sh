@@ -12,10 +12,11 @@ dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 tiny=(--set sample.count=50 --set protocol.settle_time=0.2 --set protocol.final_time=0.2
   --set protocol.lift_max_time=0.3 --set output.vtk=false --threads 1 --quiet)
-# A funnel whose outlet gap is impossible: the run fails at its first step (exit 3).
-failing=(--set container.kind=funnel --set container.top_diameter=0.25
-  --set container.outlet_diameter=0.06 --set container.cone_height=0.15
-  --set container.outlet_gap=100)
+# 3000 pellets in a 2 cm tube: their insertion column rises above the domain's top (10 m),
+# so the run fails at its first step (exit 3). (The scenario checks do not refuse it yet;
+# when they do, another quick failure is needed here and in speed_study.sh.)
+failing=(--set sample.count=3000 --set container.inner_diameter=0.02
+  --set container.height=0.05 --set protocol.lift_distance=0.1)
 
 fail() { echo "$*"; exit 1; }
 # no_staging_left DIR: no hidden staging folder of ours is left in DIR.
