@@ -251,8 +251,7 @@ PileResult run_pile_test(const Scenario& s, const RunOptions& o) {
     d_max = std::max(d_max, d);
     volume += M_PI / 6 * d * d * d;
   }
-  // Footprint of a 15-degree cone of the bulk (packing 0.6): generous for every group.
-  const double footprint = std::cbrt(3.0 * volume / 0.6 / (M_PI * std::tan(15.0 * M_PI / 180)));
+  const double footprint = pile_footprint_radius(volume);
   const double base_radius = s.base.radius > 0 ? s.base.radius : base_auto_radius(volume, d_max);
   const double reach = std::max({base_radius, footprint, s.container.widest_diameter()}) * 3 + 0.5;
   ws.domain_min = {-reach, -reach, -0.5};

@@ -170,11 +170,13 @@ void validate_time_step(const Scenario& s) {
 
 }  // namespace
 
-double base_auto_radius(double sample_volume, double dmax) {
+double pile_footprint_radius(double sample_volume) {
   // Footprint of a 15-degree cone of the bulk (packing 0.6): generous for every group.
-  const double footprint =
-      std::cbrt(3.0 * sample_volume / 0.6 / (M_PI * std::tan(15.0 * M_PI / 180)));
-  return footprint + 3 * dmax;
+  return std::cbrt(3.0 * sample_volume / 0.6 / (M_PI * std::tan(15.0 * M_PI / 180)));
+}
+
+double base_auto_radius(double sample_volume, double dmax) {
+  return pile_footprint_radius(sample_volume) + 3 * dmax;
 }
 
 double base_particle_count(const BaseSpec& b, double radius) {

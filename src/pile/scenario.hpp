@@ -137,9 +137,10 @@ constexpr double kMaxYoungsModulus = 1e13;  // Pa
 // Throws InputError naming the key (e.g. "sample.count") and the allowed range.
 void validate_scenario(const Scenario& s);
 
-// The automatic radius of a particle base for a sample of this solid volume (m^3) and
-// largest diameter (m), and the number of particles that cover a base of this radius (not
-// rounded to int: it may be huge for a bad input).
+// The radius a pile of this solid volume (m^3) spreads over, the automatic radius of a
+// particle base for it (with the largest diameter, m), and the number of particles that cover a
+// base of this radius (not rounded to int: it may be huge for a bad input).
+double pile_footprint_radius(double sample_volume);
 double base_auto_radius(double sample_volume, double dmax);
 double base_particle_count(const BaseSpec& b, double radius);
 
