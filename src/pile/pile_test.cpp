@@ -220,6 +220,17 @@ double build_particle_base(const Scenario& s, World& w, ProtocolRunner& run, dou
   return top;
 }
 
+// A final pile the profile method cannot measure, e.g. a small sample that sank into the gaps
+// of a particle base, so that no particle top stands above the base. The simulation still
+// counts (its files are kept): the angles are NaN (null in result.json) and the reason is a
+// warning, as for a pile spread into one layer.
+PileMeasurement unmeasurable_pile(const std::string& why) {
+  PileMeasurement m;
+  m.angle_mean = m.angle_std = m.cone_angle_deg = m.base_radius = m.height = std::nan("");
+  m.warnings.push_back("profile measurement: " + why);
+  return m;
+}
+
 }  // namespace
 
 PileResult run_pile_test(const Scenario& s, const RunOptions& o) {
@@ -328,7 +339,11 @@ PileResult run_pile_test(const Scenario& s, const RunOptions& o) {
   mo.band_low = s.measure.band_low;
   mo.band_high = s.measure.band_high;
   mo.diagonals = s.measure.diagonals;
-  r.measurement = measure_pile(sample, r.measurement_options);
+  try {
+    r.measurement = measure_pile(sample, r.measurement_options);
+  } catch (const InputError& e) {  // the options were checked with the scenario: the pile is
+    r.measurement = unmeasurable_pile(e.what());
+  }
   for (const auto& warn : r.measurement.warnings) r.warnings.push_back(warn);
   try {
     r.silhouettes = measure_silhouettes(sample, silhouette_options_for(mo));

@@ -53,6 +53,26 @@ TEST(PileTest, FormsAPileAndLosesNothing) {
   EXPECT_GT(r.phases[1].simulated_seconds * 0.4, r.measurement.height);
 }
 
+// Thirty pellets on a glued coke layer sink into its gaps: no particle top stands above the
+// base, so the profile method has no pile to measure. The run still ends with its state and
+// a warning, its angles NaN; it once stopped after the whole simulation with "input error:
+// pile height H ... is not positive" (exit 2) and kept nothing.
+TEST(PileTest, APileSunkIntoItsBaseIsAWarningNotAnError) {
+  const Scenario s = load_scenario(
+      "P-C", {"sample.count=30", "protocol.settle_time=0.05", "protocol.final_time=0.05",
+              "protocol.lift_max_time=0.1", "output.vtk=false"});
+  PileResult r;
+  ASSERT_NO_THROW(r = run_pile_test(s));
+  EXPECT_GT(r.final_state.size(), 30);  // the base's particles and the sample
+  EXPECT_TRUE(std::isnan(r.measurement.angle_mean));
+  EXPECT_TRUE(r.measurement.directions.empty());
+  bool named = false;
+  for (const auto& w : r.warnings) named |= w.find("pile height H") != std::string::npos;
+  EXPECT_TRUE(named) << "no warning names the pile height";
+  const nlohmann::json j = result_to_json(r, 1);
+  EXPECT_TRUE(j["angle"]["mean"].is_null());
+}
+
 TEST(PileTest, LowFrictionPileIsClearlyFlatterThanHighFriction) {
   const PileResult low = run_pile_test(small_pile(0.1, 0.05));
   const PileResult high = run_pile_test(small_pile(0.6, 0.5));
