@@ -177,25 +177,17 @@ double build_particle_base(const Scenario& s, World& w, ProtocolRunner& run, dou
   const BaseSpec& b = s.base;
   const int mat = w.materials().id(b.material);
   const double density = w.materials().material(mat).density;
-  const double thickness = b.layer_thickness > 0 ? b.layer_thickness : b.diameter;
-  const double layers = std::max(1.0, thickness / b.diameter);
   // The scenario checks estimate the automatic radius; the drawn sample may need a little
-  // more, so the count is checked again before it is cast.
-  const double wanted = base_particle_count(b, radius);
-  if (!(wanted <= kMaxParticles)) {
-    std::ostringstream m;
-    m << "key 'base.diameter' = " << b.diameter << " m makes a base layer of " << wanted
-      << " particles over radius " << radius << " m; allowed at most " << kMaxParticles;
-    throw InputError(m.str());
-  }
-  const int count = static_cast<int>(wanted);
+  // more, so the count is checked again here.
+  const int count = base_particle_count(b, radius);
   std::vector<double> radii(count, 0.5 * b.diameter);
   const auto centres = insert_without_overlap(radii, radius, 0.0, 0.25, rng);
   const int first = w.particles().size();
   for (int k = 0; k < count; ++k) w.particles().add(centres[k], radii[k], density, mat);
-  const int ring = w.add_wall(make_shell_wall(
-      "base ring", w.materials().id(s.container.material),
-      ShellGeometry::cylinder(0, 0, 2 * radius, 0.0, 2 * b.diameter * layers + 0.05, 0.002)));
+  const int ring = w.add_wall(
+      make_shell_wall("base ring", w.materials().id(s.container.material),
+                      ShellGeometry::cylinder(0, 0, 2 * radius, 0.0,
+                                              2 * b.diameter * base_layers(b) + 0.05, 0.002)));
   // Without friction the particles spread into full layers instead of heaping; but nothing
   // then stops frictionless spheres gliding on the plate, so friction comes back for the rest.
   const ContactOptions with_friction = w.settings().contact;

@@ -111,15 +111,7 @@ void validate_particle_base(const Scenario& s, double sample_volume, double dmax
     require(b.radius > 0.5 * b.diameter, "base.radius", b.radius,
             "(base.diameter / 2, 10] m: the layer must hold one particle of 'base.diameter' = " +
                 text(b.diameter) + " m");
-  const double radius = b.radius > 0 ? b.radius : base_auto_radius(sample_volume, dmax);
-  const double count = base_particle_count(b, radius);
-  if (count <= kMaxParticles) return;
-  std::ostringstream m;
-  m << "key 'base.diameter' = " << b.diameter << " m makes a base layer of about " << count
-    << " particles over radius " << radius << " m ("
-    << (b.radius > 0 ? "'base.radius'" : "base.radius auto") << "); allowed at most "
-    << kMaxParticles << ": use larger base particles, a thinner layer or a smaller base.radius";
-  throw InputError(m.str());
+  base_particle_count(b, b.radius > 0 ? b.radius : base_auto_radius(sample_volume, dmax));
 }
 
 // Each band edge on its own first, so a bad value is blamed on its key; then their order,
@@ -179,11 +171,22 @@ double base_auto_radius(double sample_volume, double dmax) {
   return pile_footprint_radius(sample_volume) + 3 * dmax;
 }
 
-double base_particle_count(const BaseSpec& b, double radius) {
+double base_layers(const BaseSpec& b) {
   const double thickness = b.layer_thickness > 0 ? b.layer_thickness : b.diameter;
-  const double layers = std::max(1.0, thickness / b.diameter);
+  return std::max(1.0, thickness / b.diameter);
+}
+
+int base_particle_count(const BaseSpec& b, double radius) {
   // A dense random monolayer covers about 82 % of the plate.
-  return std::ceil(0.82 * layers * radius * radius / (0.25 * b.diameter * b.diameter));
+  const double count =
+      std::ceil(0.82 * base_layers(b) * radius * radius / (0.25 * b.diameter * b.diameter));
+  if (count <= kMaxParticles) return static_cast<int>(count);
+  std::ostringstream m;
+  m << "key 'base.diameter' = " << b.diameter << " m makes a base layer of about " << count
+    << " particles over radius " << radius << " m ("
+    << (b.radius > 0 ? "'base.radius'" : "base.radius auto") << "); allowed at most "
+    << kMaxParticles << ": use larger base particles, a thinner layer or a smaller base.radius";
+  throw InputError(m.str());
 }
 
 const Material* Scenario::find_material(const std::string& n) const {

@@ -137,11 +137,14 @@ constexpr double kMaxYoungsModulus = 1e13;  // Pa
 // Throws InputError naming the key (e.g. "sample.count") and the allowed range.
 void validate_scenario(const Scenario& s);
 
-// The radius a pile of this solid volume (m^3) spreads over, the automatic radius of a
-// particle base for it (with the largest diameter, m), and the number of particles that cover a
-// base of this radius (not rounded to int: it may be huge for a bad input).
+// The radius a pile of this solid volume (m^3) spreads over, and the automatic radius of a
+// particle base for it (with the largest diameter, m).
 double pile_footprint_radius(double sample_volume);
 double base_auto_radius(double sample_volume, double dmax);
-double base_particle_count(const BaseSpec& b, double radius);
+// Layers of a particle base (at least one), and the number of its particles that cover a base
+// of this radius; throws InputError naming base.diameter when that is more than kMaxParticles
+// (checked with the scenario for the estimated automatic radius, and again for the real one).
+double base_layers(const BaseSpec& b);
+int base_particle_count(const BaseSpec& b, double radius);
 
 }  // namespace repose
