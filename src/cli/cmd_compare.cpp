@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "cli/commands.hpp"
@@ -26,8 +27,7 @@ struct CompareArgs {
   std::string run_dir;
   std::vector<std::string> lab;  // photos, or one photo.json
   PhotoArgs photo;
-  std::string out;         // default RUN_DIR/compare
-  bool out_given = false;  // --out "" is refused, not the default
+  std::optional<std::string> out;  // unset: RUN_DIR/compare; "" is refused
 };
 
 nlohmann::json read_json(const std::string& path) {
@@ -79,7 +79,7 @@ void run_compare(const CompareArgs& a) {
   const BellCurve lab = bell_from_photo_json(photo, lab_source);
   const BellComparison c = compare_bells(sim, lab);
 
-  StagedFolder folder(a.out_given ? a.out : (fs::path(a.run_dir) / "compare").string(), "--out");
+  StagedFolder folder(a.out.value_or((fs::path(a.run_dir) / "compare").string()), "--out");
   const std::string& out = folder.final_path();
   nlohmann::json j = comparison_to_json(c, sim, lab);
   if (!from_json) {
@@ -125,11 +125,8 @@ void register_compare(CLI::App& app) {
                 "photo.json")
       ->required();
   add_photo_options(c, a->photo);
-  CLI::Option* out_opt = c->add_option("--out", a->out, "output folder (default RUN_DIR/compare)");
-  c->callback([a, out_opt]() {
-    a->out_given = out_opt->count() > 0;
-    run_compare(*a);
-  });
+  c->add_option("--out", a->out, "output folder (default RUN_DIR/compare)");
+  c->callback([a]() { run_compare(*a); });
 }
 
 }  // namespace repose::cli

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "cli/arg_parsing.hpp"
@@ -24,8 +25,7 @@ namespace {
 
 struct MeasureArgs {
   std::string file;
-  std::string out;         // empty: <the file's folder>/measure
-  bool out_given = false;  // --out "" is refused, not the default
+  std::optional<std::string> out;  // unset: <the file's folder>/measure; "" is refused
   std::string axis = "auto";
   std::string base_z = "auto";
   std::string band = "0.2,0.8";
@@ -40,7 +40,7 @@ std::string default_measure_folder(const std::string& file) {
 }
 
 void run_measure(const MeasureArgs& a) {
-  const std::string out = a.out_given ? a.out : default_measure_folder(a.file);
+  const std::string out = a.out.value_or(default_measure_folder(a.file));
   checked_output_folder(out, "--out");  // refuse at once, before reading the file
   const ParticleTable table = read_particle_table(a.file);
   long frozen = 0;
@@ -121,10 +121,9 @@ void register_measure(CLI::App& app) {
   CLI::App* c = app.add_subcommand(
       "measure", "Angle of repose of a final pile (our final.csv, a LIGGGHTS dump or a CSV)");
   c->add_option("file", a->file, "particle file")->required();
-  CLI::Option* out_opt =
-      c->add_option("--out", a->out,
-                    "new folder for measure.json and profile.csv (default: measure/ in the file's "
-                    "folder; an existing non-empty folder is refused)");
+  c->add_option("--out", a->out,
+                "new folder for measure.json and profile.csv (default: measure/ in the file's "
+                "folder; an existing non-empty folder is refused)");
   c->add_option("--axis", a->axis, "pile axis X,Y in m, or auto (centroid)")->capture_default_str();
   c->add_option("--base-z", a->base_z, "top of the base in m, or auto")->capture_default_str();
   c->add_option("--band", a->band, "fit band LOW,HIGH as fractions of the pile height")
@@ -134,10 +133,7 @@ void register_measure(CLI::App& app) {
   c->add_flag("--diagonals", a->diagonals, "also the four 45-degree directions (all averaged)");
   c->add_flag("--exclude-frozen,!--keep-frozen", a->exclude_frozen,
               "leave out frozen (base) particles (default; --keep-frozen measures them too)");
-  c->callback([a, out_opt]() {
-    a->out_given = out_opt->count() > 0;
-    run_measure(*a);
-  });
+  c->callback([a]() { run_measure(*a); });
 }
 
 }  // namespace repose::cli

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "cli/commands.hpp"
@@ -22,8 +23,7 @@ namespace fs = std::filesystem;
 struct PhotoCommandArgs {
   std::vector<std::string> images;
   PhotoArgs photo;
-  std::string out;         // default: <first image without its extension>-photo
-  bool out_given = false;  // --out "" is refused, not the default
+  std::optional<std::string> out;  // unset: <first image without its extension>-photo
 };
 
 void print_view(const std::string& file, const PileImageMeasurement& m) {
@@ -37,8 +37,8 @@ void print_view(const std::string& file, const PileImageMeasurement& m) {
 void run_photo(const PhotoCommandArgs& a) {
   const PhotoScale scale = photo_scale(a.photo);
   const PileImageOptions options = photo_image_options(a.photo);
-  std::string out = a.out;
-  if (!a.out_given) out = (fs::path(a.images.front()).replace_extension()).string() + "-photo";
+  std::string out =
+      a.out.value_or((fs::path(a.images.front()).replace_extension()).string() + "-photo");
   // Everything is measured before anything is written: bad input leaves no folder behind.
   const PhotoSet set = measure_photo_files(a.images, scale, options);
   StagedFolder folder(out, "--out");
@@ -79,12 +79,8 @@ void register_photo(CLI::App& app) {
       "Angle of repose and Gaussian bell of a pile from side-view photos (PNG, JPEG, TIFF)");
   c->add_option("images", a->images, "one or more pictures of the same pile")->required();
   add_photo_options(c, a->photo);
-  CLI::Option* out_opt =
-      c->add_option("--out", a->out, "output folder (default <first image>-photo)");
-  c->callback([a, out_opt]() {
-    a->out_given = out_opt->count() > 0;
-    run_photo(*a);
-  });
+  c->add_option("--out", a->out, "output folder (default <first image>-photo)");
+  c->callback([a]() { run_photo(*a); });
 }
 
 }  // namespace repose::cli

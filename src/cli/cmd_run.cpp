@@ -6,9 +6,9 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <thread>
 
 #include "cli/commands.hpp"
@@ -28,18 +28,10 @@ namespace {
 struct RunArgs {
   std::string scenario;
   std::vector<std::string> overrides;
-  std::string out;
-  bool out_given = false;  // --out "" is refused, not the default
+  std::optional<std::string> out;  // unset: the default; --out "" is refused, not the default
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   bool quiet = false;
 };
-
-std::string default_out_dir(const std::string& name) {
-  char stamp[32];
-  const std::time_t now = std::time(nullptr);
-  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
-  return "runs/" + name + "-" + stamp;
-}
 
 void print_progress(const ProgressInfo& p, bool tty) {
   std::printf(
@@ -52,7 +44,7 @@ void print_progress(const ProgressInfo& p, bool tty) {
 
 void run(const RunArgs& a) {
   const Scenario s = load_scenario(a.scenario, a.overrides);
-  StagedFolder folder(a.out_given ? a.out : default_out_dir(s.name), "--out");
+  StagedFolder folder(a.out.value_or(default_output_folder(s.name)), "--out");
   const std::string& out = folder.final_path();
   const std::string& staging = folder.path();
 
@@ -121,14 +113,10 @@ void register_run(CLI::App& app) {
       ->required();
   c->add_option("--set", a->overrides, "override a scenario key, e.g. pairs.pellet-steel.mu_s=0.45")
       ->allow_extra_args(false);  // one key=value per --set; the scenario may follow
-  CLI::Option* out_opt =
-      c->add_option("--out", a->out, "output folder (default runs/<name>-<timestamp>)");
+  c->add_option("--out", a->out, "output folder (default runs/<name>-<timestamp>)");
   c->add_option("--threads", a->threads, "OpenMP threads")->capture_default_str();
   c->add_flag("--quiet", a->quiet, "no progress display");
-  c->callback([a, out_opt]() {
-    a->out_given = out_opt->count() > 0;
-    run(*a);
-  });
+  c->callback([a]() { run(*a); });
 }
 
 }  // namespace repose::cli

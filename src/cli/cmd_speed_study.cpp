@@ -4,9 +4,9 @@
 // with its gnuplot script, and each run's result.json and final.csv under DIR/runs/.
 #include <cmath>
 #include <cstdio>
-#include <ctime>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "cli/commands.hpp"
@@ -28,8 +28,7 @@ struct SpeedStudyArgs {
   std::string speeds = "0.1:0.7:0.1";
   int seeds = 2;
   int jobs = 0;
-  std::string out;
-  bool out_given = false;  // --out "" is refused, not the default
+  std::optional<std::string> out;  // unset: runs/speed-<name>-<timestamp>; "" is refused
   bool quiet = false;
 };
 
@@ -111,15 +110,8 @@ void run_speed_study_command(const SpeedStudyArgs& a) {
   o.jobs = a.jobs;
   if (a.jobs < 0 || a.jobs > 1024)
     throw InputError("--jobs = " + std::to_string(a.jobs) + " is out of range; allowed [0, 1024]");
-  std::string out = a.out;
-  if (!a.out_given) {
-    char stamp[32];
-    const std::time_t now = std::time(nullptr);
-    std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
-    out = "runs/speed-" + base.name + "-" + stamp;
-  }
-  StagedFolder folder(out, "--out");
-  out = folder.final_path();
+  StagedFolder folder(a.out.value_or(default_output_folder("speed-" + base.name)), "--out");
+  const std::string out = folder.final_path();
   const std::size_t total = o.speeds.size() * static_cast<std::size_t>(o.seeds);
   if (!a.quiet)
     std::printf("repose speed-study %s: %zu speeds x %d seeds = %zu runs, output %s\n",
@@ -233,17 +225,13 @@ void register_speed_study(CLI::App& app) {
       ->allow_extra_args(false);
   c->add_option("--jobs", a->jobs, "runs at a time, one thread each (0: one per core)")
       ->capture_default_str();
-  CLI::Option* out_opt =
-      c->add_option("--out", a->out, "output folder (default runs/speed-<name>-<timestamp>)");
+  c->add_option("--out", a->out, "output folder (default runs/speed-<name>-<timestamp>)");
   c->add_flag("--quiet", a->quiet, "no line per finished run");
   c->footer(
       "Exit code 0 when every run succeeded, or when only some failed (a warning names how "
       "many; study.json has their errors); 3 when all runs failed (nothing is written); 2 for "
       "bad input.\n");
-  c->callback([a, out_opt]() {
-    a->out_given = out_opt->count() > 0;
-    run_speed_study_command(*a);
-  });
+  c->callback([a]() { run_speed_study_command(*a); });
 }
 
 }  // namespace repose::cli

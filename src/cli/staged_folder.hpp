@@ -9,6 +9,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <ctime>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -17,6 +18,14 @@
 #include "dem/errors.hpp"
 
 namespace repose::cli {
+
+// The default output folder of a command: runs/<name>-<local time as YYYYmmdd-HHMMSS>.
+inline std::string default_output_folder(const std::string& name) {
+  char stamp[32];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", std::localtime(&now));
+  return "runs/" + name + "-" + stamp;
+}
 
 // `out` as a new output folder: trailing separators stripped and lexically normalised.
 // Throws InputError naming `flag` for paths that cannot become a new folder (empty, `.`,
