@@ -92,7 +92,7 @@ if(BUILD_TESTING)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/output_folders.sh $<TARGET_FILE:repose>
     ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(cli_output_folders PROPERTIES LABELS cli)
-  # Issue 6: photo and compare refuse bad input cleanly; a run's silhouettes feed compare.
+  # photo and compare refuse bad input cleanly; a run's silhouettes feed compare.
   add_test(NAME cli_photo_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/photo_errors.sh
     $<TARGET_FILE:repose> ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME cli_run_image_compare
@@ -108,6 +108,11 @@ if(BUILD_TESTING)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/verification-table.sh --check)
   set_tests_properties(verification_table_current PROPERTIES LABELS verification
     ENVIRONMENT "VERIFICATION_TESTS=$<TARGET_FILE:verification_tests>")
+  # The generated tables of docs/ (study data, scenario keys) must be what the program prints.
+  add_test(NAME docs_tables_current
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/docs-tables.sh --check)
+  set_tests_properties(docs_tables_current PROPERTIES LABELS cli
+    ENVIRONMENT "REPOSE=$<TARGET_FILE:repose>")
   add_test(NAME cli_presets COMMAND repose presets)
   set_tests_properties(cli_presets PROPERTIES PASS_REGULAR_EXPRESSION "P-Steel")
   add_test(NAME cli_demo_bad_rolling COMMAND repose demo --rolling spinning)

@@ -13,5 +13,6 @@ void register_presets(CLI::App& app);
 void register_photo(CLI::App& app);
 void register_compare(CLI::App& app);
 void register_speed_study(CLI::App& app);
+void register_study_data(CLI::App& app);
 
 }  // namespace repose::cli

@@ -97,39 +97,4 @@ const PairCoefficients& MaterialTable::pair(int a, int b) const {
   return pairs_[a * size() + b];
 }
 
-namespace study {
-Material pellet() {
-  return {"pellet", 2284.0, 2.5e7, 0.25};
-}
-Material sinter() {
-  return {"sinter", 3300.0, 3.5e9, 0.25};
-}
-Material coke() {
-  return {"coke", 1050.0, 5.37e8, 0.22};
-}
-Material steel() {
-  return {"steel", 7800.0, 2e11, 0.30};
-}
-
-MaterialTable table() {
-  MaterialTable t;
-  t.add(pellet());
-  t.add(sinter());
-  t.add(coke());
-  t.add(steel());
-  t.set_pair("pellet", "pellet", {0.42, 0.65, 0.24});
-  t.set_pair("sinter", "sinter", {0.35, 0.76, 0.38});
-  t.set_pair("coke", "coke", {0.39, 0.87, 0.46});
-  t.set_pair("pellet", "steel", {0.62, 0.36, 0.16});
-  t.set_pair("sinter", "steel", {0.40, 0.52, 0.25});
-  t.set_pair("coke", "steel", {0.42, 0.50, 0.31});
-  t.set_pair("pellet", "coke", {0.40, 0.5, 0.2});
-  // Not in the study; needed only when those materials meet. Geometric-mean-like placeholders.
-  t.set_pair("pellet", "sinter", {0.38, 0.70, 0.30});
-  t.set_pair("sinter", "coke", {0.37, 0.80, 0.42});
-  t.set_pair("steel", "steel", {0.5, 0.3, 0.0});
-  return t;
-}
-}  // namespace study
-
 }  // namespace repose

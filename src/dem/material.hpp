@@ -47,15 +47,4 @@ class MaterialTable {
   void grow();
 };
 
-// The study's materials and pair values (mission.md), for demos, benchmarks and tests.
-namespace study {
-Material pellet();
-Material sinter();
-Material coke();
-Material steel();
-// A table holding all four materials and every pair of the study; pellet-coke gets the
-// study's e = 0.40 with mu_s = 0.5, mu_r = 0.2 as placeholders (that pair is always varied).
-MaterialTable table();
-}  // namespace study
-
 }  // namespace repose

@@ -12,6 +12,7 @@
 
 #include "dem/errors.hpp"
 #include "pile/presets.hpp"
+#include "study/study_data.hpp"
 
 namespace repose {
 namespace {
@@ -133,17 +134,10 @@ void read_material(const std::string& name, const toml::table* t, Scenario& s) {
   r.finish();
 }
 
-// The study's materials and pairs (mission.md): always defined, a scenario may change them.
+// The study's materials and pairs (docs/study.md): always defined, a scenario may change them.
 void add_study_defaults(Scenario& s) {
-  s.materials = {study::pellet(), study::sinter(), study::coke(), study::steel()};
-  s.pairs = {{"pellet", "pellet", {0.42, 0.65, 0.24}},
-             {"sinter", "sinter", {0.35, 0.76, 0.38}},
-             {"coke", "coke", {0.39, 0.87, 0.46}},
-             {"pellet", "steel", {0.62, 0.36, 0.16}},
-             {"sinter", "steel", {0.40, 0.52, 0.25}},
-             {"coke", "steel", {0.42, 0.50, 0.31}},
-             // The study varies pellet-coke; its e is 0.40, the friction pair a placeholder.
-             {"pellet", "coke", {0.40, 0.65, 0.24}}};
+  for (const auto& m : study::materials()) s.materials.push_back(m.material);
+  for (const auto& p : study::pairs()) s.pairs.push_back({p.a, p.b, p.coefficients});
 }
 
 Scenario from_table(const toml::table& root) {

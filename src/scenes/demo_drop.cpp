@@ -4,6 +4,7 @@
 
 #include "dem/errors.hpp"
 #include "scenes/scenes.hpp"
+#include "study/study_data.hpp"
 
 namespace repose {
 

@@ -7,6 +7,7 @@
 #include "dem/errors.hpp"
 #include "dem/spatial_sort.hpp"
 #include "scenes/scenes.hpp"
+#include "study/study_data.hpp"
 
 namespace repose {
 

@@ -35,7 +35,7 @@ inline WorldSettings quiet_settings(double dt, RollingModel rolling = RollingMod
   return s;
 }
 
-// The classical study materials are in study::; these are Chung & Ooi's (physics.md sec. 6).
+// The study's materials are in study/study_data.hpp; these are Chung & Ooi's (physics.md sec. 6).
 inline Material glass() {
   return {"glass", 2800.0, 4.8e10, 0.20};
 }

@@ -7,6 +7,7 @@
 #include "dem/errors.hpp"
 #include "dem/material.hpp"
 #include "support/expect_error.hpp"
+#include "study/study_data.hpp"
 
 namespace repose {
 namespace {

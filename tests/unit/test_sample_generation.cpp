@@ -8,6 +8,7 @@
 #include "pile/container.hpp"
 #include "pile/sample_generation.hpp"
 #include "support/expect_error.hpp"
+#include "study/study_data.hpp"
 
 namespace repose {
 namespace {

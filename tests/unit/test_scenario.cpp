@@ -24,20 +24,6 @@ std::string error_of(const std::string& text, std::vector<std::string> overrides
   return "";
 }
 
-TEST(Scenario, AllSevenPresetsLoadWithTheStudyFigures) {
-  ASSERT_EQ(presets().size(), 7u);
-  for (const char* name : {"P-P", "S-S", "C-C", "P-C", "P-Steel", "S-Steel", "C-Steel"}) {
-    const Scenario s = load_scenario(name);
-    EXPECT_EQ(s.name, name);
-    EXPECT_DOUBLE_EQ(s.time_step, 1.5e-5);
-    EXPECT_DOUBLE_EQ(s.protocol.lift_speed, 0.4);
-  }
-  const Scenario ps = load_scenario("P-Steel");
-  EXPECT_DOUBLE_EQ(ps.find_pair("steel", "pellet")->coefficients.mu_s, 0.36);
-  EXPECT_EQ(ps.base.kind, "steel");
-  EXPECT_EQ(load_scenario("P-C").base.material, "coke");
-}
-
 TEST(Scenario, OverridesTakeDottedKeysAndPairsInEitherOrder) {
   const Scenario s =
       load_scenario("P-Steel", {"pairs.steel-pellet.mu_s=0.45", "pairs.pellet-steel.mu_r=0.20",

@@ -8,6 +8,7 @@
 #include "dem/errors.hpp"
 #include "dem/timestep.hpp"
 #include "dem/world.hpp"
+#include "study/study_data.hpp"
 
 namespace repose {
 namespace {

@@ -19,6 +19,7 @@
 
 #include "dem/world.hpp"
 #include "io/wall_surfaces.hpp"
+#include "study/study_data.hpp"
 
 namespace repose {
 namespace {

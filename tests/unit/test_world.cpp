@@ -11,6 +11,7 @@
 #include "dem/errors.hpp"
 #include "dem/integrate_lanes.hpp"
 #include "scenes/scenes.hpp"
+#include "study/study_data.hpp"
 
 namespace repose {
 namespace {

@@ -9,6 +9,7 @@
 #include "dem/contact/effective_properties.hpp"
 #include "support/record.hpp"
 #include "support/rigs.hpp"
+#include "study/study_data.hpp"
 
 namespace repose {
 namespace {

@@ -11,6 +11,7 @@
 #include "dem/walls/mesh_shapes.hpp"
 #include "support/record.hpp"
 #include "support/rigs.hpp"
+#include "study/study_data.hpp"
 
 namespace repose {
 namespace {
