@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Tables and plot of a container study made by examples/geometry-study.sh (docs/geometry.md).
-# For every run: the profile-method angle, the silhouette angle (re-measured from final.csv
-# with `repose measure` where the study predates the speed-study's image column), the scatter
-# between the four directions, the pile's toe radius and height, and the wall time.
+# For every run: the profile-method angle, the silhouette angle (from the run's measure.json,
+# written by `repose measure` on its final.csv when missing), the scatter between the four
+# directions, the pile's toe radius and height, and the simulated and wall time. Per
+# friction and container: the spread and the trend (a least-squares line) over 0.2-0.7 m/s.
 #
 # usage: examples/geometry-summary.sh OUT_DIR    writes OUT_DIR/runs.csv, OUT_DIR/geometry.csv,
 #        OUT_DIR/geometry.png/.svg (+ geometry.gp) and prints markdown tables

@@ -2,8 +2,8 @@
 # Can the study's friction grid reach the lab angles? For each of the seven groups, runs the
 # preset at the two corners of the grid of the varied pair (mu_s 0.1 / mu_r 0.05 and
 # mu_s 0.6 / mu_r 0.55; the angle grows with both, so the corners bound what the grid gives)
-# and prints the range beside the lab angle. Criterion (3) of the container choice in
-# docs/geometry.md.
+# and prints the range beside the lab angle (lab angles: docs/study.md). Criterion 3 of the
+# container choice in docs/geometry.md.
 #
 # usage: examples/grid-range.sh [OUT_DIR] [--set key=value]...   (two runs at a time)
 set -euo pipefail

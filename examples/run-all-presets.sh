@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Runs every built-in preset once at full size and prints a markdown table of the results
-# (the table of docs/results.md). Usage: examples/run-all-presets.sh [OUT_DIR] [THREADS]
+# (the table of docs/results.md, which adds each run's silhouette angle from its result.json
+# and the lab angle). Usage: examples/run-all-presets.sh [OUT_DIR] [THREADS]
 # Extra arguments after THREADS are passed to every run (e.g. --set seed=2).
 set -euo pipefail
 cd "$(dirname "$0")/.."
