@@ -2,7 +2,7 @@
 # Cache lines per particle-step that a settled bed's step brings in from beyond a 1 MB cache
 # (this machine's second level: 1 MB, 8-way, 64-byte lines), counted by cachegrind's cache
 # simulation instead of timed. The count is the memory traffic that the cost per particle-step
-# grows by once a bed no longer fits the caches (issue 4's ±20 % goal across bed sizes), and
+# grows by once a bed no longer fits the caches (the growth of the cost with bed size), and
 # unlike a timing it is the same on every run of the same binary, whatever else the machine
 # is doing, so two builds compare to the line.
 #

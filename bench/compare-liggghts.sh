@@ -129,7 +129,7 @@ run_ours() {  # threads repeat
   wait_idle
   echo "[$(date +%T)] repose, $n thread(s), repeat $rep" >&2
   local j0 j1; j0=$(busy_jiffies)
-  # The narrow-cylinder scenario (the presets' container changed in issue 5), pinned in full.
+  # The narrow-cylinder scenario (the presets use a squat cylinder instead), pinned in full.
   env "${OMP_BINDING[@]}" /usr/bin/time -v -o "$dir/time.txt" "$REPOSE_BIN" run "$ROOT/examples/narrow-cylinder.toml" \
     --set container.kind=cylinder \
     --set sample.count=$COUNT --set sample.diameter=$DIAMETER --set contact.rolling=epsd2 \

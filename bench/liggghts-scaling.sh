@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Cost per particle-step of repose and of LIGGGHTS 3.8 (Debian) on the same settled beds of
-# 2e3, 2e4 and 2e5 pellets, so that the growth of the cost with bed size (issue 4's goal:
-# within +-20 %) is measured beside the peer's, from one state for both codes.
+# 2e3, 2e4 and 2e5 pellets, so that the growth of the cost with bed size is measured beside
+# the peer's own growth, from one state for both codes.
 #
 # usage: bench/liggghts-scaling.sh [REPEATS=3] [OUT_DIR=runs/scaling-<timestamp>]
 #   BEDS=…     directory of settled beds (default build/beds): `repose bench --beds` settles
