@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   repose::cli::register_compare(app);
   repose::cli::register_speed_study(app);
   repose::cli::register_study_data(app);
+  repose::cli::register_keys(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

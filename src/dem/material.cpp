@@ -1,7 +1,6 @@
 // Validation and storage of materials and pair coefficients.
 #include "dem/material.hpp"
 
-#include <cmath>
 #include <sstream>
 
 #include "dem/errors.hpp"
@@ -9,41 +8,29 @@
 namespace repose {
 namespace {
 
-// Rejects v unless lo < v < hi (open) or lo <= v <= hi (closed ends as flagged).
-void require_range(double v, const std::string& key, double lo, bool lo_closed, double hi,
-                   bool hi_closed, const char* unit) {
-  bool ok = std::isfinite(v) && (lo_closed ? v >= lo : v > lo) && (hi_closed ? v <= hi : v < hi);
-  if (ok) return;
+void require_range(double v, const std::string& key, const ValueRange& range, const char* unit) {
+  if (range.contains(v)) return;
   std::ostringstream msg;
-  msg << "key '" << key << "' = " << v << " is out of range; allowed " << (lo_closed ? '[' : '(')
-      << lo << ", ";
-  if (std::isinf(hi))
-    msg << "inf)";
-  else
-    msg << hi << (hi_closed ? ']' : ')');
+  msg << "key '" << key << "' = " << v << " is out of range; allowed " << range.text();
   if (unit[0] != '\0') msg << " " << unit;
   throw InputError(msg.str());
 }
-
-constexpr double kInf = INFINITY;
 
 }  // namespace
 
 void validate_material(const Material& m) {
   if (m.name.empty()) throw InputError("material has an empty name");
   const std::string k = "materials." + m.name + ".";
-  require_range(m.density, k + "density", 0.0, false, kInf, false, "kg/m^3");
-  require_range(m.youngs_modulus, k + "youngs_modulus", 0.0, false, kInf, false, "Pa");
-  // Poisson's ratio of a stable isotropic solid lies in (-1, 0.5).
-  require_range(m.poisson_ratio, k + "poisson_ratio", -1.0, false, 0.5, false, "");
+  require_range(m.density, k + "density", kDensityRange, "kg/m^3");
+  require_range(m.youngs_modulus, k + "youngs_modulus", kYoungsModulusRange, "Pa");
+  require_range(m.poisson_ratio, k + "poisson_ratio", kPoissonRatioRange, "");
 }
 
 void validate_pair(const std::string& a, const std::string& b, const PairCoefficients& c) {
   const std::string k = "pairs." + a + "-" + b + ".";
-  // e = 0 would need infinite damping (ln 0); e > 1 would create energy.
-  require_range(c.restitution, k + "restitution", 0.0, false, 1.0, true, "");
-  require_range(c.mu_s, k + "mu_s", 0.0, true, kInf, false, "");
-  require_range(c.mu_r, k + "mu_r", 0.0, true, kInf, false, "");
+  require_range(c.restitution, k + "restitution", kRestitutionRange, "");
+  require_range(c.mu_s, k + "mu_s", kFrictionRange, "");
+  require_range(c.mu_r, k + "mu_r", kFrictionRange, "");
 }
 
 void MaterialTable::grow() {

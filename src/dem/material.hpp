@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "dem/value_range.hpp"
+
 namespace repose {
 
 struct Material {
@@ -20,6 +22,15 @@ struct PairCoefficients {
   double mu_s = 0.5;         // Coulomb static friction, >= 0
   double mu_r = 0.0;         // rolling friction (lever-arm fraction), >= 0
 };
+
+// The allowed values of a material's and a pair's keys. Poisson's ratio of a stable isotropic
+// solid lies in (-1, 0.5). A restitution of 0 would need infinite damping
+// (ln 0); above 1 it would create energy.
+inline constexpr ValueRange kDensityRange = positive_range();        // kg/m^3
+inline constexpr ValueRange kYoungsModulusRange = positive_range();  // Pa
+inline constexpr ValueRange kPoissonRatioRange{-1.0, false, 0.5, false};
+inline constexpr ValueRange kRestitutionRange = positive_range(1.0);
+inline constexpr ValueRange kFrictionRange = non_negative_range();  // mu_s and mu_r
 
 // Throws InputError naming the dotted key (materials.<name>.<key>) and the allowed range.
 void validate_material(const Material& m);

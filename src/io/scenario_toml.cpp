@@ -12,126 +12,154 @@
 
 #include "dem/errors.hpp"
 #include "pile/presets.hpp"
+#include "pile/scenario_keys.hpp"
 #include "study/study_data.hpp"
 
 namespace repose {
 namespace {
 
-// Reads the keys of one table, checking types, and refuses any key it was not asked for.
-class TableReader {
- public:
-  TableReader(const toml::table* t, std::string prefix) : t_(t), prefix_(std::move(prefix)) {}
+[[noreturn]] void wrong_type(const std::string& key, const char* want) {
+  throw InputError("key '" + key + "' must be " + want);
+}
 
-  void number(const char* key, double& out) {
-    if (const toml::node* n = get(key)) {
-      if (auto v = n->value<double>(); v && (n->is_integer() || n->is_floating_point()))
-        out = *v;
+// Reads one TOML value into the field a key of the table names (`dotted`: the key as the
+// user wrote it, for messages).
+void read_value(const ScenarioKey& k, const std::string& dotted, const toml::node& n, Scenario& s,
+                double* family_value) {
+  const bool is_number = n.is_integer() || n.is_floating_point();
+  switch (k.type) {
+    case KeyType::number:
+      if (!is_number) wrong_type(dotted, "a number");
+      if (family_value)
+        *family_value = n.value<double>().value();
       else
-        wrong_type(key, "a number");
-    }
-  }
-  void integer(const char* key, int& out) {
-    if (const toml::node* n = get(key)) {
-      if (n->is_integer()) {
-        const auto v = n->value<std::int64_t>().value();
-        if (v < INT32_MIN || v > INT32_MAX) wrong_type(key, "an integer in 32-bit range");
-        out = static_cast<int>(v);
-      } else {
-        wrong_type(key, "an integer");
-      }
-    }
-  }
-  void seed(const char* key, std::uint64_t& out) {
-    if (const toml::node* n = get(key)) {
-      if (n->is_integer() && n->value<std::int64_t>().value() >= 0)
-        out = static_cast<std::uint64_t>(n->value<std::int64_t>().value());
+        std::get<double& (*)(Scenario&)>(k.field)(s) = n.value<double>().value();
+      return;
+    case KeyType::number_or_auto:
+      if (n.is_string() && n.value<std::string>().value() == "auto")
+        std::get<double& (*)(Scenario&)>(k.field)(s) = 0.0;
+      else if (is_number)
+        std::get<double& (*)(Scenario&)>(k.field)(s) = n.value<double>().value();
       else
-        wrong_type(key, "a non-negative integer");
+        wrong_type(dotted, "a number or \"auto\"");
+      return;
+    case KeyType::integer: {
+      if (!n.is_integer()) wrong_type(dotted, "an integer");
+      const auto v = n.value<std::int64_t>().value();
+      if (v < INT32_MIN || v > INT32_MAX) wrong_type(dotted, "an integer in 32-bit range");
+      std::get<int& (*)(Scenario&)>(k.field)(s) = static_cast<int>(v);
+      return;
     }
+    case KeyType::seed:
+      if (!n.is_integer() || n.value<std::int64_t>().value() < 0)
+        wrong_type(dotted, "a non-negative integer");
+      std::get<std::uint64_t& (*)(Scenario&)>(k.field)(s) =
+          static_cast<std::uint64_t>(n.value<std::int64_t>().value());
+      return;
+    case KeyType::boolean:
+      if (!n.is_boolean()) wrong_type(dotted, "true or false");
+      std::get<bool& (*)(Scenario&)>(k.field)(s) = n.value<bool>().value();
+      return;
+    case KeyType::text:
+      if (!n.is_string()) wrong_type(dotted, "a string");
+      std::get<std::string& (*)(Scenario&)>(k.field)(s) = n.value<std::string>().value();
+      return;
   }
-  void boolean(const char* key, bool& out) {
-    if (const toml::node* n = get(key)) {
-      if (n->is_boolean())
-        out = n->value<bool>().value();
-      else
-        wrong_type(key, "true or false");
-    }
-  }
-  void string(const char* key, std::string& out) {
-    if (const toml::node* n = get(key)) {
-      if (n->is_string())
-        out = n->value<std::string>().value();
-      else
-        wrong_type(key, "a string");
-    }
-  }
-  // A number, or the string "auto" (stored as 0).
-  void number_or_auto(const char* key, double& out) {
-    if (const toml::node* n = get(key)) {
-      if (n->is_string() && n->value<std::string>().value() == "auto")
-        out = 0.0;
-      else if (n->is_integer() || n->is_floating_point())
-        out = n->value<double>().value();
-      else
-        wrong_type(key, "a number or \"auto\"");
-    }
-  }
-  const toml::table* table(const char* key) {
-    if (const toml::node* n = get(key)) {
-      if (!n->is_table()) wrong_type(key, "a table");
-      return n->as_table();
-    }
-    return nullptr;
-  }
-  // Throws for every key of the table that nobody asked for.
-  void finish(std::initializer_list<const char*> extra_known = {}) const {
-    if (!t_) return;
-    for (const auto& [k, v] : *t_) {
-      const std::string key(k.str());
-      if (asked_.count(key)) continue;
-      bool ok = false;
-      for (const char* e : extra_known) ok |= key == e;
-      if (ok) continue;
-      std::string allowed;
-      for (const auto& a : asked_) allowed += (allowed.empty() ? "" : ", ") + a;
-      throw InputError("unknown key '" + full(key.c_str()) + "'; allowed here: " + allowed);
-    }
-  }
+}
 
- private:
-  const toml::table* t_;
-  std::string prefix_;
-  std::set<std::string> asked_;
+// The leaf names the key table allows under `table` ("" for the top level; "materials.NAME"
+// and "pairs.A-B" for the families), in table order.
+std::vector<std::string> leaves_of(const std::string& table) {
+  std::vector<std::string> leaves;
+  for (const auto& k : scenario_keys()) {
+    const std::string name(k.name);
+    const auto dot = name.rfind('.');
+    const std::string t = dot == std::string::npos ? "" : name.substr(0, dot);
+    if (t == table) leaves.push_back(name.substr(dot == std::string::npos ? 0 : dot + 1));
+  }
+  return leaves;
+}
 
-  std::string full(const char* key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
-  const toml::node* get(const char* key) {
-    asked_.insert(key);
-    return t_ ? t_->get(key) : nullptr;
-  }
-  [[noreturn]] void wrong_type(const char* key, const char* want) const {
-    throw InputError("key '" + full(key) + "' must be " + want);
-  }
-};
+// The tables the key table has below the top level ("contact", "sample", ...).
+bool is_key_table(const std::string& name) {
+  return name != "materials" && name != "pairs" && !leaves_of(name).empty();
+}
 
-// Updates the keys a [materials.NAME] table gives; a material the study does not define
-// must give all three.
-void read_material(const std::string& name, const toml::table* t, Scenario& s) {
-  Material* m = nullptr;
-  for (auto& existing : s.materials)
-    if (existing.name == name) m = &existing;
-  if (!m) {
-    for (const char* key : {"density", "youngs_modulus", "poisson_ratio"})
-      if (!t->contains(key))
-        throw InputError("key 'materials." + name + "." + key +
-                         "' is required for a material the study does not define");
-    s.materials.push_back({name, 0, 0, 0});
-    m = &s.materials.back();
+[[noreturn]] void unknown_key(const std::string& dotted, const std::vector<std::string>& allowed) {
+  std::string list;
+  for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+  throw InputError("unknown key '" + dotted + "'; allowed here: " + list);
+}
+
+// Refuses every key of `t` that the key table does not have under `table` (prefix: how the
+// user's keys are spelled in messages).
+void refuse_unknown(const toml::table& t, const std::string& table, const std::string& prefix,
+                    std::vector<std::string> extra = {}) {
+  std::vector<std::string> allowed = leaves_of(table);
+  allowed.insert(allowed.end(), extra.begin(), extra.end());
+  for (const auto& [k, v] : t) {
+    const std::string key(k.str());
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end())
+      unknown_key(prefix + key, allowed);
   }
-  TableReader r(t, "materials." + name);
-  r.number("density", m->density);
-  r.number("youngs_modulus", m->youngs_modulus);
-  r.number("poisson_ratio", m->poisson_ratio);
-  r.finish();
+}
+
+// A [materials.NAME] or [pairs.A-B] table: every key it gives, into the material or pair;
+// one the study does not define must give all of them.
+template <class Value>
+void read_family_table(const toml::table& t, const std::string& family, const std::string& dotted,
+                       bool is_new, Value& value, Scenario& s) {
+  refuse_unknown(t, family, dotted + ".");
+  for (const auto& k : scenario_keys()) {
+    const std::string name(k.name);
+    if (name.rfind(family + ".", 0) != 0) continue;
+    const std::string leaf = name.substr(family.size() + 1);
+    const toml::node* n = t.get(leaf);
+    if (!n) {
+      if (is_new)
+        throw InputError("key '" + dotted + "." + leaf + "' is required for a " +
+                         (family == "materials.NAME" ? "material" : "pair") +
+                         " the study does not define");
+      continue;
+    }
+    double* target = nullptr;
+    if (const auto* m = std::get_if<double Material::*>(&k.field))
+      if constexpr (std::is_same_v<Value, Material>) target = &(value.*(*m));
+    if (const auto* m = std::get_if<double PairCoefficients::*>(&k.field))
+      if constexpr (std::is_same_v<Value, PairCoefficients>) target = &(value.*(*m));
+    read_value(k, dotted + "." + leaf, *n, s, target);
+  }
+}
+
+void read_materials(const toml::table& mats, Scenario& s) {
+  for (const auto& [k, v] : mats) {
+    const std::string name(k.str());
+    if (!v.is_table()) throw InputError("key 'materials." + name + "' must be a table");
+    const bool is_new = s.find_material(name) == nullptr;
+    if (is_new) s.materials.push_back({name, 0, 0, 0});
+    Material& m = *std::find_if(s.materials.begin(), s.materials.end(),
+                                [&](const Material& x) { return x.name == name; });
+    read_family_table(*v.as_table(), "materials.NAME", "materials." + name, is_new, m, s);
+  }
+}
+
+void read_pairs(const toml::table& pairs, Scenario& s) {
+  for (const auto& [k, v] : pairs) {
+    const std::string key(k.str());
+    const auto dash = key.find('-');
+    if (dash == std::string::npos || key.find('-', dash + 1) != std::string::npos)
+      throw InputError("key 'pairs." + key + "' must name two materials joined by '-'");
+    if (!v.is_table()) throw InputError("key 'pairs." + key + "' must be a table");
+    const std::string a = key.substr(0, dash), b = key.substr(dash + 1);
+    if (pairs.contains(b + "-" + a) && a != b)
+      throw InputError("pair '" + key + "' is given twice (in either order)");
+    const bool is_new = s.find_pair(a, b) == nullptr;
+    if (is_new) s.pairs.push_back({a, b, {}});
+    PairSpec& p = *std::find_if(s.pairs.begin(), s.pairs.end(), [&](const PairSpec& x) {
+      return (x.a == a && x.b == b) || (x.a == b && x.b == a);
+    });
+    read_family_table(*v.as_table(), "pairs.A-B", "pairs." + key, is_new, p.coefficients, s);
+  }
 }
 
 // The study's materials and pairs (docs/study.md): always defined, a scenario may change them.
@@ -143,131 +171,32 @@ void add_study_defaults(Scenario& s) {
 Scenario from_table(const toml::table& root) {
   Scenario s;
   add_study_defaults(s);
-  TableReader r(&root, "");
-  r.string("name", s.name);
-  r.seed("seed", s.seed);
-  r.number_or_auto("time_step", s.time_step);
-  r.number("time_step_fraction", s.time_step_fraction);
-
-  if (const toml::table* mats = r.table("materials")) {
-    for (const auto& [k, v] : *mats) {
-      const std::string name(k.str());
-      if (!v.is_table()) throw InputError("key 'materials." + name + "' must be a table");
-      read_material(name, v.as_table(), s);
-    }
-  }
-  if (const toml::table* pairs = r.table("pairs")) {
-    for (const auto& [k, v] : *pairs) {
-      const std::string key(k.str());
-      const auto dash = key.find('-');
-      if (dash == std::string::npos || key.find('-', dash + 1) != std::string::npos)
-        throw InputError("key 'pairs." + key + "' must name two materials joined by '-'");
-      if (!v.is_table()) throw InputError("key 'pairs." + key + "' must be a table");
-      const std::string a = key.substr(0, dash), b = key.substr(dash + 1);
-      if (pairs->contains(b + "-" + a) && a != b)
-        throw InputError("pair '" + key + "' is given twice (in either order)");
-      PairSpec* p = nullptr;
-      for (auto& existing : s.pairs)
-        if ((existing.a == a && existing.b == b) || (existing.a == b && existing.b == a))
-          p = &existing;
-      if (!p) {  // a new pair must say everything
-        for (const char* c : {"restitution", "mu_s", "mu_r"})
-          if (!v.as_table()->contains(c))
-            throw InputError("key 'pairs." + key + "." + c +
-                             "' is required for a pair the study does not define");
-        s.pairs.push_back({a, b, {}});
-        p = &s.pairs.back();
-      }
-      TableReader pr(v.as_table(), "pairs." + key);
-      pr.number("restitution", p->coefficients.restitution);
-      pr.number("mu_s", p->coefficients.mu_s);
-      pr.number("mu_r", p->coefficients.mu_r);
-      pr.finish();
-    }
-  }
-  {
-    TableReader c(r.table("contact"), "contact");
-    c.string("normal", s.contact.normal);
-    c.string("damping", s.contact.damping);
-    c.string("tangential", s.contact.tangential);
-    c.string("rolling", s.contact.rolling);
-    c.boolean("limit_normal_force", s.contact.limit_normal_force);
-    c.number("rolling_viscosity", s.contact.rolling_viscosity);
-    c.finish();
-  }
-  {
-    TableReader a(r.table("sample"), "sample");
-    a.string("material", s.sample.material);
-    a.integer("count", s.sample.count);
-    a.number("mass", s.sample.mass);
-    a.string("distribution", s.sample.distribution);
-    a.number("diameter", s.sample.diameter);
-    a.number("diameter_min", s.sample.diameter_min);
-    a.number("diameter_max", s.sample.diameter_max);
-    a.number("diameter_mean", s.sample.diameter_mean);
-    a.number("diameter_std", s.sample.diameter_std);
-    a.finish();
-  }
   if (root.contains("cylinder"))
     throw InputError(
         "table 'cylinder' is now 'container' (kind = \"cylinder\" with inner_diameter, height, "
         "wall_thickness, material; or kind = \"funnel\"): rename [cylinder] to [container]");
-  {
-    TableReader c(r.table("container"), "container");
-    ContainerSpec& k = s.container;
-    c.string("kind", k.kind);
-    c.string("material", k.material);
-    c.number("wall_thickness", k.wall_thickness);
-    c.number("inner_diameter", k.inner_diameter);
-    c.number("height", k.height);
-    c.number("top_diameter", k.top_diameter);
-    c.number("outlet_diameter", k.outlet_diameter);
-    c.number("cone_height", k.cone_height);
-    c.number("neck_height", k.neck_height);
-    c.number("outlet_gap", k.outlet_gap);
-    c.finish();
+  std::vector<std::string> tables = {"materials", "pairs"};
+  for (const auto& k : scenario_keys()) {
+    const std::string name(k.name);
+    const std::string t = name.substr(0, name.find('.'));
+    if (name.find('.') != std::string::npos &&
+        std::find(tables.begin(), tables.end(), t) == tables.end())
+      tables.push_back(t);
   }
-  {
-    TableReader b(r.table("base"), "base");
-    b.string("kind", s.base.kind);
-    b.string("material", s.base.material);
-    b.number("diameter", s.base.diameter);
-    b.number("layer_thickness", s.base.layer_thickness);
-    b.number_or_auto("radius", s.base.radius);
-    b.finish();
+  refuse_unknown(root, "", "", tables);
+  for (const auto& t : tables) {
+    const toml::node* n = root.get(t);
+    if (!n) continue;
+    if (!n->is_table()) wrong_type(t, "a table");
+    if (is_key_table(t)) refuse_unknown(*n->as_table(), t, t + ".");
   }
-  {
-    TableReader p(r.table("protocol"), "protocol");
-    ProtocolSpec& q = s.protocol;
-    p.boolean("rest_detection", q.rest_detection);
-    p.number("rest_speed", q.rest_speed);
-    p.number("rest_energy_ratio", q.rest_energy_ratio);
-    p.number("rest_hold", q.rest_hold);
-    p.number("base_settle_time", q.base_settle_time);
-    p.number("settle_time", q.settle_time);
-    p.number("lift_speed", q.lift_speed);
-    p.number_or_auto("lift_distance", q.lift_distance);
-    p.number("lift_margin", q.lift_margin);
-    p.number("lift_max_time", q.lift_max_time);
-    p.number("final_time", q.final_time);
-    p.finish();
+  if (const toml::node* mats = root.get("materials")) read_materials(*mats->as_table(), s);
+  if (const toml::node* pairs = root.get("pairs")) read_pairs(*pairs->as_table(), s);
+  for (const auto& k : scenario_keys()) {
+    if (k.per_material() || k.per_pair()) continue;
+    if (const toml::node* n = root.at_path(k.name).node())
+      read_value(k, std::string(k.name), *n, s, nullptr);
   }
-  {
-    TableReader m(r.table("measure"), "measure");
-    m.number("slab_half_width", s.measure.slab_half_width);
-    m.number("bin_width", s.measure.bin_width);
-    m.number("band_low", s.measure.band_low);
-    m.number("band_high", s.measure.band_high);
-    m.boolean("diagonals", s.measure.diagonals);
-    m.finish();
-  }
-  {
-    TableReader o(r.table("output"), "output");
-    o.boolean("vtk", s.output.vtk);
-    o.number("vtk_interval", s.output.vtk_interval);
-    o.finish();
-  }
-  r.finish();
   return s;
 }
 
@@ -446,72 +375,37 @@ Scenario load_scenario(const std::string& what, const std::vector<std::string>& 
 }
 
 nlohmann::json scenario_to_json(const Scenario& s) {
-  nlohmann::json j;
-  j["name"] = s.name;
-  j["seed"] = s.seed;
-  j["time_step"] = s.time_step > 0 ? nlohmann::json(s.time_step) : nlohmann::json("auto");
-  j["time_step_fraction"] = s.time_step_fraction;
-  for (const auto& m : s.materials)
-    j["materials"][m.name] = {{"density", m.density},
-                              {"youngs_modulus", m.youngs_modulus},
-                              {"poisson_ratio", m.poisson_ratio}};
-  for (const auto& p : s.pairs)
-    j["pairs"][p.a + "-" + p.b] = {{"restitution", p.coefficients.restitution},
-                                   {"mu_s", p.coefficients.mu_s},
-                                   {"mu_r", p.coefficients.mu_r}};
-  const ContactSpec& c = s.contact;
-  j["contact"] = {{"normal", c.normal},
-                  {"damping", c.damping},
-                  {"tangential", c.tangential},
-                  {"rolling", c.rolling},
-                  {"limit_normal_force", c.limit_normal_force},
-                  {"rolling_viscosity", c.rolling_viscosity}};
-  const SampleSpec& a = s.sample;
-  j["sample"] = {{"material", a.material},
-                 {"count", a.count},
-                 {"mass", a.mass},
-                 {"distribution", a.distribution},
-                 {"diameter", a.diameter},
-                 {"diameter_min", a.diameter_min},
-                 {"diameter_max", a.diameter_max},
-                 {"diameter_mean", a.diameter_mean},
-                 {"diameter_std", a.diameter_std}};
-  const ContainerSpec& k = s.container;
-  j["container"] = {
-      {"kind", k.kind}, {"material", k.material}, {"wall_thickness", k.wall_thickness}};
-  if (k.is_funnel()) {
-    j["container"].update({{"top_diameter", k.top_diameter},
-                           {"outlet_diameter", k.outlet_diameter},
-                           {"cone_height", k.cone_height},
-                           {"neck_height", k.neck_height},
-                           {"outlet_gap", k.outlet_gap}});
-  } else {
-    j["container"].update({{"inner_diameter", k.inner_diameter}, {"height", k.height}});
+  nlohmann::json j = nlohmann::json::object();
+  Scenario& m = const_cast<Scenario&>(s);  // the accessors only read here
+  for (const auto& k : scenario_keys()) {
+    const std::string name(k.name);
+    const std::string leaf = name.substr(name.rfind('.') + 1);
+    if (const auto* member = std::get_if<double Material::*>(&k.field)) {
+      for (const auto& material : s.materials)
+        j["materials"][material.name][leaf] = material.*(*member);
+      continue;
+    }
+    if (const auto* member = std::get_if<double PairCoefficients::*>(&k.field)) {
+      for (const auto& p : s.pairs) j["pairs"][p.a + "-" + p.b][leaf] = p.coefficients.*(*member);
+      continue;
+    }
+    if (!k.used_by(s)) continue;       // e.g. a funnel's keys for a cylinder
+    std::string pointer = "/" + name;  // "protocol.lift_speed" -> "/protocol/lift_speed"
+    std::replace(pointer.begin(), pointer.end(), '.', '/');
+    nlohmann::json& slot = j[nlohmann::json::json_pointer(pointer)];
+    std::visit(
+        [&](auto field) {
+          using F = decltype(field);
+          if constexpr (std::is_same_v<F, double& (*)(Scenario&)>) {
+            const double v = field(m);
+            slot = k.type == KeyType::number_or_auto && v == 0 ? nlohmann::json("auto")
+                                                               : nlohmann::json(v);
+          } else if constexpr (!std::is_member_object_pointer_v<F>) {
+            slot = field(m);
+          }
+        },
+        k.field);
   }
-  j["base"] = {{"kind", s.base.kind},
-               {"material", s.base.material},
-               {"diameter", s.base.diameter},
-               {"layer_thickness", s.base.layer_thickness},
-               {"radius", s.base.radius > 0 ? nlohmann::json(s.base.radius) : "auto"}};
-  const ProtocolSpec& p = s.protocol;
-  j["protocol"] = {
-      {"rest_detection", p.rest_detection},
-      {"rest_speed", p.rest_speed},
-      {"rest_energy_ratio", p.rest_energy_ratio},
-      {"rest_hold", p.rest_hold},
-      {"base_settle_time", p.base_settle_time},
-      {"settle_time", p.settle_time},
-      {"lift_speed", p.lift_speed},
-      {"lift_distance", p.lift_distance > 0 ? nlohmann::json(p.lift_distance) : "auto"},
-      {"lift_margin", p.lift_margin},
-      {"lift_max_time", p.lift_max_time},
-      {"final_time", p.final_time}};
-  j["measure"] = {{"slab_half_width", s.measure.slab_half_width},
-                  {"bin_width", s.measure.bin_width},
-                  {"band_low", s.measure.band_low},
-                  {"band_high", s.measure.band_high},
-                  {"diagonals", s.measure.diagonals}};
-  j["output"] = {{"vtk", s.output.vtk}, {"vtk_interval", s.output.vtk_interval}};
   return j;
 }
 

@@ -1,4 +1,5 @@
-// Range checks of a scenario; every message names the key and the allowed range.
+// The checks of a scenario that involve more than one key; every message names the keys and
+// the allowed range. The checks of each key on its own are in pile/scenario_keys.cpp.
 #include "pile/scenario.hpp"
 
 #include <algorithm>
@@ -7,10 +8,10 @@
 #include <sstream>
 #include <vector>
 
-#include "dem/contact/contact_law.hpp"
 #include "dem/errors.hpp"
 #include "dem/timestep.hpp"
 #include "dem/world.hpp"
+#include "pile/scenario_keys.hpp"
 
 namespace repose {
 namespace {
@@ -27,25 +28,6 @@ void require(bool ok, const std::string& key, double value, const std::string& a
   std::ostringstream m;
   m << "key '" << key << "' = " << value << " is out of range; allowed " << allowed;
   throw InputError(m.str());
-}
-void positive(double v, const std::string& key, const char* unit) {
-  require(std::isfinite(v) && v > 0, key, v, std::string("(0, inf) ") + unit);
-}
-void non_negative(double v, const std::string& key, const char* unit) {
-  require(std::isfinite(v) && v >= 0, key, v, std::string("[0, inf) ") + unit);
-}
-void one_of(const std::string& v, const std::string& key, std::initializer_list<const char*> ok) {
-  std::string list;
-  for (const char* o : ok) {
-    if (v == o) return;
-    list += list.empty() ? o : std::string(", ") + o;
-  }
-  throw InputError("key '" + key + "' = \"" + v + "\" is not allowed; allowed: " + list);
-}
-// A length of the lab set-up: the domain ends at z = 10 m, and nothing larger is a lab test.
-void lab_length(double v, const std::string& key, bool zero_ok, const char* note = "") {
-  const std::string range = std::string(zero_ok ? "[0, " : "(0, ") + "10] m" + note;
-  require(std::isfinite(v) && (zero_ok ? v >= 0 : v > 0) && v <= kMaxLabLength, key, v, range);
 }
 
 // The name becomes the output folder runs/<name>-<timestamp>: it must stay one plain folder
@@ -71,8 +53,7 @@ void validate_normal(const SampleSpec& a) {
   require(a.diameter_mean >= a.diameter_min && a.diameter_mean <= a.diameter_max,
           "sample.diameter_mean", a.diameter_mean, "[diameter_min, diameter_max] m");
   const double widest = kMaxStdPerWidth * (a.diameter_max - a.diameter_min);
-  require(std::isfinite(a.diameter_std) && a.diameter_std > 0 && a.diameter_std <= widest,
-          "sample.diameter_std", a.diameter_std,
+  require(a.diameter_std <= widest, "sample.diameter_std", a.diameter_std,
           "(0, 10 x (diameter_max - diameter_min)] = (0, " + text(widest) +
               "] m; wider is practically uniform: use distribution = \"uniform\"");
 }
@@ -89,7 +70,6 @@ double mean_particle_volume(const SampleSpec& a) {
 
 // A sample given by mass must not need more particles than one given by count may have.
 void validate_mass(const SampleSpec& a, double density) {
-  positive(a.mass, "sample.mass", "kg (needed when sample.count = 0)");
   const double count = a.mass / (density * mean_particle_volume(a));
   if (count <= kMaxParticles) return;
   std::ostringstream m;
@@ -103,10 +83,6 @@ void validate_mass(const SampleSpec& a, double density) {
 // radius estimated as run_pile_test computes it (footprint of the sample + 3 diameters).
 void validate_particle_base(const Scenario& s, double sample_volume, double dmax) {
   const BaseSpec& b = s.base;
-  require(std::isfinite(b.diameter) && b.diameter > 0 && b.diameter <= 1, "base.diameter",
-          b.diameter, "(0, 1] m");
-  lab_length(b.layer_thickness, "base.layer_thickness", true, " (0: one diameter)");
-  lab_length(b.radius, "base.radius", true, " (0: automatic)");
   if (b.radius > 0)
     require(b.radius > 0.5 * b.diameter, "base.radius", b.radius,
             "(base.diameter / 2, 10] m: the layer must hold one particle of 'base.diameter' = " +
@@ -114,15 +90,8 @@ void validate_particle_base(const Scenario& s, double sample_volume, double dmax
   base_particle_count(b, b.radius > 0 ? b.radius : base_auto_radius(sample_volume, dmax));
 }
 
-// Each band edge on its own first, so a bad value is blamed on its key; then their order,
-// naming both.
-void validate_measure(const MeasureSpec& m) {
-  positive(m.slab_half_width, "measure.slab_half_width", "diameters");
-  positive(m.bin_width, "measure.bin_width", "diameters");
-  require(std::isfinite(m.band_low) && m.band_low >= 0 && m.band_low < 1, "measure.band_low",
-          m.band_low, "[0, 1) and below measure.band_high");
-  require(std::isfinite(m.band_high) && m.band_high > 0 && m.band_high <= 1, "measure.band_high",
-          m.band_high, "(0, 1] and above measure.band_low");
+// The band edges are checked each on its own by the key table; then their order, naming both.
+void validate_band_order(const MeasureSpec& m) {
   if (m.band_low < m.band_high) return;
   std::ostringstream msg;
   msg << "keys 'measure.band_low' = " << m.band_low << " and 'measure.band_high' = " << m.band_high
@@ -201,77 +170,47 @@ const PairSpec* Scenario::find_pair(const std::string& x, const std::string& y) 
   return nullptr;
 }
 
+// The per-key ranges and choices come from the key table (check_scenario_keys); what follows
+// are the checks that involve more than one key, the materials defined, or the sample.
 void validate_scenario(const Scenario& s) {
   validate_name(s.name);
-  for (const auto& m : s.materials) {
-    if (m.name.find('-') != std::string::npos || m.name.find('.') != std::string::npos)
+  for (const auto& m : s.materials)
+    if (m.name.empty() || m.name.find('-') != std::string::npos ||
+        m.name.find('.') != std::string::npos)
       throw InputError("material name '" + m.name +
-                       "' must not contain '-' or '.' (pairs are named a-b)");
-    validate_material(m);
-    // Stiffer than any solid (diamond is 1.2e12 Pa) only makes the time step vanish.
-    require(m.youngs_modulus <= kMaxYoungsModulus, "materials." + m.name + ".youngs_modulus",
-            m.youngs_modulus, "(0, 1e13] Pa");
-  }
-  for (const auto& p : s.pairs) {
+                       "' must not be empty nor contain '-' or '.' (pairs are named a-b)");
+  for (const auto& p : s.pairs)
     if (!s.find_material(p.a) || !s.find_material(p.b))
       throw InputError("key 'pairs." + p.a + "-" + p.b + "' names an undefined material");
-    validate_pair(p.a, p.b, p.coefficients);
-  }
-  require(s.time_step >= 0 && std::isfinite(s.time_step), "time_step", s.time_step,
-          "(0, Rayleigh bound] s or \"auto\"");
-  require(s.time_step_fraction > 0 && s.time_step_fraction <= 1, "time_step_fraction",
-          s.time_step_fraction, "(0, 1]");
-
-  parse_normal_model(s.contact.normal);
-  parse_damping_model(s.contact.damping);
-  parse_tangential_model(s.contact.tangential);
-  parse_rolling_model(s.contact.rolling);
-  require(s.contact.rolling_viscosity >= 0 && s.contact.rolling_viscosity <= 10,
-          "contact.rolling_viscosity", s.contact.rolling_viscosity, "[0, 10]");
+  check_scenario_keys(s);
 
   const SampleSpec& a = s.sample;
   const Material* sample_material = s.find_material(a.material);
   if (!sample_material)
     throw InputError("key 'sample.material' = \"" + a.material + "\" is not a defined material");
-  require(a.count >= 0 && a.count <= kMaxParticles, "sample.count", a.count,
-          "[0, 2000000] (0: from mass)");
-  one_of(a.distribution, "sample.distribution", {"fixed", "uniform", "normal"});
-  if (a.distribution == "fixed") {
-    positive(a.diameter, "sample.diameter", "m");
-  } else {
-    positive(a.diameter_min, "sample.diameter_min", "m");
-    require(a.diameter_max >= a.diameter_min && std::isfinite(a.diameter_max),
-            "sample.diameter_max", a.diameter_max, "[sample.diameter_min, inf) m");
+  if (a.distribution != "fixed") {
+    require(a.diameter_max >= a.diameter_min, "sample.diameter_max", a.diameter_max,
+            "[sample.diameter_min, inf) m");
     if (a.distribution == "normal") validate_normal(a);
   }
   if (a.count == 0) validate_mass(a, sample_material->density);
 
   const ContainerSpec& c = s.container;
-  one_of(c.kind, "container.kind", {"cylinder", "funnel"});
-  lab_length(c.wall_thickness, "container.wall_thickness", false);
   if (!s.find_material(c.material))
     throw InputError("key 'container.material' = \"" + c.material + "\" is not a defined material");
   const double dmax = a.distribution == "fixed" ? a.diameter : a.diameter_max;
   if (c.is_funnel()) {
     // A funnel's outlet narrower than about 4 to 6 particles arches and jams.
-    require(std::isfinite(c.outlet_diameter) && c.outlet_diameter >= 3.0 * dmax,
-            "container.outlet_diameter", c.outlet_diameter,
-            "[3 x the largest sample diameter, inf) m");
-    require(std::isfinite(c.top_diameter) && c.top_diameter > c.outlet_diameter,
-            "container.top_diameter", c.top_diameter, "(container.outlet_diameter, inf) m");
-    lab_length(c.top_diameter, "container.top_diameter", false);
-    lab_length(c.cone_height, "container.cone_height", false);
-    lab_length(c.neck_height, "container.neck_height", true);
-    lab_length(c.outlet_gap, "container.outlet_gap", true);
+    require(c.outlet_diameter >= 3.0 * dmax, "container.outlet_diameter", c.outlet_diameter,
+            "[3 x the largest sample diameter, 10] m");
+    require(c.top_diameter > c.outlet_diameter, "container.top_diameter", c.top_diameter,
+            "(container.outlet_diameter, 10] m");
   } else {
-    lab_length(c.inner_diameter, "container.inner_diameter", false);
-    lab_length(c.height, "container.height", false);
     require(c.inner_diameter >= 2.0 * dmax, "container.inner_diameter", c.inner_diameter,
-            "[2 x the largest sample diameter, inf) m");
+            "[2 x the largest sample diameter, 10] m");
   }
 
   const BaseSpec& b = s.base;
-  one_of(b.kind, "base.kind", {"steel", "particles"});
   if (!s.find_material(b.material))
     throw InputError("key 'base.material' = \"" + b.material + "\" is not a defined material");
   if (b.kind == "particles") {
@@ -281,23 +220,10 @@ void validate_scenario(const Scenario& s) {
   }
   validate_time_step(s);
 
-  const ProtocolSpec& p = s.protocol;
-  positive(p.rest_speed, "protocol.rest_speed", "m/s");
-  positive(p.rest_energy_ratio, "protocol.rest_energy_ratio", "");
-  non_negative(p.rest_hold, "protocol.rest_hold", "s");
-  non_negative(p.base_settle_time, "protocol.base_settle_time", "s");
-  positive(p.settle_time, "protocol.settle_time", "s");
-  require(p.lift_speed > 0 && p.lift_speed <= 10, "protocol.lift_speed", p.lift_speed,
-          "(0, 10] m/s");
-  non_negative(p.lift_distance, "protocol.lift_distance", "m (0: auto)");
-  non_negative(p.lift_margin, "protocol.lift_margin", "diameters");
-  positive(p.lift_max_time, "protocol.lift_max_time", "s");
-  positive(p.final_time, "protocol.final_time", "s");
-  if (!p.rest_detection && p.lift_distance == 0)
+  if (!s.protocol.rest_detection && s.protocol.lift_distance == 0)
     throw InputError(
         "key 'protocol.lift_distance' must be set (m) when protocol.rest_detection = false");
-  validate_measure(s.measure);
-  non_negative(s.output.vtk_interval, "output.vtk_interval", "s (0: final frame only)");
+  validate_band_order(s.measure);
 }
 
 }  // namespace repose

@@ -1,6 +1,6 @@
-// The lifting-cylinder test as plain data: everything a run needs, in SI units, with the
-// documented defaults of docs/scenarios.md. Built from TOML by scenario_toml, checked by
-// validate_scenario, and echoed in full into result.json.
+// The lifting-cylinder test as plain data: everything a run needs, in SI units. Its keys,
+// ranges and meanings are listed once, in pile/scenario_keys.*, which drives reading TOML,
+// the checks and the echo into result.json; validate_scenario adds the checks of two keys.
 #pragma once
 
 #include <algorithm>
@@ -128,11 +128,10 @@ struct Scenario {
 
 // Limits of the checks: the most particles of a sample (or a particle base), the largest
 // length of the set-up (the domain's top is at z = 10 m), the widest normal spread per
-// truncation width (keeps rejection cheap), the stiffest material.
+// truncation width (keeps rejection cheap).
 constexpr int kMaxParticles = 2000000;
-constexpr double kMaxLabLength = 10.0;      // m
-constexpr double kMaxStdPerWidth = 10.0;    // diameter_std / (diameter_max - diameter_min)
-constexpr double kMaxYoungsModulus = 1e13;  // Pa
+constexpr double kMaxLabLength = 10.0;    // m
+constexpr double kMaxStdPerWidth = 10.0;  // diameter_std / (diameter_max - diameter_min)
 
 // Throws InputError naming the key (e.g. "sample.count") and the allowed range.
 void validate_scenario(const Scenario& s);

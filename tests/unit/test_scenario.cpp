@@ -114,7 +114,7 @@ TEST(Scenario, ContainerErrorsNameTheKeyAndRange) {
   EXPECT_TRUE(has(m, "container.outlet_diameter") && has(m, "3 x the largest sample diameter"))
       << m;
   m = error_of(funnel, {"container.top_diameter=0.05"});
-  EXPECT_TRUE(has(m, "container.top_diameter") && has(m, "(container.outlet_diameter, inf)")) << m;
+  EXPECT_TRUE(has(m, "container.top_diameter") && has(m, "(container.outlet_diameter, 10] m")) << m;
   m = error_of(funnel, {"container.cone_height=0"});
   EXPECT_TRUE(has(m, "container.cone_height") && has(m, "(0, 10] m")) << m;
   m = error_of(funnel, {"container.outlet_gap=-0.01"});

@@ -1,50 +1,76 @@
-// Names of the contact sub-models as used in scenarios.
+// Names of the contact sub-models as scenarios give them: one table per family, which both
+// the parsers and the scenario's key table (its allowed values) read.
 #include "dem/contact/contact_law.hpp"
+
+#include <utility>
 
 #include "dem/errors.hpp"
 
 namespace repose {
+namespace {
+
+template <class Model>
+using NameTable = std::initializer_list<std::pair<const char*, Model>>;
+
+constexpr NameTable<NormalModel> kNormal = {{"hertz", NormalModel::hertz}};
+constexpr NameTable<DampingModel> kDamping = {{"viscous", DampingModel::viscous},
+                                              {"none", DampingModel::none}};
+constexpr NameTable<TangentialModel> kTangential = {{"mindlin", TangentialModel::mindlin},
+                                                    {"none", TangentialModel::none}};
+constexpr NameTable<RollingModel> kRolling = {{"epsd", RollingModel::epsd},
+                                              {"epsd2", RollingModel::epsd2},
+                                              {"cdt", RollingModel::cdt},
+                                              {"none", RollingModel::none}};
+
+template <class Model>
+std::vector<std::string> names_of(NameTable<Model> table) {
+  std::vector<std::string> names;
+  for (const auto& [name, model] : table) names.emplace_back(name);
+  return names;
+}
+
+template <class Model>
+Model parse(NameTable<Model> table, const std::string& name, const char* key, const char* what) {
+  for (const auto& [n, model] : table)
+    if (name == n) return model;
+  std::string allowed;
+  for (const auto& [n, model] : table) allowed += (allowed.empty() ? "" : ", ") + std::string(n);
+  throw InputError(std::string("key '") + key + "' = \"" + name + "\" is not " + what +
+                   "; allowed: " + allowed);
+}
+
+}  // namespace
+
+std::vector<std::string> normal_model_names() {
+  return names_of(kNormal);
+}
+std::vector<std::string> damping_model_names() {
+  return names_of(kDamping);
+}
+std::vector<std::string> tangential_model_names() {
+  return names_of(kTangential);
+}
+std::vector<std::string> rolling_model_names() {
+  return names_of(kRolling);
+}
 
 NormalModel parse_normal_model(const std::string& name) {
-  if (name == "hertz") return NormalModel::hertz;
-  throw InputError("key 'contact.normal' = \"" + name + "\" is not a normal model; allowed: hertz");
+  return parse(kNormal, name, "contact.normal", "a normal model");
 }
-
 DampingModel parse_damping_model(const std::string& name) {
-  if (name == "viscous") return DampingModel::viscous;
-  if (name == "none") return DampingModel::none;
-  throw InputError("key 'contact.damping' = \"" + name +
-                   "\" is not a damping model; allowed: viscous, none");
+  return parse(kDamping, name, "contact.damping", "a damping model");
 }
-
 TangentialModel parse_tangential_model(const std::string& name) {
-  if (name == "mindlin") return TangentialModel::mindlin;
-  if (name == "none") return TangentialModel::none;
-  throw InputError("key 'contact.tangential' = \"" + name +
-                   "\" is not a tangential model; allowed: mindlin, none");
+  return parse(kTangential, name, "contact.tangential", "a tangential model");
 }
-
 RollingModel parse_rolling_model(const std::string& name) {
-  if (name == "none") return RollingModel::none;
-  if (name == "cdt") return RollingModel::cdt;
-  if (name == "epsd") return RollingModel::epsd;
-  if (name == "epsd2") return RollingModel::epsd2;
-  throw InputError("key 'contact.rolling' = \"" + name +
-                   "\" is not a rolling model; allowed: epsd, epsd2, cdt, none");
+  return parse(kRolling, name, "contact.rolling", "a rolling model");
 }
 
 const char* rolling_model_name(RollingModel m) {
-  switch (m) {
-    case RollingModel::none:
-      return "none";
-    case RollingModel::cdt:
-      return "cdt";
-    case RollingModel::epsd2:
-      return "epsd2";
-    case RollingModel::epsd:
-    default:
-      return "epsd";
-  }
+  for (const auto& [name, model] : kRolling)
+    if (model == m) return name;
+  return "?";
 }
 
 }  // namespace repose

@@ -5,6 +5,7 @@
 
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include "dem/contact/contact_state.hpp"
 #include "dem/contact/damping_viscous.hpp"
@@ -24,6 +25,11 @@ enum class DampingModel { viscous, none };
 enum class TangentialModel { mindlin, none };
 enum class RollingModel { none, cdt, epsd, epsd2 };
 
+// The names of each family, in the order messages list them.
+std::vector<std::string> normal_model_names();
+std::vector<std::string> damping_model_names();
+std::vector<std::string> tangential_model_names();
+std::vector<std::string> rolling_model_names();
 // Each parser throws InputError naming the key and the allowed names.
 NormalModel parse_normal_model(const std::string& name);
 DampingModel parse_damping_model(const std::string& name);
