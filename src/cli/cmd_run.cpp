@@ -20,7 +20,7 @@
 #include "io/scenario_toml.hpp"
 #include "io/vtk_writer.hpp"
 #include "measure/measurement_json.hpp"
-#include "pile/pile_test.hpp"
+#include "pile/protocol.hpp"
 
 namespace repose::cli {
 namespace {
@@ -66,7 +66,7 @@ void run(const RunArgs& a) {
 
   PileResult r;
   try {
-    r = run_pile_test(s, o);
+    r = simulate_pile(s, o);
   } catch (...) {
     if (tty) std::printf("\n");
     throw;  // the staging folder goes with `folder`

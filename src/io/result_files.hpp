@@ -6,7 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "pile/pile_test.hpp"
+#include "pile/protocol.hpp"
 
 namespace repose {
 

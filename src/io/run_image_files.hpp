@@ -1,5 +1,5 @@
 // The image files of a finished run: the four silhouettes of the final pile that
-// run_pile_test measured like lab photos (moving particles only, above the base the profile
+// simulate_pile measured like lab photos (moving particles only, above the base the profile
 // method used, around its axis), written as silhouette-<dir>.png and
 // silhouette-<dir>-overlay.png into the run folder; returns the `image` object of result.json.
 #pragma once
@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "pile/pile_test.hpp"
+#include "pile/protocol.hpp"
 
 namespace repose {
 

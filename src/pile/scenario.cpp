@@ -80,7 +80,7 @@ void validate_mass(const SampleSpec& a, double density) {
 }
 
 // The particle base: its extent and the number of particles that cover it, with the automatic
-// radius estimated as run_pile_test computes it (footprint of the sample + 3 diameters).
+// radius estimated as simulate_pile computes it (footprint of the sample + 3 diameters).
 void validate_particle_base(const Scenario& s, double sample_volume, double dmax) {
   const BaseSpec& b = s.base;
   if (b.radius > 0)

@@ -26,7 +26,7 @@ std::vector<RunOutcome> run_in_parallel(
       try {
         RunOptions ro;
         ro.threads = 1;
-        o.result = run_pile_test(scenarios[k], ro);
+        o.result = simulate_pile(scenarios[k], ro);
         o.ok = true;
       } catch (const std::exception& e) {
         o.error = e.what();

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "pile/pile_test.hpp"
+#include "pile/protocol.hpp"
 
 namespace repose {
 

@@ -10,7 +10,7 @@
 
 #include "io/run_image_files.hpp"
 #include "io/scenario_toml.hpp"
-#include "pile/pile_test.hpp"
+#include "pile/protocol.hpp"
 
 namespace repose {
 namespace {
@@ -21,7 +21,7 @@ TEST(PileImage, SilhouettesAgreeWithTheProfileMethod) {
   // The container is given in full (the narrow 0.10 m cylinder; 600 pellets would fill the
   // presets' squat one only 2 d high) so a preset change cannot change this pile.
   // docs/image.md gives the differences over more piles.
-  const PileResult r = run_pile_test(load_scenario(
+  const PileResult r = simulate_pile(load_scenario(
       "P-Steel",
       {"sample.count=600", "container.kind=cylinder", "container.inner_diameter=0.10",
        "container.height=0.30", "pairs.pellet-pellet.mu_s=0.6", "pairs.pellet-pellet.mu_r=0.5",

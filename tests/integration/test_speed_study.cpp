@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "io/scenario_toml.hpp"
-#include "pile/pile_test.hpp"
+#include "pile/protocol.hpp"
 #include "study/speed_study.hpp"
 
 namespace repose {
@@ -24,7 +24,7 @@ TEST(SpeedStudyRun, ParallelRunsEqualSingleRuns) {
   // The third run (speed 0.6, first seed) again on its own, one thread.
   Scenario s = base;
   s.protocol.lift_speed = 0.6;
-  const PileResult alone = run_pile_test(s);
+  const PileResult alone = simulate_pile(s);
   EXPECT_EQ(r.runs[2].speed, 0.6);
   EXPECT_EQ(r.runs[2].seed, base.seed);
   EXPECT_EQ(r.runs[2].angle_mean, alone.measurement.angle_mean);

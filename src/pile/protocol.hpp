@@ -1,4 +1,5 @@
-// One virtual lifting-cylinder test as a plain function call: scenario in, PileResult out.
+// The product's main job: one virtual lifting-cylinder test as a plain function call,
+// scenario in, PileResult out.
 // Phases: base (a particle layer settles, then is glued), fill + settle (the sample inside
 // the cylinder), lift (the cylinder rises at the protocol speed), final (the pile comes to
 // rest); then the angle is measured in four directions, by the surface profile and by the
@@ -68,6 +69,12 @@ struct PileResult {
   std::vector<std::string> material_names;
 };
 
-PileResult run_pile_test(const Scenario& scenario, const RunOptions& options = {});
+// Simulates the test of `scenario` and measures its pile. Throws InputError for a bad
+// scenario and SimulationError for a run that blows up.
+PileResult simulate_pile(const Scenario& scenario, const RunOptions& options = {});
+
+// The engine's contact options for a scenario's [contact] table (the one place the model
+// names become models).
+ContactOptions contact_options(const ContactSpec& contact);
 
 }  // namespace repose

@@ -11,7 +11,7 @@
 #include "io/result_files.hpp"
 #include "io/scenario_toml.hpp"
 #include "measure/pile_selection.hpp"
-#include "pile/pile_test.hpp"
+#include "pile/protocol.hpp"
 
 namespace repose {
 namespace {
@@ -31,8 +31,8 @@ Scenario small_pile(double mu_s, double mu_r, std::vector<std::string> extra = {
   return load_scenario("P-Steel", o);
 }
 
-TEST(PileTest, FormsAPileAndLosesNothing) {
-  const PileResult r = run_pile_test(small_pile(0.6, 0.5));
+TEST(SimulatePile, FormsAPileAndLosesNothing) {
+  const PileResult r = simulate_pile(small_pile(0.6, 0.5));
   EXPECT_EQ(r.particles, 300);
   ASSERT_EQ(r.final_state.size(), 300);
   for (int i = 0; i < r.final_state.size(); ++i) {
@@ -57,12 +57,12 @@ TEST(PileTest, FormsAPileAndLosesNothing) {
 // base, so the profile method has no pile to measure. The run still ends with its state and
 // a warning, its angles NaN; it once stopped after the whole simulation with "input error:
 // pile height H ... is not positive" (exit 2) and kept nothing.
-TEST(PileTest, APileSunkIntoItsBaseIsAWarningNotAnError) {
+TEST(SimulatePile, APileSunkIntoItsBaseIsAWarningNotAnError) {
   const Scenario s = load_scenario(
       "P-C", {"sample.count=30", "protocol.settle_time=0.05", "protocol.final_time=0.05",
               "protocol.lift_max_time=0.1", "output.vtk=false"});
   PileResult r;
-  ASSERT_NO_THROW(r = run_pile_test(s));
+  ASSERT_NO_THROW(r = simulate_pile(s));
   EXPECT_GT(r.final_state.size(), 30);  // the base's particles and the sample
   EXPECT_TRUE(std::isnan(r.measurement.angle_mean));
   EXPECT_TRUE(r.measurement.directions.empty());
@@ -73,9 +73,9 @@ TEST(PileTest, APileSunkIntoItsBaseIsAWarningNotAnError) {
   EXPECT_TRUE(j["angle"]["mean"].is_null());
 }
 
-TEST(PileTest, LowFrictionPileIsClearlyFlatterThanHighFriction) {
-  const PileResult low = run_pile_test(small_pile(0.1, 0.05));
-  const PileResult high = run_pile_test(small_pile(0.6, 0.5));
+TEST(SimulatePile, LowFrictionPileIsClearlyFlatterThanHighFriction) {
+  const PileResult low = simulate_pile(small_pile(0.1, 0.05));
+  const PileResult high = simulate_pile(small_pile(0.6, 0.5));
   // A low-friction pile may spread into a single layer, where no slope can be fitted:
   // then its angle is undefined and its height one diameter.
   EXPECT_LT(low.measurement.height, 0.6 * high.measurement.height);
@@ -85,9 +85,9 @@ TEST(PileTest, LowFrictionPileIsClearlyFlatterThanHighFriction) {
   EXPECT_GT(high.measurement.angle_mean, 15.0);
 }
 
-TEST(PileTest, SameSeedGivesTheSameResultAndAnotherSeedDoesNot) {
+TEST(SimulatePile, SameSeedGivesTheSameResultAndAnotherSeedDoesNot) {
   const Scenario s = small_pile(0.5, 0.3, {"protocol.final_time=0.5"});
-  const PileResult a = run_pile_test(s), b = run_pile_test(s);
+  const PileResult a = simulate_pile(s), b = simulate_pile(s);
   nlohmann::json ja = result_to_json(a, 1), jb = result_to_json(b, 1);
   for (auto* j : {&ja, &jb}) {  // timings differ by nature
     j->erase("wall_seconds");
@@ -98,25 +98,25 @@ TEST(PileTest, SameSeedGivesTheSameResultAndAnotherSeedDoesNot) {
   EXPECT_EQ(final_csv(a), final_csv(b));
   Scenario other = s;
   other.seed = 2;
-  EXPECT_NE(final_csv(run_pile_test(other)), final_csv(a));
+  EXPECT_NE(final_csv(simulate_pile(other)), final_csv(a));
 }
 
-TEST(PileTest, FixedDurationPhasesLastTheirTime) {
+TEST(SimulatePile, FixedDurationPhasesLastTheirTime) {
   const Scenario s = small_pile(0.5, 0.3,
                                 {"protocol.rest_detection=false", "protocol.settle_time=0.3",
                                  "protocol.lift_distance=0.05", "protocol.final_time=0.2"});
-  const PileResult r = run_pile_test(s);
+  const PileResult r = simulate_pile(s);
   ASSERT_EQ(r.phases.size(), 3u);
   EXPECT_NEAR(r.phases[0].simulated_seconds, 0.3, r.time_step);
   EXPECT_NEAR(r.phases[1].simulated_seconds, 0.05 / 0.4, r.time_step);
   EXPECT_NEAR(r.phases[2].simulated_seconds, 0.2, r.time_step);
 }
 
-TEST(PileTest, ParticleBaseStaysGluedAndTheFinalCsvMeasuresTheSame) {
+TEST(SimulatePile, ParticleBaseStaysGluedAndTheFinalCsvMeasuresTheSame) {
   const Scenario s = small_pile(0.5, 0.3,
                                 {"base.kind=\"particles\"", "base.material=\"pellet\"",
                                  "base.diameter=0.010", "base.radius=0.12"});
-  const PileResult r = run_pile_test(s);
+  const PileResult r = simulate_pile(s);
   ASSERT_GT(r.base_particles, 100);
   // The base phases last what the protocol gives them (the spread phase, the first of the
   // run, once ran 2^20 steps: the world's step was not known before it was prepared).
