@@ -11,7 +11,7 @@ add_compile_options(-Wall -Wextra)
 # No fused multiply-add contraction anywhere: the same scenario gives the same numbers
 # whichever instruction set a function was compiled for (see src/dem/contact/contact_batch.cpp).
 add_compile_options(-ffp-contract=off)
-# f64x4 (dem/lanes.hpp) is only passed between always-inlined functions: the note that its
+# f64x4 (dem/simd.hpp) is only passed between always-inlined functions: the note that its
 # by-value ABI differs without AVX does not apply.
 add_compile_options(-Wno-psabi)
 

@@ -63,7 +63,7 @@ struct PairInputs {
 // - the history is read in list order but only where pairs touch: a second cursor fetches
 //   the history lines of the rows kHistoryRows ahead.
 // Smaller beds sit in the caches, where the prefetches only cost instructions (9 % measured
-// on a bed of 2e4 particles), hence WorldSettings::prefetch_from_rows. No value changes: a
+// on a bed of 2e4 particles), hence EngineTuning::prefetch_from_rows. No value changes: a
 // prefetch only moves data.
 // The force and torque sums are fetched for writing only in the thread's own rows: the
 // others' owners write them (a ghost pair's force on them is added by their owner).
@@ -172,39 +172,40 @@ void World::compute_pair_forces(int t, ThreadTotals& acc) {
   const int row_end = partition_.end(t);
   int i = partition_.begin(t);
   int k = i < row_end ? offset[i] : 0;
-  const bool prefetch = particles_.size() >= settings_.prefetch_from_rows;
+  const bool prefetch = particles_.size() >= settings_.tuning.prefetch_from_rows;
   PairPrefetch prefetcher(in, F, T, offset, partner, history, particles_.size(), i, row_end);
   while (i < row_end) {
     // Filter: the next touching pairs, up to a batch (no unpredictable branch: every pair
     // takes the next free lane, which only a touching pair keeps). A pair that has just
     // opened forgets its history (once, not every step while it stays open).
-    int lanes = 0;
-    for (; i < row_end && lanes < kBatch; ++i, k = offset[i]) {
+    int filled = 0;
+    for (; i < row_end && filled < kBatch; ++i, k = offset[i]) {
       if (prefetch) prefetcher.ahead_of(i);
       const Vec3 xi = x[i];
       const double Ri = radius[i];
       const int k_end = offset[i + 1];
-      for (; k < k_end && lanes < kBatch; ++k) {
+      for (; k < k_end && filled < kBatch; ++k) {
         const int j = partner[k];
         const std::uint8_t now = touches(in, xi, Ri, j);
         if (touching[k] > now) history[k] = ContactHistory{};
         touching[k] = now;
-        lane_pair[lanes] = k;
-        lane_row[lanes] = i;
-        lanes += now;
+        lane_pair[filled] = k;
+        lane_row[filled] = i;
+        filled += now;
       }
       if (k < k_end) break;  // the batch is full inside this row: resume here
     }
-    if (lanes == 0) continue;
+    if (filled == 0) continue;
 
-    for (int m = 0; m < lanes; ++m) {
+    for (int m = 0; m < filled; ++m) {
       const int kk = lane_pair[m];
       gather_pair(b, m, in, lane_row[m], partner[kk], history[kk]);
     }
-    evaluate_contact_batch(settings_.contact.rolling, b, lanes, settings_.contact, dt_);
+    evaluate_contact_batch(settings_.contact.rolling, b, filled, settings_.contact, dt_,
+                           settings_.tuning.simd_width);
 
     // Scatter, in list order: the same sums in the same order as one contact at a time.
-    for (int m = 0; m < lanes; ++m) {
+    for (int m = 0; m < filled; ++m) {
       const int kk = lane_pair[m], ii = lane_row[m], j = partner[kk];
       if (ii != row_open) {
         flush_row();
@@ -222,7 +223,7 @@ void World::compute_pair_forces(int t, ThreadTotals& acc) {
       const double Rmin = std::min(b.Ri[m], b.Rj[m]);
       if (b.overlap[m] > max_ratio * Rmin) max_ratio = b.overlap[m] / Rmin;
     }
-    contacts += lanes;
+    contacts += filled;
   }
   flush_row();
   acc.contacts += contacts;
@@ -248,18 +249,19 @@ void World::compute_ghost_pairs(int t) {
   int lane_ghost[kBatch];
   const int count = static_cast<int>(ghosts.size());
   for (int g = 0; g < count;) {
-    int lanes = 0;
-    for (; g < count && lanes < kBatch; ++g) {
+    int filled = 0;
+    for (; g < count && filled < kBatch; ++g) {
       const int i = ghosts[g].row, j = partner[ghosts[g].pair];
-      lane_ghost[lanes] = g;
-      lanes += touches(in, x[i], radius[i], j);
+      lane_ghost[filled] = g;
+      filled += touches(in, x[i], radius[i], j);
     }
-    for (int m = 0; m < lanes; ++m) {
+    for (int m = 0; m < filled; ++m) {
       const GhostPair& gp = ghosts[lane_ghost[m]];
       gather_pair(b, m, in, gp.row, partner[gp.pair], history[lane_ghost[m]]);
     }
-    evaluate_contact_batch(settings_.contact.rolling, b, lanes, settings_.contact, dt_);
-    for (int m = 0; m < lanes; ++m) {
+    evaluate_contact_batch(settings_.contact.rolling, b, filled, settings_.contact, dt_,
+                           settings_.tuning.simd_width);
+    for (int m = 0; m < filled; ++m) {
       const int j = partner[ghosts[lane_ghost[m]].pair];
       F[j] -= b.force_i(m);
       T[j] += b.torque_j(m);
@@ -289,11 +291,12 @@ void World::compute_wall_forces(int w, int t, ThreadTotals& acc) {
   b.wall_velocity = wall.velocity;
   int lane_particle[WallContactBatch::kSize];
   ContactHistory* lane_history[WallContactBatch::kSize];
-  int lanes = 0;
+  int filled = 0;
   // Evaluates the batch and adds its forces in contact order.
   auto flush = [&] {
-    evaluate_contact_batch(settings_.contact.rolling, b, lanes, settings_.contact, dt_);
-    for (int m = 0; m < lanes; ++m) {
+    evaluate_contact_batch(settings_.contact.rolling, b, filled, settings_.contact, dt_,
+                           settings_.tuning.simd_width);
+    for (int m = 0; m < filled; ++m) {
       const int i = lane_particle[m];
       const Vec3 f = b.force_i(m);
       F[i] += f;
@@ -301,12 +304,12 @@ void World::compute_wall_forces(int w, int t, ThreadTotals& acc) {
       block_force[i / RowPartition::kAlign] -= f;
       *lane_history[m] = b.history(m);
     }
-    contacts += lanes;
-    lanes = 0;
+    contacts += filled;
+    filled = 0;
   };
   // One contact of particle i with the wall: unit normal n towards the wall, overlap.
   auto add = [&](int i, const Vec3& n, double overlap, ContactHistory& hist) {
-    const int m = lanes++;
+    const int m = filled++;
     lane_particle[m] = i;
     lane_history[m] = &hist;
     b.set_contact(m, n, overlap, p.velocity[i], p.omega[i], p.radius[i], p.mass[i],
@@ -314,7 +317,7 @@ void World::compute_wall_forces(int w, int t, ThreadTotals& acc) {
     b.set_params(m, params(p.material[i], wall.material));
     b.set_history(m, hist);
     max_ratio = std::max(max_ratio, overlap / p.radius[i]);
-    if (lanes == WallContactBatch::kSize) flush();
+    if (filled == WallContactBatch::kSize) flush();
   };
   // Candidates are in ascending particle order.
   const auto first = wl.particle.begin();
@@ -370,7 +373,7 @@ void World::compute_wall_forces(int w, int t, ThreadTotals& acc) {
       }
     }
   }
-  if (lanes > 0) flush();
+  if (filled > 0) flush();
   acc.wall_contacts += contacts;
   acc.max_overlap_ratio = std::max(acc.max_overlap_ratio, max_ratio);
 }

@@ -1,12 +1,12 @@
 // Small 3-vector used throughout the engine (positions, velocities, forces). Vec3 holds
 // doubles; Vec3T<f64x4> holds four lanes per component (f64x8 eight), so that the contact
-// law written once for Vec3T<T> evaluates one contact or several at a time (dem/lanes.hpp).
+// law written once for Vec3T<T> evaluates one contact or several at a time (dem/simd.hpp).
 #pragma once
 
 #include <cmath>
 #include <type_traits>
 
-#include "dem/lanes.hpp"
+#include "dem/simd.hpp"
 
 namespace repose {
 

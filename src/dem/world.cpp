@@ -9,7 +9,7 @@
 #include <utility>
 
 #include "dem/errors.hpp"
-#include "dem/integrate_lanes.hpp"
+#include "dem/finish_pass.hpp"
 #include "dem/spatial_sort.hpp"
 #include "dem/thread_id.hpp"
 
@@ -26,12 +26,12 @@ void World::set_threads(int threads) {
                      " is out of range; allowed [1, 1024]");
   threads_ = settings_.threads = threads;
   std::vector<double> shares;
-  if (static_cast<int>(settings_.thread_shares.size()) == threads_) {
-    shares = settings_.thread_shares;
+  if (static_cast<int>(settings_.tuning.thread_shares.size()) == threads_) {
+    shares = settings_.tuning.thread_shares;
     double sum = 0.0;
     for (double s : shares) {
       if (!(s > 0.0) || !std::isfinite(s))
-        throw InputError("key 'thread_shares' has " + std::to_string(s) +
+        throw InputError("key 'tuning.thread_shares' has " + std::to_string(s) +
                          "; allowed: one share in (0, inf) per thread");
       sum += s;
     }
@@ -208,7 +208,7 @@ void World::rebalance_threads() {
   // A window of 100 force passes: long enough for the clock to be accurate, short enough
   // to follow a virtual CPU that slows down for a few seconds.
   constexpr int kBalanceWindow = 100;
-  if (threads_ < 2 || !settings_.balance_threads || ++passes_since_balance_ < kBalanceWindow)
+  if (threads_ < 2 || !settings_.tuning.balance_threads || ++passes_since_balance_ < kBalanceWindow)
     return;
   std::vector<double> busy(threads_);
   for (int t = 0; t < threads_; ++t) busy[t] = std::exchange(thread_busy_[t].seconds, 0.0);
@@ -260,9 +260,9 @@ void World::integrate_rows(const std::pair<int, int>* runs, int run_count, doubl
   // particle would bounce that cache line between the cores.
   int bad = d.bad;
   double max_d2 = d.max_d2;
-  // The summing passes take several rows at a time in lanes, with the same operations.
-  const int width = kSum ? finish_lanes_width(settings_.finish_lanes) : 0;
-  const bool lanes = width > 0;
+  // The summing passes take several rows at a time in blocks, with the same operations.
+  const int width = kSum ? finish_block_width(settings_.tuning.simd_width) : 0;
+  const bool in_blocks = width > 0;
   const FinishArrays arrays{
       p.position.data(), p.velocity.data(),    p.omega.data(),     p.force.data(),
       p.torque.data(),   force_sum_.data(),    torque_sum_.data(), p.mass.data(),
@@ -270,14 +270,14 @@ void World::integrate_rows(const std::pair<int, int>* runs, int run_count, doubl
   const FinishParams params{g, kick_h, h, dt, lo, hi};
   // One pass, each value loaded and stored once; the operations and their order are those
   // of the separate passes (E24), so the bits are too.
-  if (lanes) {
+  if (in_blocks) {
     FinishTally tally{bad, max_d2};
-    finish_lanes(width, arrays, params, runs, run_count, kKick, kDrift, tally);
+    finish_blocks(width, arrays, params, runs, run_count, kKick, kDrift, tally);
     bad = tally.bad;
     max_d2 = tally.max_d2;
   }
-  // One row at a time: without AVX2, with FinishLanes::one, and for the drift-only pass.
-  const int loop_runs = lanes ? 0 : run_count;
+  // One row at a time: without AVX2, with SimdWidth::one, and for the drift-only pass.
+  const int loop_runs = in_blocks ? 0 : run_count;
   for (int run = 0; run < loop_runs; ++run) {
     for (int i = runs[run].first; i < runs[run].second; ++i) {
       Vec3 f, tq;

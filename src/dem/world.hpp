@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "dem/contact/contact_law.hpp"
-#include "dem/integrate_lanes.hpp"
+#include "dem/finish_pass.hpp"
 #include "dem/material.hpp"
 #include "dem/neighbours.hpp"
 #include "dem/particles.hpp"
@@ -17,6 +17,19 @@
 #include "dem/walls/wall.hpp"
 
 namespace repose {
+
+// The knobs that change how fast the engine runs, never a bit of its results.
+struct EngineTuning {
+  // Threads' shares of the work to start from (empty: equal), and whether the split then
+  // follows their measured speed (RowPartition).
+  std::vector<double> thread_shares;
+  bool balance_threads = true;
+  // Software prefetch in the pair pass from this many particles on: beds beyond the
+  // last-level cache gain by it, smaller ones lose (contact_forces.cpp).
+  int prefetch_from_rows = 1 << 16;
+  // The width of the contact batches and of the force pass's finish (sum, kick, drift).
+  SimdWidth simd_width = SimdWidth::widest;
+};
 
 struct WorldSettings {
   double time_step = 0.0;  // s; 0 = automatic (TimeStepLimits::recommended)
@@ -32,16 +45,7 @@ struct WorldSettings {
   // Reorder the particle arrays by space every this many neighbour-list builds (0: never).
   // Rows then move: use Particles::id to follow a particle.
   int sort_interval = 0;
-  // Threads' shares of the work to start from (empty: equal), and whether the split then
-  // follows their measured speed. Neither changes a bit of the results (RowPartition).
-  std::vector<double> thread_shares;
-  bool balance_threads = true;
-  // Software prefetch in the pair pass from this many particles on: beds beyond the
-  // last-level cache gain by it, smaller ones lose (contact_forces.cpp). Changes no bit.
-  int prefetch_from_rows = 1 << 16;
-  // The force pass's finish (sum, kick, drift) eight rows at a time where the machine has
-  // AVX-512, four with AVX2 (dem/integrate_lanes.hpp), or one row at a time. Changes no bit.
-  FinishLanes finish_lanes = FinishLanes::widest;
+  EngineTuning tuning;
 };
 
 // Particle-wall candidate list of one wall: for each candidate particle, a run of
@@ -84,19 +88,7 @@ class World {
   // any thread count: every particle's forces are summed in the same order (RowPartition).
   void set_threads(int threads);
   int threads() const { return threads_; }
-  // Sets the threads' shares of the work to start from (normalised; empty: equal) and
-  // whether the split then follows their measured speed. No bit of the results depends on
-  // either: they are for tests and experiments.
-  void set_thread_balance(std::vector<double> shares, bool follow_speed) {
-    settings_.thread_shares = std::move(shares);
-    settings_.balance_threads = follow_speed;
-    set_threads(threads_);
-  }
   const RowPartition& partition() const { return partition_; }
-  // From how many particles on the pair pass prefetches (WorldSettings::prefetch_from_rows).
-  void set_prefetch_from_rows(int rows) { settings_.prefetch_from_rows = rows; }
-  // How many rows at a time the finish of a force pass takes (WorldSettings::finish_lanes).
-  void set_finish_lanes(FinishLanes lanes) { settings_.finish_lanes = lanes; }
 
   // Checks the inputs (pairs defined, time step safe), builds the lists and computes the
   // first forces. Called by the first step(); call it early to see errors and warnings.

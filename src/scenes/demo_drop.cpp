@@ -17,6 +17,7 @@ World make_demo_drop(const DemoDropOptions& o) {
   WorldSettings s;
   s.time_step = o.time_step;
   s.threads = o.threads;
+  s.tuning = o.tuning;
   s.contact.rolling = parse_rolling_model(o.rolling);
   const double inner_d = 0.10, height = 0.30, d = 0.010, r = 0.5 * d;
   s.domain_min = {-0.5, -0.5, -0.1};

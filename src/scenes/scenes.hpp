@@ -17,6 +17,7 @@ struct DemoDropOptions {
   double time_step = 1.5e-5;  // s (the study's step)
   int threads = 1;
   std::uint64_t seed = 1;
+  EngineTuning tuning;  // changes no bit of the results
 };
 
 // A few hundred pellets on a jittered lattice inside a steel cylinder (inner diameter

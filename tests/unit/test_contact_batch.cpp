@@ -29,7 +29,7 @@ struct Rng {
 }
 
 // The lanes both batches share: force and torque on i, the updated history.
-void expect_same_force_torque_history(const ContactLanes& b, int m, const ContactResult& res,
+void expect_same_force_torque_history(const ContactBatchArrays& b, int m, const ContactResult& res,
                                       const ContactHistory& h) {
   const Vec3 f = b.force_i(m), t = b.torque_i(m);
   const ContactHistory bh = b.history(m);
@@ -130,7 +130,7 @@ std::vector<ContactOptions> option_sets(RollingModel rolling) {
 const RollingModel kModels[] = {RollingModel::none, RollingModel::cdt, RollingModel::epsd,
                                 RollingModel::epsd2};
 // On an AVX-512 machine `widest` is eight lanes; `four` is the AVX2 or baseline clone.
-const BatchLanes kWidths[] = {BatchLanes::widest, BatchLanes::four};
+const SimdWidth kWidths[] = {SimdWidth::widest, SimdWidth::four};
 
 }  // namespace
 
@@ -140,7 +140,7 @@ TEST(ContactBatch, PairLanesMatchTheScalarLawBitForBit) {
   for (RollingModel model : kModels) {
     for (const ContactOptions& o : option_sets(model)) {
       Rng r(17 + static_cast<int>(model));
-      for (BatchLanes lanes : kWidths) {
+      for (SimdWidth lanes : kWidths) {
         for (int count : {1, 3, 4, 5, 9, 31, ContactBatch::kSize}) {
           std::vector<PairInput> in(count);
           ContactBatch b;
@@ -157,7 +157,7 @@ TEST(ContactBatch, PairLanesMatchTheScalarLawBitForBit) {
             });
             SCOPED_TRACE(::testing::Message()
                          << "model " << rolling_model_name(model) << ", count " << count
-                         << ", lane " << m << ", widest " << (lanes == BatchLanes::widest));
+                         << ", lane " << m << ", widest " << (lanes == SimdWidth::widest));
             expect_same_force_torque_history(b, m, res, h);
             EXPECT_TRUE(same_bits(b.tjx[m], res.torque_j.x));
             EXPECT_TRUE(same_bits(b.tjy[m], res.torque_j.y));
@@ -191,7 +191,7 @@ TEST(ContactBatch, WallLanesMatchTheScalarLawBitForBit) {
   const double dt = 1.5e-5;
   for (RollingModel model : kModels) {
     for (const ContactOptions& o : option_sets(model)) {
-      for (BatchLanes lanes : kWidths) {
+      for (SimdWidth lanes : kWidths) {
         Rng r(41 + static_cast<int>(model));
         const int count = 23;
         WallContactBatch b;

@@ -9,7 +9,7 @@
 #include <string>
 
 #include "dem/errors.hpp"
-#include "dem/integrate_lanes.hpp"
+#include "dem/finish_pass.hpp"
 #include "scenes/scenes.hpp"
 #include "study/study_data.hpp"
 
@@ -77,10 +77,11 @@ void expect_same_state(const World& a, const World& b, const std::string& what) 
   }
 }
 
-World demo_world(int threads) {
+World demo_world(int threads, const EngineTuning& tuning = {}) {
   DemoDropOptions o;
   o.count = 300;
   o.threads = threads;
+  o.tuning = tuning;
   return make_demo_drop(o);
 }
 
@@ -101,8 +102,10 @@ TEST(World, WhereTheRowsAreSplitChangesNoBit) {
   one.run(2000);
   std::vector<int> splits;
   for (const std::vector<double>& shares : {std::vector<double>{1, 9}, {1, 1}, {8, 2}}) {
-    World w = demo_world(2);
-    w.set_thread_balance(shares, false);
+    EngineTuning split;
+    split.thread_shares = shares;
+    split.balance_threads = false;
+    World w = demo_world(2, split);
     w.run(2000);
     const RowPartition& part = w.partition();
     splits.push_back(part.end(0));
@@ -117,9 +120,10 @@ TEST(World, WhereTheRowsAreSplitChangesNoBit) {
 
 TEST(World, PrefetchChangesNoBit) {
   for (int threads : {1, 2}) {
-    World plain = demo_world(threads), prefetched = demo_world(threads);
-    plain.set_prefetch_from_rows(std::numeric_limits<int>::max());
-    prefetched.set_prefetch_from_rows(0);  // the bed of 300 is far below the default
+    EngineTuning never, always;
+    never.prefetch_from_rows = std::numeric_limits<int>::max();
+    always.prefetch_from_rows = 0;  // the bed of 300 is far below the default
+    World plain = demo_world(threads, never), prefetched = demo_world(threads, always);
     plain.run(3000);
     prefetched.run(3000);
     ASSERT_GT(plain.last_stats().contacts, 100);
@@ -132,14 +136,15 @@ TEST(World, LaneFinishChangesNoBit) {
   // base gets no gravity), run() with its fused drift, and step() that stores the forces.
   // Both widths where the machine has AVX-512: the widest (eight) and four.
   bool ran = false;
-  for (FinishLanes lanes : {FinishLanes::widest, FinishLanes::four}) {
-    if (finish_lanes_width(lanes) == 0) continue;
-    if (lanes == FinishLanes::four && finish_lanes_width(FinishLanes::widest) == 4) continue;
+  for (SimdWidth width : {SimdWidth::widest, SimdWidth::four}) {
+    if (finish_block_width(width) == 0) continue;
+    if (width == SimdWidth::four && finish_block_width(SimdWidth::widest) == 4) continue;
     ran = true;
     for (int threads : {1, 2}) {
-      World in_lanes = demo_world(threads), plain = demo_world(threads);
-      in_lanes.set_finish_lanes(lanes);
-      plain.set_finish_lanes(FinishLanes::one);
+      EngineTuning wide, one;
+      wide.simd_width = width;
+      one.simd_width = SimdWidth::one;
+      World in_lanes = demo_world(threads, wide), plain = demo_world(threads, one);
       for (World* w : {&in_lanes, &plain})
         for (int i = 0; i < w->particles().size(); i += 7) w->freeze_particle(i);
       in_lanes.run(3000);
@@ -151,7 +156,7 @@ TEST(World, LaneFinishChangesNoBit) {
       ASSERT_GT(plain.last_stats().contacts, 50);  // the frozen rows hang in the drop
       ASSERT_GT(plain.max_speed(), 0.0);
       expect_same_state(plain, in_lanes,
-                        std::to_string(finish_lanes_width(lanes)) + " lanes, " +
+                        std::to_string(finish_block_width(width)) + " lanes, " +
                             std::to_string(threads) + " thread(s)");
     }
   }
@@ -186,13 +191,13 @@ TEST(World, TheParticleLeavingIsNamedWithTheFinishInLanesOrNot) {
   // Rows 9 and 11 leave in the same step, inside the second block of eight rows and the
   // third of four: the lower one is named, whether the finish takes eight, four or one row
   // at a time.
-  for (FinishLanes lanes : {FinishLanes::widest, FinishLanes::four, FinishLanes::one}) {
+  for (SimdWidth width : {SimdWidth::widest, SimdWidth::four, SimdWidth::one}) {
     WorldSettings s;
     s.time_step = 1e-5;
     s.gravity = {0, 0, 0};
     s.domain_min = {-1, -1, -1};
     s.domain_max = {1, 1, 1};
-    s.finish_lanes = lanes;
+    s.tuning.simd_width = width;
     World w(study::table(), s);
     for (int i = 0; i < 20; ++i) {
       const bool fast = i == 9 || i == 11;

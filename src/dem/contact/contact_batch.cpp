@@ -13,7 +13,7 @@ namespace {
 
 // Partial groups are padded up to a multiple of the widest lane type.
 constexpr int kMaxLanes = lane_count<f64x8>;
-static_assert(ContactLanes::kSize % kMaxLanes == 0);
+static_assert(ContactBatchArrays::kSize % kMaxLanes == 0);
 
 template <class T>
 [[gnu::always_inline]] inline T load(const double* p) {
@@ -41,7 +41,7 @@ template <class T>
 }
 
 template <class T>
-[[gnu::always_inline]] inline PairParamsT<T> load_params(const ContactLanes& b, int m) {
+[[gnu::always_inline]] inline PairParamsT<T> load_params(const ContactBatchArrays& b, int m) {
   PairParamsT<T> p;
   p.E_eff = load<T>(b.E_eff + m);
   p.G_eff = load<T>(b.G_eff + m);
@@ -52,12 +52,13 @@ template <class T>
   return p;
 }
 template <class T>
-[[gnu::always_inline]] inline ContactHistoryT<T> load_history(const ContactLanes& b, int m) {
+[[gnu::always_inline]] inline ContactHistoryT<T> load_history(const ContactBatchArrays& b, int m) {
   return {load3<T>(b.tx, b.ty, b.tz, m), load3<T>(b.mx, b.my, b.mz, m)};
 }
 // The new history and the force and torque on i.
 template <class T>
-[[gnu::always_inline]] inline void store_common(ContactLanes& b, int m, const ContactHistoryT<T>& h,
+[[gnu::always_inline]] inline void store_common(ContactBatchArrays& b, int m,
+                                                const ContactHistoryT<T>& h,
                                                 const ContactResultT<T>& r) {
   store3(b.tx, b.ty, b.tz, m, h.tangential);
   store3(b.mx, b.my, b.mz, m, h.rolling);
@@ -72,7 +73,7 @@ void pad_inputs(std::initializer_list<double*> inputs, int count) {
   for (double* a : inputs)
     for (int m = count; m < end; ++m) a[m] = a[count - 1];
 }
-void pad_common(ContactLanes& b, int count) {
+void pad_common(ContactBatchArrays& b, int count) {
   pad_inputs({b.E_eff, b.G_eff, b.beta, b.mu_s, b.mu_r, b.sqrt_st_over_sn, b.tx, b.ty, b.tz, b.mx,
               b.my, b.mz},
              count);
@@ -144,11 +145,11 @@ __attribute__((target("avx512f"), flatten)) void evaluate_avx512(Batch& b, int c
 
 template <class Batch>
 void evaluate_any(RollingModel rolling, Batch& b, int count, const ContactOptions& o, double dt,
-                  BatchLanes lanes) {
+                  SimdWidth width) {
   if (count <= 0) return;
   pad_last_group(b, count);
   static const bool avx512 = __builtin_cpu_supports("avx512f");
-  const bool eight = avx512 && lanes == BatchLanes::widest;
+  const bool eight = avx512 && width == SimdWidth::widest;
   dispatch_rolling(rolling, [&]<class R>() {
     if (eight)
       evaluate_avx512<R>(b, count, o, dt);
@@ -160,12 +161,12 @@ void evaluate_any(RollingModel rolling, Batch& b, int count, const ContactOption
 }  // namespace
 
 void evaluate_contact_batch(RollingModel rolling, ContactBatch& b, int count,
-                            const ContactOptions& o, double dt, BatchLanes lanes) {
-  evaluate_any(rolling, b, count, o, dt, lanes);
+                            const ContactOptions& o, double dt, SimdWidth width) {
+  evaluate_any(rolling, b, count, o, dt, width);
 }
 void evaluate_contact_batch(RollingModel rolling, WallContactBatch& b, int count,
-                            const ContactOptions& o, double dt, BatchLanes lanes) {
-  evaluate_any(rolling, b, count, o, dt, lanes);
+                            const ContactOptions& o, double dt, SimdWidth width) {
+  evaluate_any(rolling, b, count, o, dt, width);
 }
 
 }  // namespace repose

@@ -12,7 +12,7 @@ namespace repose {
 
 // The lanes both kinds of batch have: the pair's parameters, the history (read on entry,
 // updated in place) and the force and torque on particle i.
-struct ContactLanes {
+struct ContactBatchArrays {
   static constexpr int kSize = 64;
   alignas(64) double E_eff[kSize], G_eff[kSize], beta[kSize], mu_s[kSize], mu_r[kSize],
       sqrt_st_over_sn[kSize];
@@ -47,7 +47,7 @@ struct ContactLanes {
 };
 
 // Particle-particle contacts, one lane per contact of particle i with particle j (i < j).
-struct ContactBatch : ContactLanes {
+struct ContactBatch : ContactBatchArrays {
   alignas(64) double dx[kSize], dy[kSize], dz[kSize];  // x_j - x_i
   alignas(64) double vx[kSize], vy[kSize], vz[kSize];  // v_i - v_j
   alignas(64) double wix[kSize], wiy[kSize], wiz[kSize];
@@ -76,7 +76,7 @@ struct ContactBatch : ContactLanes {
 
 // Particle-wall contacts: the wall's geometry has given each contact its normal and overlap;
 // the law is the same.
-struct WallContactBatch : ContactLanes {
+struct WallContactBatch : ContactBatchArrays {
   Vec3 wall_velocity;                                  // one wall per batch
   alignas(64) double nx[kSize], ny[kSize], nz[kSize];  // unit normal towards the wall
   alignas(64) double overlap[kSize];
@@ -146,17 +146,14 @@ inline ContactFrameT<T> wall_contact_frame(const Vec3T<T>& n, T overlap, const V
   return c;
 }
 
-// Lanes per vector operation: the widest this machine runs well (eight with AVX-512, else
-// four), or four everywhere (so a test on an AVX-512 machine checks both widths).
-enum class BatchLanes { widest, four };
-
 // Evaluates lanes [0, count) of the batch. The rolling model is chosen per call; each model
-// is compiled for AVX-512 (eight lanes), AVX2 and the baseline (four), picked at run time.
+// is compiled for AVX-512 (eight lanes), AVX2 and the baseline (four), picked at run time:
+// eight lanes only for SimdWidth::widest on an AVX-512 machine, else four.
 void evaluate_contact_batch(RollingModel rolling, ContactBatch& b, int count,
                             const ContactOptions& o, double dt,
-                            BatchLanes lanes = BatchLanes::widest);
+                            SimdWidth width = SimdWidth::widest);
 void evaluate_contact_batch(RollingModel rolling, WallContactBatch& b, int count,
                             const ContactOptions& o, double dt,
-                            BatchLanes lanes = BatchLanes::widest);
+                            SimdWidth width = SimdWidth::widest);
 
 }  // namespace repose

@@ -1,6 +1,6 @@
 // Plain data passed between the contact sub-models: the geometry and kinematics of one
 // contact (ContactFrame), its stored history, and the result on body i. Each is a template
-// on the number type (double, or f64x4 for four contacts at once; see dem/lanes.hpp).
+// on the number type (double, or f64x4 for four contacts at once; see dem/simd.hpp).
 #pragma once
 
 #include "dem/vec3.hpp"

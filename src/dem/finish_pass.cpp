@@ -1,19 +1,19 @@
 // The finish of a force pass several rows at a time: eight with AVX-512, four with AVX2. The
-// kernel (integrate_lanes_kernel.inc) is written once and compiled here once per instruction
+// kernel (finish_kernel.inc) is written once and compiled here once per instruction
 // set, each copy inside its own `#pragma GCC target` region, with that set's masked loads and
 // stores. A block of fewer rows than lanes (the end of a run: a thread's rows come in many
 // short runs) uses them, so it touches no other row.
-#include "dem/integrate_lanes.hpp"
+#include "dem/finish_pass.hpp"
 
 #include <immintrin.h>
 
 #include <algorithm>
 
-#include "dem/lanes.hpp"
+#include "dem/simd.hpp"
 
 namespace repose {
 
-// Compiled for AVX-512, run only where the machine has it (finish_lanes_width).
+// Compiled for AVX-512, run only where the machine has it (finish_block_width).
 #pragma GCC push_options
 #pragma GCC target("avx512f")
 namespace finish_avx512 {
@@ -34,13 +34,13 @@ constexpr int kLanes = 8;
   return _mm512_mask_test_epi64_mask(static_cast<__mmask8>(bits), f, f);
 }
 
-#include "dem/integrate_lanes_kernel.inc"
+#include "dem/finish_kernel.inc"
 
 }  // namespace
 }  // namespace finish_avx512
 #pragma GCC pop_options
 
-// Compiled for AVX2, run only where the machine has it (finish_lanes_width).
+// Compiled for AVX2, run only where the machine has it (finish_block_width).
 #pragma GCC push_options
 #pragma GCC target("avx2")
 namespace finish_avx2 {
@@ -65,29 +65,29 @@ constexpr int kLanes = 4;
   return static_cast<unsigned>(_mm256_movemask_pd(reinterpret_cast<__m256d>(fail))) & bits;
 }
 
-#include "dem/integrate_lanes_kernel.inc"
+#include "dem/finish_kernel.inc"
 
 }  // namespace
 }  // namespace finish_avx2
 #pragma GCC pop_options
 
-int finish_lanes_width(FinishLanes wanted) {
+int finish_block_width(SimdWidth wanted) {
   static const bool avx512 = __builtin_cpu_supports("avx512f"),
                     avx2 = __builtin_cpu_supports("avx2");
   switch (wanted) {
-    case FinishLanes::widest:
+    case SimdWidth::widest:
       return avx512 ? 8 : avx2 ? 4 : 0;
-    case FinishLanes::four:
+    case SimdWidth::four:
       return avx2 ? 4 : 0;
-    case FinishLanes::one:
+    case SimdWidth::one:
       return 0;
   }
   return 0;
 }
 
-void finish_lanes(int width, const FinishArrays& a, const FinishParams& p,
-                  const std::pair<int, int>* runs, int run_count, bool kick, bool drift,
-                  FinishTally& tally) {
+void finish_blocks(int width, const FinishArrays& a, const FinishParams& p,
+                   const std::pair<int, int>* runs, int run_count, bool kick, bool drift,
+                   FinishTally& tally) {
   if (width == 8)
     finish_avx512::finish(a, p, runs, run_count, kick, drift, tally);
   else

@@ -1,5 +1,6 @@
-// Numbers for code written once and run on one value (double) or on several lanes (f64x4
-// or f64x8, GCC/Clang vectors of four or eight doubles). Each lane of a vector operation is
+// SIMD numbers for code written once and run on one value (double) or on several lanes
+// (f64x4 or f64x8, GCC/Clang vectors of four or eight doubles), and the one setting of how
+// wide the engine's vector code runs. Each lane of a vector operation is
 // the IEEE operation on that lane, so contacts evaluated together give exactly the numbers
 // of contacts evaluated one by one. Data-dependent branches become lane_select.
 #pragma once
@@ -10,6 +11,12 @@
 #include <utility>
 
 namespace repose {
+
+// How many values at a time the engine's vector code takes: the most this machine runs
+// (eight doubles with AVX-512, else four), four (so that a test on an AVX-512 machine checks
+// both widths), or one (the finish's one-row loop; the contact batch then takes four, its
+// narrowest). No width changes a bit of the results.
+enum class SimdWidth { widest, four, one };
 
 using f64x4 = double __attribute__((vector_size(32)));
 using i64x4 = std::int64_t __attribute__((vector_size(32)));  // comparison result of f64x4

@@ -1,4 +1,4 @@
-// The finish kernel of integrate_lanes.cpp, written once for any lane count and included
+// The finish kernel of finish_pass.cpp, written once for any lane count and included
 // there once per instruction set, inside that set's `#pragma GCC target` region and
 // namespace. The including code defines first:
 //   V, M, kLanes           the vector types (doubles, comparison result) and their lanes;

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <utility>
 
+#include "dem/simd.hpp"
 #include "dem/vec3.hpp"
 
 namespace repose {
@@ -36,22 +37,17 @@ struct FinishTally {
   double max_d2;
 };
 
-// How many rows at a time: the most this machine runs (eight with AVX-512, else four with
-// AVX2), four where it has AVX2 (so that a test on an AVX-512 machine checks both widths),
-// or one (the caller's one-row loop).
-enum class FinishLanes { widest, four, one };
-
-// The rows per block finish_lanes takes for `wanted` on this machine: 8, 4, or 0 when it has
+// The rows per block finish_blocks takes for `wanted` on this machine: 8, 4, or 0 when it has
 // no such instruction set (then the caller's loop does all).
-int finish_lanes_width(FinishLanes wanted);
+int finish_block_width(SimdWidth wanted);
 
 // The rows of the runs [first, second): the force sum plus gravity, then with kick the closing
 // half kick, with drift the opening half kick and drift and its checks (into tally). Without
 // drift the force and torque are stored. The sums are cleared. Frozen rows get no gravity
 // and have zero inverse mass.
-// `width` is a nonzero value of finish_lanes_width.
-void finish_lanes(int width, const FinishArrays& a, const FinishParams& p,
-                  const std::pair<int, int>* runs, int run_count, bool kick, bool drift,
-                  FinishTally& tally);
+// `width` is a nonzero value of finish_block_width.
+void finish_blocks(int width, const FinishArrays& a, const FinishParams& p,
+                   const std::pair<int, int>* runs, int run_count, bool kick, bool drift,
+                   FinishTally& tally);
 
 }  // namespace repose
