@@ -26,10 +26,10 @@ include(cmake/embed_presets.cmake)
 repose_embed_presets(${CMAKE_CURRENT_BINARY_DIR}/generated/presets_embedded.cpp)
 
 # The engine and toolkit library: usable without the command line.
-# Every .cpp under src/ except the command line belongs to the library (globbed so that a
-# new small file needs no edit here).
+# Every .cpp under src/ except the command line and the tools belongs to the library
+# (globbed so that a new small file needs no edit here).
 file(GLOB_RECURSE REPOSE_LIB_SOURCES CONFIGURE_DEPENDS src/*.cpp)
-list(FILTER REPOSE_LIB_SOURCES EXCLUDE REGEX "/src/cli/")
+list(FILTER REPOSE_LIB_SOURCES EXCLUDE REGEX "/src/(cli|bench|scenes)/")
 add_library(repose_lib ${REPOSE_LIB_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/generated/presets_embedded.cpp)
 target_include_directories(repose_lib PUBLIC src)
 target_link_libraries(repose_lib PUBLIC OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json
@@ -41,9 +41,15 @@ set_target_properties(repose_lib PROPERTIES OUTPUT_NAME repose)
 set_source_files_properties(src/dem/contact/contact_batch.cpp PROPERTIES
   COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 
+# The tools on top of the library: engine scenes (the demo drop, the benchmark's settled bed)
+# and the throughput benchmark. The command line and the tests use them; the library does not.
+file(GLOB REPOSE_TOOLS_SOURCES CONFIGURE_DEPENDS src/bench/*.cpp src/scenes/*.cpp)
+add_library(repose_tools STATIC ${REPOSE_TOOLS_SOURCES})
+target_link_libraries(repose_tools PUBLIC repose_lib)
+
 file(GLOB REPOSE_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(repose ${REPOSE_CLI_SOURCES})
-target_link_libraries(repose PRIVATE repose_lib CLI11::CLI11)
+target_link_libraries(repose PRIVATE repose_tools CLI11::CLI11)
 
 # The machine's memory latency and stream rates, for reading the benchmarks (bench/).
 add_executable(memory-probe bench/memory_probe.cpp)
@@ -54,7 +60,7 @@ if(BUILD_TESTING)
   include(GoogleTest)
   file(GLOB UNIT_TESTS CONFIGURE_DEPENDS tests/unit/*.cpp)
   add_executable(unit_tests ${UNIT_TESTS})
-  target_link_libraries(unit_tests PRIVATE repose_lib GTest::gtest_main)
+  target_link_libraries(unit_tests PRIVATE repose_tools GTest::gtest_main)
   target_include_directories(unit_tests PRIVATE tests)
   gtest_discover_tests(unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
