@@ -74,7 +74,7 @@ void run(const RunArgs& a) {
   if (tty) std::printf("\n");
   nlohmann::json result = result_to_json(r, a.threads);
   std::vector<std::string> image_warnings;
-  result["image"] = write_run_images(r, staging, image_warnings);  // silhouettes, issue 6
+  result["image"] = write_run_images(r, staging, image_warnings);  // the silhouettes
   for (const auto& w : image_warnings) result["warnings"].push_back(w);
   write_file_atomically(staging + "/result.json", result.dump(2) + "\n");
   write_file_atomically(staging + "/profile.csv", profile_csv(r.measurement));

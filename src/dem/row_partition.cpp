@@ -73,7 +73,7 @@ void RowPartition::split(const NeighbourList& list) {
   // cache lines of the arrays hold rows of both, so lines the other thread reads are written
   // before the barrier; and the finish takes the last rows of a run with masked loads and
   // stores. Gaps are closed and runs widened (kSharedGap, kSharedBlock): the fixed-phase pile
-  // test on two threads took about 7 % less time (docs/performance.md, tenth part). A shared row
+  // test on two threads took about 7 % less time (docs/performance.md). A shared row
   // that no other thread reads is only moved after the barrier: no value changes.
   for (int t = 0; t < nt; ++t) {
     int last = -1;

@@ -207,7 +207,7 @@ PileMeasurement measure_pile(const PileSample& s, const ProfileOptions& o) {
     fit_flank(m.directions.back(), o, m.height, m.warnings);
   }
 
-  // Diagonals are only extra diagnostics unless asked for: the mission's method is four sides.
+  // Diagonals are only extra diagnostics unless asked for: the study's method is four sides.
   const std::size_t averaged = o.diagonals ? m.directions.size() : 4;
   double sum = 0, toe_sum = 0;
   int n = 0, toes = 0;

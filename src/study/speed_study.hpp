@@ -1,4 +1,4 @@
-// The lifting-speed study (mission study 1): one scenario run at several lift speeds and
+// The lifting-speed study (docs/study.md): one scenario run at several lift speeds and
 // seeds, the angle per run (profile method and silhouettes), its mean over seeds per speed,
 // and the spread (max - min of the per-speed means) over a speed band, 0.2-0.7 m/s in the
 // study.
