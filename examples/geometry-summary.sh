@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Tables and plot of a container study made by examples/geometry-study.sh (docs/geometry.md).
-# For every run: the profile-method angle, the silhouette angle (from the run's measure.json,
-# written by `repose measure` on its final.csv when missing), the scatter between the four
+# For every run: the profile-method angle, the silhouette angle (the `image` object of the
+# run's result.json), the scatter between the four
 # directions, the pile's toe radius and height, and the simulated and wall time. Per
 # friction and container: the spread and the trend (a least-squares line) over 0.2-0.7 m/s.
 #
@@ -10,7 +10,6 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=$1
-repose=${REPOSE:-build/repose}
 runs="$out/runs.csv"
 echo "friction,container,speed,seed,angle,angle_std,image_angle,wall_seconds,toe_radius,height,simulated_seconds" > "$runs"
 failed="$out/failed.csv"
@@ -26,10 +25,7 @@ for unit in "$out"/*/; do
     res="$r/result.json"
     speed=$(jq -r '.scenario.protocol.lift_speed' "$res")
     seed=$(jq -r '.scenario.seed' "$res")
-    if [ ! -f "$r/measure.json" ]; then
-      "$repose" measure "$r/final.csv" --axis 0,0 --base-z 0 --out "$r" > /dev/null
-    fi
-    image=$(jq -r '.image.angle.mean // "nan"' "$r/measure.json")
+    image=$(jq -r '.image.angle.mean // "nan"' "$res")  # the run's silhouettes
     jq -r --arg f "$friction" --arg c "$container" --arg i "$image" \
       '[$f, $c, .scenario.protocol.lift_speed, .scenario.seed, .angle.mean, .angle.std, $i,
         .wall_seconds, .pile.base_radius, .pile.height, .simulated_seconds] | map(tostring) | join(",")' "$res" >> "$runs"

@@ -15,6 +15,7 @@ REPOSE_WRITE_DOCS_IMAGE="$out" "$build/unit_tests" --gtest_filter='ImageDocsExam
 cp "$tmp/photo/photo.json" "$out/photo.json"
 
 "$build/repose" run P-Steel --set sample.count=600 \
+  --set container.inner_diameter=0.10 --set container.height=0.30 \
   --set pairs.pellet-pellet.mu_s=0.6 --set pairs.pellet-pellet.mu_r=0.5 \
   --set pairs.pellet-steel.mu_s=0.6 --set pairs.pellet-steel.mu_r=0.5 \
   --threads 1 --quiet --out "$tmp/run"
