@@ -6,8 +6,8 @@
 
 #include "dem/errors.hpp"
 #include "dem/material.hpp"
-#include "support/expect_error.hpp"
 #include "study/study_data.hpp"
+#include "support/expect_error.hpp"
 
 namespace repose {
 namespace {
@@ -62,7 +62,8 @@ TEST(Materials, RejectsNonPhysicalPairValues) {
       },
       {"pairs.pellet-steel.mu_r", "[0, inf)"});
   // A refused value leaves the previous one in place.
-  EXPECT_DOUBLE_EQ(t.pair(t.id("pellet"), t.id("steel")).mu_s, 0.36);
+  EXPECT_DOUBLE_EQ(t.pair(t.id("pellet"), t.id("steel")).mu_s,
+                   study::find_pair("pellet", "steel")->coefficients.mu_s);
 }
 
 TEST(Materials, PairTableIsSymmetricAndComplete) {

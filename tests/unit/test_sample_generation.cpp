@@ -7,8 +7,8 @@
 
 #include "pile/container.hpp"
 #include "pile/sample_generation.hpp"
-#include "support/expect_error.hpp"
 #include "study/study_data.hpp"
+#include "support/expect_error.hpp"
 
 namespace repose {
 namespace {
@@ -20,7 +20,7 @@ TEST(SampleGeneration, TenThousandParticlesWithoutOverlapInsideTheCylinder) {
   s.diameter_min = 0.008;
   s.diameter_max = 0.013;
   std::mt19937_64 rng(3);
-  const auto d = draw_sample_diameters(s, 2284.0, rng);
+  const auto d = draw_sample_diameters(s, study::pellet().density, rng);
   ASSERT_EQ(d.size(), 10000u);
   for (double x : d) {
     EXPECT_GE(x, 0.008);
@@ -52,7 +52,8 @@ TEST(SampleGeneration, SameSeedSamePositionsAndMassSetsTheCount) {
   s.count = 0;
   s.mass = 4.0;  // kg of 10 mm pellets: 3345 of them
   std::mt19937_64 a(7), b(7);
-  const auto da = draw_sample_diameters(s, 2284.0, a), db = draw_sample_diameters(s, 2284.0, b);
+  const auto da = draw_sample_diameters(s, study::pellet().density, a),
+             db = draw_sample_diameters(s, study::pellet().density, b);
   EXPECT_EQ(da.size(), 3345u);
   std::vector<double> r(da.size(), 0.005);
   const auto ca = insert_without_overlap(r, 0.05, 0.0, 0.3, a);
@@ -119,12 +120,12 @@ TEST(SampleGeneration, HopelessDrawsStopWithTheKey) {
   s.distribution = "normal";
   s.diameter_std = 1e6;  // almost no draw lands in [0.008, 0.013]
   std::mt19937_64 rng(1);
-  testing::expect_input_error([&] { draw_sample_diameters(s, 2284.0, rng); },
+  testing::expect_input_error([&] { draw_sample_diameters(s, study::pellet().density, rng); },
                               {"sample.diameter_std", "[0.008, 0.013]"});
   SampleSpec m;
   m.count = 0;
   m.mass = 1e12;
-  testing::expect_input_error([&] { draw_sample_diameters(m, 2284.0, rng); },
+  testing::expect_input_error([&] { draw_sample_diameters(m, study::pellet().density, rng); },
                               {"sample.mass", "2000000"});
 }
 

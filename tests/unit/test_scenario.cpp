@@ -10,6 +10,7 @@
 #include "dem/errors.hpp"
 #include "io/scenario_toml.hpp"
 #include "pile/presets.hpp"
+#include "study/study_data.hpp"
 #include "support/expect_error.hpp"
 
 namespace repose {
@@ -43,8 +44,9 @@ TEST(Scenario, OverridesTakeDottedKeysAndPairsInEitherOrder) {
 
 TEST(Scenario, StudyMaterialsAndPairsAreDefaults) {
   const Scenario s = parse_scenario("[sample]\nmaterial = \"sinter\"\n", "t.toml");
-  EXPECT_DOUBLE_EQ(s.find_material("sinter")->youngs_modulus, 3.5e9);
-  EXPECT_DOUBLE_EQ(s.find_pair("sinter", "steel")->coefficients.restitution, 0.40);
+  EXPECT_EQ(s.find_material("sinter")->youngs_modulus, study::sinter().youngs_modulus);
+  EXPECT_EQ(s.find_pair("sinter", "steel")->coefficients.restitution,
+            study::find_pair("sinter", "steel")->coefficients.restitution);
   EXPECT_EQ(s.time_step, 0.0);  // auto
   EXPECT_NE(error_of("[materials.gravel]\ndensity = 2600.0\n")
                 .find("materials.gravel.youngs_modulus' is required"),

@@ -13,6 +13,7 @@
 #include "io/scenario_toml.hpp"
 #include "pile/presets.hpp"
 #include "pile/scenario_keys.hpp"
+#include "study/study_data.hpp"
 #include "support/expect_error.hpp"
 
 namespace repose {
@@ -58,7 +59,8 @@ TEST(ScenarioKeys, NumericKeysByDottedName) {
   EXPECT_EQ(find_scenario_key("materials.pellet.colour"), nullptr);
 
   Scenario s = load_scenario("P-Steel");
-  EXPECT_EQ(scenario_number(s, "pairs.steel-pellet.mu_s"), 0.36);
+  EXPECT_EQ(scenario_number(s, "pairs.steel-pellet.mu_s"),
+            study::find_pair("pellet", "steel")->coefficients.mu_s);
   set_scenario_number(s, "pairs.pellet-steel.mu_s", 0.45);
   EXPECT_EQ(s.find_pair("pellet", "steel")->coefficients.mu_s, 0.45);
   set_scenario_number(s, "protocol.lift_speed", 0.25);

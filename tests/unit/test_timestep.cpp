@@ -68,7 +68,7 @@ TEST(TimeStep, StudyStepForSinterWarnsButRunsAndTooLargeIsRefused) {
 TEST(TimeStep, WorldPicksTheRecommendedStepWhenNoneIsGiven) {
   WorldSettings s;
   World w(study::table(), s);
-  w.particles().add({0, 0, 1}, 0.005, 2284.0, w.materials().id("pellet"));
+  w.particles().add({0, 0, 1}, 0.005, study::pellet().density, w.materials().id("pellet"));
   w.prepare();
   EXPECT_DOUBLE_EQ(w.dt(), w.time_step_limits().recommended);
   // Pellet: 0.2 T_R = 51.8 us, but 20 steps per 2 m/s contact (T_H = 600 us) give 30 us.

@@ -159,9 +159,10 @@ struct Scene {
     const int steel = world.materials().id("steel");
     const int pellet = world.materials().id("pellet");
     Particles& p = world.particles();
-    p.add({0.1234567890123, -0.2, 0.05}, 0.005, 2284.0, pellet, false, {1, 2, -3}, {4, 5, 6});
-    p.add({1e-7, 3.0 / 7.0, 0.1}, 0.004, 2284.0, pellet);
-    p.add({-0.03, 0.02, 0.0125}, 0.006, 2284.0, pellet, true);
+    p.add({0.1234567890123, -0.2, 0.05}, 0.005, study::pellet().density, pellet, false, {1, 2, -3},
+          {4, 5, 6});
+    p.add({1e-7, 3.0 / 7.0, 0.1}, 0.004, study::pellet().density, pellet);
+    p.add({-0.03, 0.02, 0.0125}, 0.006, study::pellet().density, pellet, true);
     plane = world.add_wall(make_plane_wall("base", steel, {3, 4, -0.1}, {0, 0, 1}));
     world.wall(plane).displacement = plane_shift;
     cylinder = world.add_wall(

@@ -179,8 +179,8 @@ TEST(World, ParticleLeavingTheDomainStopsTheRunWithAClearMessage) {
   s.domain_min = {-1, -1, -1};
   s.domain_max = {1, 1, 1};
   World w(study::table(), s);
-  w.particles().add({0, 0, 0}, 0.005, 2284.0, 0);
-  w.particles().add({0.5, 0, 0}, 0.005, 2284.0, 0, false, {100, 0, 0});
+  w.particles().add({0, 0, 0}, 0.005, study::pellet().density, 0);
+  w.particles().add({0.5, 0, 0}, 0.005, study::pellet().density, 0, false, {100, 0, 0});
   const std::string msg = error_of([&] { w.run(2000); });
   EXPECT_NE(msg.find("particle 1"), std::string::npos) << msg;
   EXPECT_NE(msg.find("left the domain"), std::string::npos) << msg;
@@ -201,7 +201,7 @@ TEST(World, TheParticleLeavingIsNamedWithTheFinishInLanesOrNot) {
     World w(study::table(), s);
     for (int i = 0; i < 20; ++i) {
       const bool fast = i == 9 || i == 11;
-      w.particles().add({0.5, 0.05 * i - 0.5, 0}, 0.005, 2284.0, 0, false,
+      w.particles().add({0.5, 0.05 * i - 0.5, 0}, 0.005, study::pellet().density, 0, false,
                         {fast ? 100.0 : 0.0, 0, 0});
     }
     const std::string msg = error_of([&] { w.run(2000); });
@@ -216,7 +216,8 @@ TEST(World, ASlowParticleRollingOutIsNotCalledABlowUp) {
   s.domain_min = {-1, -1, -1};
   s.domain_max = {1, 1, 1};
   World w(study::table(), s);
-  w.particles().add({0.99, 0, 0}, 0.005, 2284.0, 0, false, {1.0, 0, 0});  // out after 1000 steps
+  w.particles().add({0.99, 0, 0}, 0.005, study::pellet().density, 0, false,
+                    {1.0, 0, 0});  // out after 1000 steps
   const std::string msg = error_of([&] { w.run(2000); });
   EXPECT_NE(msg.find("left the domain"), std::string::npos) << msg;
   EXPECT_NE(msg.find("not a blow-up"), std::string::npos) << msg;
@@ -251,9 +252,9 @@ TEST(World, UnsafeFixedStepAndMissingPairAreRefused) {
   MaterialTable t;
   t.add(study::pellet());
   t.add(study::steel());
-  t.set_pair("pellet", "pellet", {0.42, 0.65, 0.24});
+  t.set_pair("pellet", "pellet", study::find_pair("pellet", "pellet")->coefficients);
   World v(std::move(t), WorldSettings{});
-  v.particles().add({0, 0, 0.1}, 0.005, 2284.0, 0);
+  v.particles().add({0, 0, 0.1}, 0.005, study::pellet().density, 0);
   v.add_wall(make_plane_wall("floor", 1, {0, 0, 0}, {0, 0, 1}));
   try {
     v.prepare();

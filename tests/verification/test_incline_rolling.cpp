@@ -7,9 +7,9 @@
 #include <string>
 
 #include "dem/contact/effective_properties.hpp"
+#include "study/study_data.hpp"
 #include "support/record.hpp"
 #include "support/rigs.hpp"
-#include "study/study_data.hpp"
 
 namespace repose {
 namespace {
@@ -23,7 +23,8 @@ constexpr double kG = 9.81, kR = 0.005, kDeg = M_PI / 180.0;
 World incline(double theta, double mu_s, double mu_r, RollingModel rolling, Vec3 v0 = {},
               Vec3 w0 = {}) {
   const Material pellet = study::pellet(), steel = study::steel();
-  MaterialTable t = testing::table_with(pellet, steel, {0.42, 0.65, 0.24}, {0.62, mu_s, mu_r});
+  MaterialTable t = testing::table_with(
+      pellet, steel, study::find_pair("pellet", "pellet")->coefficients, {0.62, mu_s, mu_r});
   WorldSettings s = testing::quiet_settings(1e-5, rolling);
   s.gravity = {kG * std::sin(theta), 0.0, -kG * std::cos(theta)};
   World w(std::move(t), s);
@@ -43,7 +44,7 @@ double vx_at(World& w, double t) {
 }
 
 TEST(Incline, RollsWithoutSlipAtFiveSeventhsGSinTheta) {
-  const double mu_s = 0.36;  // pellet-steel of the study
+  const double mu_s = study::find_pair("pellet", "steel")->coefficients.mu_s;
   for (double deg : {10.0, 20.0, 40.0}) {
     const double th = deg * kDeg;
     ASSERT_GE(mu_s, 2.0 / 7.0 * std::tan(th));
@@ -61,7 +62,7 @@ TEST(Incline, RollsWithoutSlipAtFiveSeventhsGSinTheta) {
 }
 
 TEST(Incline, SlidesAndSpinsUpAboveTheRollingLimit) {
-  const double mu_s = 0.36;
+  const double mu_s = study::find_pair("pellet", "steel")->coefficients.mu_s;
   for (double deg : {55.0, 60.0, 70.0}) {
     const double th = deg * kDeg;
     ASSERT_LT(mu_s, 2.0 / 7.0 * std::tan(th));

@@ -9,9 +9,9 @@
 #include <utility>
 
 #include "dem/walls/mesh_shapes.hpp"
+#include "study/study_data.hpp"
 #include "support/record.hpp"
 #include "support/rigs.hpp"
-#include "study/study_data.hpp"
 
 namespace repose {
 namespace {
@@ -29,7 +29,8 @@ World random_world(std::uint64_t seed, int n, int threads) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(0.0, 0.1), r(0.002, 0.006), f(0.0, 1.0);
   for (int i = 0; i < n; ++i)
-    w.particles().add({u(rng), u(rng), 0.6 * u(rng)}, r(rng), 2284.0, pellet, f(rng) < 0.2);
+    w.particles().add({u(rng), u(rng), 0.6 * u(rng)}, r(rng), study::pellet().density, pellet,
+                      f(rng) < 0.2);
   return w;
 }
 
@@ -129,8 +130,8 @@ TEST(Neighbours, HistorySurvivesRebuilds) {
   s.skin = 2e-8;  // tiny skin: shearing at 1e-4 m/s rebuilds every 10 steps
   World w(study::table(), s);
   const int pellet = w.materials().id("pellet");
-  w.particles().add({0, 0, 0}, 0.005, 2284.0, pellet, true);
-  w.particles().add({0.00999, 0, 0}, 0.005, 2284.0, pellet);
+  w.particles().add({0, 0, 0}, 0.005, study::pellet().density, pellet, true);
+  w.particles().add({0.00999, 0, 0}, 0.005, study::pellet().density, pellet);
   w.prepare();
   double last = 0;
   const long builds0 = w.neighbours().builds();
@@ -145,7 +146,7 @@ TEST(Neighbours, HistorySurvivesRebuilds) {
   }
   EXPECT_GT(w.neighbours().builds() - builds0, 50);
   // Appending a particle re-prepares the world; the existing contact keeps its spring.
-  w.particles().add({0.5, 0.5, 0.5}, 0.005, 2284.0, pellet);
+  w.particles().add({0.5, 0.5, 0.5}, 0.005, study::pellet().density, pellet);
   w.particles().velocity[1] = {0, 1e-4, 0};
   w.particles().omega[1] = {};
   w.step();

@@ -5,9 +5,9 @@
 #include <cmath>
 
 #include "dem/contact/effective_properties.hpp"
+#include "study/study_data.hpp"
 #include "support/record.hpp"
 #include "support/rigs.hpp"
-#include "study/study_data.hpp"
 
 namespace repose {
 namespace {

@@ -16,9 +16,9 @@
 #include <vector>
 
 #include "dem/contact/effective_properties.hpp"
+#include "study/study_data.hpp"
 #include "support/record.hpp"
 #include "support/rigs.hpp"
-#include "study/study_data.hpp"
 
 namespace repose {
 namespace {

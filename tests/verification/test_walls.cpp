@@ -21,9 +21,9 @@
 #include "dem/contact/effective_properties.hpp"
 #include "dem/timestep.hpp"
 #include "dem/walls/mesh_shapes.hpp"
+#include "study/study_data.hpp"
 #include "support/record.hpp"
 #include "support/rigs.hpp"
-#include "study/study_data.hpp"
 
 namespace repose {
 namespace {
@@ -37,8 +37,10 @@ constexpr double kRestitution = 0.62;  // pellet-steel (study value)
 constexpr double kG = 9.81;
 
 MaterialTable pellet_steel() {
-  return table_with(study::pellet(), study::steel(), {0.42, 0.65, 0.24},
-                    {kRestitution, 0.36, 0.16});
+  return table_with(study::pellet(), study::steel(),
+                    study::find_pair("pellet", "pellet")->coefficients,
+                    {kRestitution, study::find_pair("pellet", "steel")->coefficients.mu_s,
+                     study::find_pair("pellet", "steel")->coefficients.mu_r});
 }
 double pellet_mass() {
   return 4.0 / 3.0 * M_PI * kR * kR * kR * study::pellet().density;
