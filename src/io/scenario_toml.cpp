@@ -11,6 +11,7 @@
 #include <toml++/toml.h>
 
 #include "dem/errors.hpp"
+#include "io/key_origins.hpp"
 #include "pile/presets.hpp"
 #include "pile/scenario_keys.hpp"
 #include "study/study_data.hpp"
@@ -199,81 +200,6 @@ Scenario from_table(const toml::table& root) {
   }
   return s;
 }
-
-std::vector<std::string> split_dots(const std::string& key) {
-  std::vector<std::string> parts;
-  std::stringstream ss(key);
-  std::string part;
-  while (std::getline(ss, part, '.')) parts.push_back(part);
-  return parts;
-}
-
-// Where each key of the merged table came from: the file (or preset) for what it holds,
-// and the --set that last gave it for an override (and the tables that --set created).
-// Messages are prefixed with the origins of the keys they name, so an error is blamed on the
-// value that caused it.
-class KeyOrigins {
- public:
-  explicit KeyOrigins(std::string source) : source_(std::move(source)) {}
-
-  void record_file(const toml::table& t, const std::string& prefix = "") {
-    for (const auto& [k, v] : t) {
-      const std::string key = prefix + std::string(k.str());
-      origin_[key] = source_;
-      if (const toml::table* sub = v.as_table()) record_file(*sub, key + ".");
-    }
-  }
-  // path: the key as applied (a pair in the file's order); existing parents keep theirs.
-  void record_set(const std::vector<std::string>& path, const std::string& assignment) {
-    std::string key;
-    for (std::size_t k = 0; k < path.size(); ++k) {
-      key += (k ? "." : "") + path[k];
-      if (k + 1 == path.size() || !origin_.count(key))
-        origin_[key] = "command line (--set " + assignment + ")";
-    }
-  }
-  // "ORIGIN: msg" for the origins of the keys the message quotes ('a.b'), in order;
-  // the source when it quotes none that anybody gave.
-  std::string attribute(const std::string& msg) const {
-    std::vector<std::string> found;
-    for (auto open = msg.find('\''); open != std::string::npos;) {
-      const auto close = msg.find('\'', open + 1);
-      if (close == std::string::npos) break;
-      const std::string o = of(msg.substr(open + 1, close - open - 1));
-      if (!o.empty() && std::find(found.begin(), found.end(), o) == found.end()) found.push_back(o);
-      open = msg.find('\'', close + 1);
-    }
-    if (found.empty()) return source_ + ": " + msg;
-    std::string who;
-    for (const auto& o : found) who += (who.empty() ? "" : " and ") + o;
-    return who + ": " + msg;
-  }
-
- private:
-  std::string source_;
-  std::map<std::string, std::string> origin_;
-
-  // The key's origin, or its nearest given table's (a required key missing from a table);
-  // "" for a default. A pair may be named in either order.
-  std::string of(const std::string& key) const {
-    for (std::string k = key; !k.empty();) {
-      if (auto it = origin_.find(k); it != origin_.end()) return it->second;
-      if (auto it = origin_.find(swap_pair(k)); it != origin_.end()) return it->second;
-      const auto dot = k.rfind('.');
-      k = dot == std::string::npos ? "" : k.substr(0, dot);
-    }
-    return "";
-  }
-  static std::string swap_pair(const std::string& key) {
-    const auto parts = split_dots(key);
-    if (parts.size() < 2 || parts[0] != "pairs") return key;
-    const auto dash = parts[1].find('-');
-    if (dash == std::string::npos) return key;
-    std::string k = "pairs." + parts[1].substr(dash + 1) + "-" + parts[1].substr(0, dash);
-    for (std::size_t i = 2; i < parts.size(); ++i) k += "." + parts[i];
-    return k;
-  }
-};
 
 // Applies "a.b.c=value" to the table. A pair named in the other order than in the file
 // ("steel-pellet" for "pellet-steel") updates the existing pair.
