@@ -302,7 +302,6 @@ Scenario load_scenario(const std::string& what, const std::vector<std::string>& 
 
 nlohmann::json scenario_to_json(const Scenario& s) {
   nlohmann::json j = nlohmann::json::object();
-  Scenario& m = const_cast<Scenario&>(s);  // the accessors only read here
   for (const auto& k : scenario_keys()) {
     const std::string name(k.name);
     const std::string leaf = name.substr(name.rfind('.') + 1);
@@ -320,17 +319,14 @@ nlohmann::json scenario_to_json(const Scenario& s) {
     std::replace(pointer.begin(), pointer.end(), '.', '/');
     nlohmann::json& slot = j[nlohmann::json::json_pointer(pointer)];
     std::visit(
-        [&](auto field) {
-          using F = decltype(field);
-          if constexpr (std::is_same_v<F, double& (*)(Scenario&)>) {
-            const double v = field(m);
+        [&](const auto& v) {
+          if constexpr (std::is_same_v<std::decay_t<decltype(v)>, double>)
             slot = k.type == KeyType::number_or_auto && v == 0 ? nlohmann::json("auto")
                                                                : nlohmann::json(v);
-          } else if constexpr (!std::is_member_object_pointer_v<F>) {
-            slot = field(m);
-          }
+          else
+            slot = v;
         },
-        k.field);
+        key_value(k, s));
   }
   return j;
 }

@@ -338,6 +338,12 @@ double* family_value(Scenario& s, const Resolved& r) {
   return nullptr;
 }
 
+// The accessors take a mutable scenario so that one table serves reading and writing; reading
+// through them never writes.
+Scenario& writable(const Scenario& s) {
+  return const_cast<Scenario&>(s);
+}
+
 std::string with_unit(std::string text, std::string_view unit) {
   if (!unit.empty()) text.append(" ").append(unit);
   return text;
@@ -348,26 +354,14 @@ std::string default_text(const ScenarioKey& k, const Scenario& d) {
   if (k.per_material() || k.per_pair()) return "the study's";
   if (k.numeric() && k.type != KeyType::number_or_auto &&
       !k.range.contains(scenario_number(d, k.name)))
-    return "–";                            // no default: to be given when the key is used
-  Scenario& s = const_cast<Scenario&>(d);  // the accessors only read here
-  return std::visit(
-      [&](auto field) -> std::string {
-        using F = decltype(field);
-        if constexpr (std::is_same_v<F, double& (*)(Scenario&)>) {
-          const double v = field(s);
-          return k.type == KeyType::number_or_auto && v == 0 ? "\"auto\"" : number_text(v);
-        } else if constexpr (std::is_same_v<F, int& (*)(Scenario&)> ||
-                             std::is_same_v<F, std::uint64_t& (*)(Scenario&)>) {
-          return std::to_string(field(s));
-        } else if constexpr (std::is_same_v<F, bool& (*)(Scenario&)>) {
-          return field(s) ? "true" : "false";
-        } else if constexpr (std::is_same_v<F, std::string& (*)(Scenario&)>) {
-          return "\"" + field(s) + "\"";
-        } else {
-          return "";
-        }
-      },
-      k.field);
+    return "–";  // no default: to be given when the key is used
+  const KeyValue v = key_value(k, d);
+  if (const double* x = std::get_if<double>(&v))
+    return k.type == KeyType::number_or_auto && *x == 0 ? "\"auto\"" : number_text(*x);
+  if (const int* x = std::get_if<int>(&v)) return std::to_string(*x);
+  if (const auto* x = std::get_if<std::uint64_t>(&v)) return std::to_string(*x);
+  if (const bool* x = std::get_if<bool>(&v)) return *x ? "true" : "false";
+  return "\"" + std::get<std::string>(v) + "\"";
 }
 
 std::string_view leaf_of(std::string_view name) {
@@ -401,6 +395,17 @@ std::string ScenarioKey::allowed() const {
   return "";
 }
 
+KeyValue key_value(const ScenarioKey& k, const Scenario& s) {
+  return std::visit(
+      [&](auto field) -> KeyValue {
+        if constexpr (std::is_member_object_pointer_v<decltype(field)>)
+          throw InputError("key '" + std::string(k.name) + "' needs a material or pair name");
+        else
+          return field(writable(s));
+      },
+      k.field);
+}
+
 const std::vector<ScenarioKey>& scenario_keys() {
   static const std::vector<ScenarioKey> keys = make_keys();
   return keys;
@@ -414,25 +419,17 @@ double scenario_number(const Scenario& s, std::string_view dotted) {
   const Resolved r = resolve(dotted);
   if (!r.key || !r.key->numeric())
     throw InputError("'" + std::string(dotted) + "' is not a numeric scenario key");
-  Scenario& m = const_cast<Scenario&>(s);  // the accessors only read here
   if (r.key->per_material() || r.key->per_pair()) {
-    const double* v = family_value(m, r);
+    const double* v = family_value(writable(s), r);
     if (!v)
       throw InputError("key '" + std::string(dotted) + "' names an undefined " +
                        (r.key->per_material() ? "material" : "pair"));
     return *v;
   }
-  return std::visit(
-      [&](auto field) -> double {
-        using F = decltype(field);
-        if constexpr (std::is_same_v<F, double& (*)(Scenario&)> ||
-                      std::is_same_v<F, int& (*)(Scenario&)> ||
-                      std::is_same_v<F, std::uint64_t& (*)(Scenario&)>)
-          return static_cast<double>(field(m));
-        else
-          return 0.0;  // not numeric: refused above
-      },
-      r.key->field);
+  const KeyValue v = key_value(*r.key, s);
+  if (const double* x = std::get_if<double>(&v)) return *x;
+  if (const int* x = std::get_if<int>(&v)) return *x;
+  return static_cast<double>(std::get<std::uint64_t>(v));
 }
 
 void set_scenario_number(Scenario& s, std::string_view dotted, double value) {
@@ -479,7 +476,6 @@ void check_key_range(const ScenarioKey& k, std::string_view dotted, double v) {
 }
 
 void check_scenario_keys(const Scenario& s) {
-  Scenario& m = const_cast<Scenario&>(s);  // the accessors only read here
   for (const auto& k : scenario_keys()) {
     if (!k.used_by(s)) continue;
     if (const auto* member = std::get_if<double Material::*>(&k.field)) {
@@ -495,7 +491,7 @@ void check_scenario_keys(const Scenario& s) {
       continue;
     }
     if (k.type == KeyType::text && !k.choices.empty()) {
-      const std::string& v = (*std::get<std::string& (*)(Scenario&)>(k.field))(m);
+      const std::string v = std::get<std::string>(key_value(k, s));
       bool ok = false;
       for (const auto& c : k.choices) ok = ok || v == c;
       if (!ok)

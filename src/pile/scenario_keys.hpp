@@ -55,6 +55,10 @@ struct ScenarioKey {
   std::string allowed() const;
 };
 
+// The value a scenario holds for a key that is not per material or per pair ("auto" is 0).
+using KeyValue = std::variant<double, int, std::uint64_t, bool, std::string>;
+KeyValue key_value(const ScenarioKey& k, const Scenario& s);
+
 // Every key, in the order of docs/scenarios.md: top level, [materials.NAME], [pairs.A-B],
 // [contact], [sample], [container], [base], [protocol], [measure], [output].
 const std::vector<ScenarioKey>& scenario_keys();
