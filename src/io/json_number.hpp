@@ -1,0 +1,16 @@
+// A double as a JSON number, or null when it is NaN or infinite (JSON spells neither).
+#pragma once
+
+#include <cmath>
+
+#include <nlohmann/json.hpp>
+
+namespace repose {
+
+// Says "undefined" explicitly rather than rely on the dumper (which writes NaN as null too,
+// but a parser of nlohmann::json values in memory would see a number).
+inline nlohmann::json json_number(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+}
+
+}  // namespace repose
