@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "dem/errors.hpp"
+#include "numerics/line_fit.hpp"
 
 namespace repose {
 namespace {
@@ -81,37 +82,16 @@ void keep_highest(SurfacePoint& p, double h, double r) {
   if (h > p.h) p = {h, r};
 }
 
-struct LineFit {
-  double slope = 0.0, intercept = 0.0;
-  int points = 0;
-  bool ok = false;  // at least two distinct r
-};
-
 // Least-squares h = intercept + slope * r over the points whose h lies in [lo, hi].
 LineFit fit_line_in_band(const std::vector<double>& r, const std::vector<double>& h, double lo,
                          double hi) {
-  LineFit f;
-  double sr = 0, sh = 0;
+  std::vector<double> band_r, band_h;
   for (std::size_t i = 0; i < r.size(); ++i) {
     if (h[i] < lo || h[i] > hi) continue;
-    sr += r[i];
-    sh += h[i];
-    ++f.points;
+    band_r.push_back(r[i]);
+    band_h.push_back(h[i]);
   }
-  if (f.points < 2) return f;
-  const double mr = sr / f.points, mh = sh / f.points;
-  // Centred sums: r is about 0.1 m and the spread a few mm, so raw sums would lose digits.
-  double srr = 0, srh = 0;
-  for (std::size_t i = 0; i < r.size(); ++i) {
-    if (h[i] < lo || h[i] > hi) continue;
-    srr += (r[i] - mr) * (r[i] - mr);
-    srh += (r[i] - mr) * (h[i] - mh);
-  }
-  if (!(srr > 0)) return f;
-  f.slope = srh / srr;
-  f.intercept = mh - f.slope * mr;
-  f.ok = true;
-  return f;
+  return fit_line(band_r, band_h);
 }
 
 DirectionProfile profile_along(const Direction& dir, const PileSample& s, const ProfileOptions& o,
@@ -141,10 +121,10 @@ DirectionProfile profile_along(const Direction& dir, const PileSample& s, const 
 void fit_flank(DirectionProfile& p, const ProfileOptions& o, double H,
                std::vector<std::string>& warnings) {
   const LineFit f = fit_line_in_band(p.r, p.h, o.band_low * H, o.band_high * H);
-  p.bins_used = f.points;
-  p.valid = f.ok && f.points >= o.min_bins;
+  p.bins_used = f.count;
+  p.valid = f.valid && f.count >= o.min_bins;
   if (!p.valid) {
-    warnings.push_back("direction " + p.name + ": " + std::to_string(f.points) +
+    warnings.push_back("direction " + p.name + ": " + std::to_string(f.count) +
                        " bin(s) in the height band " + fmt("%gH..%gH", o.band_low, o.band_high) +
                        ", need " + std::to_string(o.min_bins) + "; left out of the mean");
     p.slope = p.intercept = p.angle_deg = kNaN;
@@ -175,8 +155,8 @@ double cone_fit_angle(const PileSample& s, const ProfileOptions& o, double d, do
     h.push_back(top.h);
   }
   const LineFit f = fit_line_in_band(rho, h, o.band_low * H, o.band_high * H);
-  if (!f.ok || f.points < o.min_bins) {
-    warnings.push_back("cone fit: " + std::to_string(f.points) +
+  if (!f.valid || f.count < o.min_bins) {
+    warnings.push_back("cone fit: " + std::to_string(f.count) +
                        " surface cell(s) in the height band, need " + std::to_string(o.min_bins));
     return kNaN;
   }

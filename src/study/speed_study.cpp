@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "dem/errors.hpp"
+#include "numerics/line_fit.hpp"
 
 namespace repose {
 
@@ -38,19 +39,9 @@ std::vector<std::string> split(const std::string& s, char c) {
 // error; NaN for fewer than 3 points or a single x.
 std::pair<double, double> band_change(const std::vector<double>& x, const std::vector<double>& y,
                                       double x0, double x1) {
-  const std::size_t n = x.size();
-  if (n < 3) return {NAN, NAN};
-  double mx = 0, my = 0;
-  for (std::size_t k = 0; k < n; ++k) mx += x[k] / n, my += y[k] / n;
-  double sxx = 0, sxy = 0;
-  for (std::size_t k = 0; k < n; ++k)
-    sxx += (x[k] - mx) * (x[k] - mx), sxy += (x[k] - mx) * (y[k] - my);
-  if (!(sxx > 0)) return {NAN, NAN};
-  const double b = sxy / sxx, a = my - b * mx;
-  double ss = 0;
-  for (std::size_t k = 0; k < n; ++k) ss += (y[k] - a - b * x[k]) * (y[k] - a - b * x[k]);
-  const double se = std::sqrt(ss / (n - 2) / sxx);
-  return {b * (x1 - x0), se * (x1 - x0)};
+  const LineFit f = fit_line(x, y);
+  if (!f.valid || f.count < 3) return {NAN, NAN};
+  return {f.slope * (x1 - x0), f.slope_se * (x1 - x0)};
 }
 
 }  // namespace
