@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "measure/image/otsu.hpp"
+#include "numerics/line_fit.hpp"
 
 namespace repose {
 namespace {
@@ -44,21 +45,20 @@ std::vector<EdgePoint> strip_edges(const cv::Mat& smooth, int j0, int j1) {
   return points;
 }
 
-BaseLine fit_line(const std::vector<EdgePoint>& p) {
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+// The least-squares line through the edge points; none unless they span two columns (points
+// from both strips always do).
+std::optional<BaseLine> fit_base_line(const std::vector<EdgePoint>& p) {
+  std::vector<double> x, y;
   for (const auto& q : p) {
-    sx += q.x;
-    sy += q.y;
-    sxx += q.x * q.x;
-    sxy += q.x * q.y;
+    x.push_back(q.x);
+    y.push_back(q.y);
   }
-  const double n = static_cast<double>(p.size()), den = n * sxx - sx * sx;
+  const LineFit f = fit_line(x, y);
+  if (!f.valid) return std::nullopt;
   BaseLine l;
-  l.slope = den != 0 ? (n * sxy - sx * sy) / den : 0.0;
-  l.row0 = (sy - l.slope * sx) / n;
-  double ss = 0;
-  for (const auto& q : p) ss += (q.y - l.y_at(q.x)) * (q.y - l.y_at(q.x));
-  l.residual_px = std::sqrt(ss / n);
+  l.slope = f.slope;
+  l.row0 = f.intercept;
+  l.residual_px = f.residual_rms;
   return l;
 }
 
@@ -73,14 +73,15 @@ std::optional<BaseLine> find_plate_line(const cv::Mat& gray) {
   const std::vector<EdgePoint> right = strip_edges(smooth, gray.cols - strip, gray.cols);
   if (left.empty() || right.empty()) return std::nullopt;
   left.insert(left.end(), right.begin(), right.end());
-  BaseLine line = fit_line(left);
+  const std::optional<BaseLine> first = fit_base_line(left);
+  if (!first) return std::nullopt;
   std::vector<EdgePoint> kept;
   for (const auto& q : left)
-    if (std::abs(q.y - line.y_at(q.x)) <= 3.0) kept.push_back(q);
+    if (std::abs(q.y - first->y_at(q.x)) <= 3.0) kept.push_back(q);
   if (kept.size() < 0.8 * left.size()) return std::nullopt;
-  line = fit_line(kept);
-  if (line.residual_px > 1.5) return std::nullopt;
-  line.from_plate = true;
+  std::optional<BaseLine> line = fit_base_line(kept);
+  if (!line || line->residual_px > 1.5) return std::nullopt;
+  line->from_plate = true;
   return line;
 }
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include "numerics/line_fit.hpp"
+
 namespace repose {
 namespace {
 
@@ -11,27 +13,24 @@ constexpr double kDeg = 180.0 / M_PI;
 
 FlankLine fit_flank(const std::vector<double>& x, const std::vector<double>& h, bool left,
                     double apex_x, double lo, double hi) {
-  double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+  std::vector<double> side_x, side_h;
   FlankLine f;
   f.x_min = std::numeric_limits<double>::infinity();
   f.x_max = -f.x_min;
   for (std::size_t i = 0; i < x.size(); ++i) {
     if ((left ? x[i] >= apex_x : x[i] <= apex_x) || h[i] < lo || h[i] > hi) continue;
-    n += 1;
-    sx += x[i];
-    sy += h[i];
-    sxx += x[i] * x[i];
-    sxy += x[i] * h[i];
+    side_x.push_back(x[i]);
+    side_h.push_back(h[i]);
     f.x_min = std::min(f.x_min, x[i]);
     f.x_max = std::max(f.x_max, x[i]);
   }
-  f.points = static_cast<int>(n);
-  const double den = n * sxx - sx * sx;
-  f.valid = n >= 3 && den > 0;
+  const LineFit line = fit_line(side_x, side_h);
+  f.points = line.count;
+  f.valid = line.valid && line.count >= 3;
   f.angle_deg = std::numeric_limits<double>::quiet_NaN();
   if (!f.valid) return f;
-  f.slope = (n * sxy - sx * sy) / den;
-  f.intercept = (sy - f.slope * sx) / n;
+  f.slope = line.slope;
+  f.intercept = line.intercept;
   f.angle_deg = std::atan(std::abs(f.slope)) * kDeg;
   return f;
 }
