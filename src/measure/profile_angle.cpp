@@ -12,6 +12,7 @@
 
 #include "dem/errors.hpp"
 #include "numerics/line_fit.hpp"
+#include "numerics/mean_std.hpp"
 
 namespace repose {
 namespace {
@@ -189,23 +190,22 @@ PileMeasurement measure_pile(const PileSample& s, const ProfileOptions& o) {
 
   // Diagonals are only extra diagnostics unless asked for: the mission's method is four sides.
   const std::size_t averaged = o.diagonals ? m.directions.size() : 4;
-  double sum = 0, toe_sum = 0;
-  int n = 0, toes = 0;
+  std::vector<double> angles;
+  double toe_sum = 0;
+  int toes = 0;
   for (std::size_t k = 0; k < averaged; ++k) {
     const DirectionProfile& p = m.directions[k];
     if (!p.valid) continue;
-    sum += p.angle_deg;
-    ++n;
+    angles.push_back(p.angle_deg);
     if (p.slope < 0) {
       toe_sum += -p.intercept / p.slope;
       ++toes;
     }
   }
-  m.angle_mean = n > 0 ? sum / n : kNaN;
-  double sq = 0;
-  for (std::size_t k = 0; k < averaged; ++k)
-    if (m.directions[k].valid) sq += std::pow(m.directions[k].angle_deg - m.angle_mean, 2);
-  m.angle_std = n > 1 ? std::sqrt(sq / (n - 1)) : kNaN;
+  const MeanStd a = mean_std(angles);
+  const int n = a.count;
+  m.angle_mean = a.mean;
+  m.angle_std = a.std;
   m.base_radius = toes > 0 ? toe_sum / toes : kNaN;
   if (n == 0) m.warnings.push_back("no valid direction: the angle of repose is undefined");
   if (n == 1) m.warnings.push_back("only one valid direction: no standard deviation");

@@ -10,6 +10,7 @@
 
 #include "dem/errors.hpp"
 #include "numerics/line_fit.hpp"
+#include "numerics/mean_std.hpp"
 
 namespace repose {
 
@@ -89,28 +90,19 @@ SpeedStudyResult summarise_speed_runs(std::vector<SpeedRun> runs, const SpeedStu
   for (double v : o.speeds) {
     SpeedMean m;
     m.speed = v;
-    std::vector<double> a;
-    double image_sum = 0;
-    int image_n = 0;
+    std::vector<double> a, image;
     for (const auto& run : r.runs) {
       if (run.speed != v || !run.ok) continue;
       if (std::isfinite(run.angle_mean)) a.push_back(run.angle_mean);
-      if (std::isfinite(run.image_angle_mean)) image_sum += run.image_angle_mean, ++image_n;
+      image.push_back(run.image_angle_mean);  // mean_std leaves the NaN of a run out
     }
-    m.image_angle_mean = image_n > 0 ? image_sum / image_n : NAN;
+    m.image_angle_mean = mean_std(image).mean;
     m.runs = static_cast<int>(a.size());
-    if (a.empty()) {
-      m.angle_mean = m.angle_std = m.angle_min = m.angle_max = NAN;
-    } else {
-      double sum = 0;
-      for (double x : a) sum += x;
-      m.angle_mean = sum / a.size();
-      double ss = 0;
-      for (double x : a) ss += (x - m.angle_mean) * (x - m.angle_mean);
-      m.angle_std = a.size() > 1 ? std::sqrt(ss / (a.size() - 1)) : NAN;
-      m.angle_min = *std::min_element(a.begin(), a.end());
-      m.angle_max = *std::max_element(a.begin(), a.end());
-    }
+    const MeanStd over_seeds = mean_std(a);
+    m.angle_mean = over_seeds.mean;
+    m.angle_std = over_seeds.std;
+    m.angle_min = a.empty() ? NAN : *std::min_element(a.begin(), a.end());
+    m.angle_max = a.empty() ? NAN : *std::max_element(a.begin(), a.end());
     r.speeds.push_back(m);
   }
   double lo = INFINITY, hi = -INFINITY, ilo = INFINITY, ihi = -INFINITY;

@@ -5,31 +5,30 @@
 #include <limits>
 
 #include "dem/errors.hpp"
+#include "numerics/mean_std.hpp"
 
 namespace repose {
 namespace {
 
+// The mean of the finite values added; its sum and count are kept so that the two flanks can
+// be pooled (left sum + right sum, not a mean of means).
 struct Mean {
-  double sum = 0, sq = 0;
+  double sum = 0;
   int n = 0;
   void add(double v) {
     if (!std::isfinite(v)) return;
     sum += v;
-    sq += v * v;
     ++n;
   }
   double mean() const { return n > 0 ? sum / n : std::numeric_limits<double>::quiet_NaN(); }
-  double std() const {
-    if (n < 2) return std::numeric_limits<double>::quiet_NaN();
-    return std::sqrt(std::max(0.0, (sq - sum * sum / n) / (n - 1)));
-  }
 };
 
 }  // namespace
 
 ImageSummary summarize_views(const std::vector<PileImageMeasurement>& views) {
   if (views.empty()) throw InputError("image summary: no views");
-  Mean ll, lr, gl, gr, head;
+  Mean ll, lr, gl, gr;
+  std::vector<double> head;  // each view's mean of its two flank lines
   Mean a, b, c, d, rms;
   double va = 0, vb = 0, vc = 0, vd = 0;
   for (const auto& m : views) {
@@ -37,7 +36,7 @@ ImageSummary summarize_views(const std::vector<PileImageMeasurement>& views) {
     lr.add(m.line.angles.right);
     gl.add(m.gaussian.left);
     gr.add(m.gaussian.right);
-    head.add(m.line.angles.mean);
+    head.push_back(m.line.angles.mean);
     a.add(m.bell.a);
     b.add(m.bell.b);
     c.add(m.bell.c);
@@ -59,7 +58,7 @@ ImageSummary summarize_views(const std::vector<PileImageMeasurement>& views) {
   s.line = both(ll, lr);
   s.gaussian = both(gl, gr);
   s.headline = s.line;
-  s.std_deg = head.std();
+  s.std_deg = mean_std(head).std;  // over the views with a line angle
   const double n = s.views;
   s.bell.a = a.mean();
   s.bell.b = b.mean();
