@@ -14,6 +14,7 @@
 #include "dem/errors.hpp"
 #include "io/atomic_file.hpp"
 #include "io/gnuplot_plot.hpp"
+#include "io/json_number.hpp"
 #include "io/number_text.hpp"
 #include "io/result_files.hpp"
 #include "io/scenario_toml.hpp"
@@ -151,31 +152,23 @@ void run_speed_study_command(const SpeedStudyArgs& a) {
   j["scenario"] = scenario_to_json(base);
   j["seeds"] = o.seeds;
   j["band"] = {o.band_low, o.band_high};
-  j["spread"] = std::isfinite(r.spread) ? nlohmann::json(r.spread) : nlohmann::json(nullptr);
-  j["image_spread"] =
-      std::isfinite(r.image_spread) ? nlohmann::json(r.image_spread) : nlohmann::json(nullptr);
+  j["spread"] = json_number(r.spread);
+  j["image_spread"] = json_number(r.image_spread);
   j["speeds_in_band"] = r.speeds_in_band;
-  auto num = [](double v) {
-    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
-  };
-  j["trend"] = {{"change", num(r.trend)}, {"standard_error", num(r.trend_se)}};
-  j["image_trend"] = {{"change", num(r.image_trend)}, {"standard_error", num(r.image_trend_se)}};
+  j["trend"] = {{"change", json_number(r.trend)}, {"standard_error", json_number(r.trend_se)}};
+  j["image_trend"] = {{"change", json_number(r.image_trend)},
+                      {"standard_error", json_number(r.image_trend_se)}};
   for (const auto& m : r.speeds)
-    j["speeds"].push_back(
-        {{"speed", m.speed},
-         {"runs", m.runs},
-         {"angle_mean",
-          std::isfinite(m.angle_mean) ? nlohmann::json(m.angle_mean) : nlohmann::json(nullptr)},
-         {"angle_std",
-          std::isfinite(m.angle_std) ? nlohmann::json(m.angle_std) : nlohmann::json(nullptr)},
-         {"image_angle_mean", std::isfinite(m.image_angle_mean) ? nlohmann::json(m.image_angle_mean)
-                                                                : nlohmann::json(nullptr)}});
+    j["speeds"].push_back({{"speed", m.speed},
+                           {"runs", m.runs},
+                           {"angle_mean", json_number(m.angle_mean)},
+                           {"angle_std", json_number(m.angle_std)},
+                           {"image_angle_mean", json_number(m.image_angle_mean)}});
   for (const auto& run : r.runs) {
     nlohmann::json row = {{"speed", run.speed}, {"seed", run.seed}, {"ok", run.ok}};
     if (run.ok) {
-      row["angle_mean"] = run.angle_mean;
-      row["angle_std"] =
-          std::isfinite(run.angle_std) ? nlohmann::json(run.angle_std) : nlohmann::json(nullptr);
+      row["angle_mean"] = json_number(run.angle_mean);
+      row["angle_std"] = json_number(run.angle_std);
       row["wall_seconds"] = run.wall_seconds;
       row["warnings"] = run.warnings;
       row["folder"] = "runs/" + run_folder(run);

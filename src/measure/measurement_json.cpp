@@ -1,31 +1,23 @@
 // JSON and CSV forms of a PileMeasurement.
 #include "measure/measurement_json.hpp"
 
-#include <cmath>
 #include <cstdio>
 
+#include "io/json_number.hpp"
+
 namespace repose {
-namespace {
-
-// NaN has no JSON spelling; say "undefined" explicitly rather than rely on the dumper.
-nlohmann::json number_or_null(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
-}
-
-}  // namespace
 
 nlohmann::json measurement_to_json(const PileMeasurement& m, const ProfileOptions& o) {
   nlohmann::json directions = nlohmann::json::object();
   for (const auto& p : m.directions)
-    directions[p.name] = p.valid ? number_or_null(p.angle_deg) : nlohmann::json(nullptr);
+    directions[p.name] = p.valid ? json_number(p.angle_deg) : nlohmann::json(nullptr);
   return {
       {"angle",
-       {{"mean", number_or_null(m.angle_mean)},
-        {"std", number_or_null(m.angle_std)},
+       {{"mean", json_number(m.angle_mean)},
+        {"std", json_number(m.angle_std)},
         {"directions", directions},
-        {"cone_fit", number_or_null(m.cone_angle_deg)}}},
-      {"pile",
-       {{"height", number_or_null(m.height)}, {"base_radius", number_or_null(m.base_radius)}}},
+        {"cone_fit", json_number(m.cone_angle_deg)}}},
+      {"pile", {{"height", json_number(m.height)}, {"base_radius", json_number(m.base_radius)}}},
       {"method",
        {{"axis_x", o.axis_x},
         {"axis_y", o.axis_y},
@@ -36,7 +28,7 @@ nlohmann::json measurement_to_json(const PileMeasurement& m, const ProfileOption
         {"band_high", o.band_high},
         {"diagonals", o.diagonals},
         {"min_bins", o.min_bins},
-        {"mean_diameter", number_or_null(m.mean_diameter)}}},
+        {"mean_diameter", json_number(m.mean_diameter)}}},
       {"warnings", m.warnings},
   };
 }

@@ -1,16 +1,11 @@
 // JSON and CSV of image measurements (see photo_json.hpp).
 #include "measure/image/photo_json.hpp"
 
-#include <cmath>
-
+#include "io/json_number.hpp"
 #include "io/number_text.hpp"
 
 namespace repose {
 namespace {
-
-nlohmann::json num(double v) {
-  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
-}
 
 const char* kWhy =
     "line: straight lines over the height band, the flank slope that the profile method and a "
@@ -19,9 +14,9 @@ const char* kWhy =
 
 nlohmann::json angle_block(const FlankAngles& headline, const FlankAngles& line,
                            const FlankAngles& gaussian) {
-  return {{"left", num(headline.left)},
-          {"right", num(headline.right)},
-          {"mean", num(headline.mean)},
+  return {{"left", json_number(headline.left)},
+          {"right", json_number(headline.right)},
+          {"mean", json_number(headline.mean)},
           {"method", kHeadlineMethod},
           {"why", kWhy},
           {"line", angles_to_json(line)},
@@ -31,38 +26,40 @@ nlohmann::json angle_block(const FlankAngles& headline, const FlankAngles& line,
 }  // namespace
 
 nlohmann::json angles_to_json(const FlankAngles& a) {
-  return {{"left", num(a.left)}, {"right", num(a.right)}, {"mean", num(a.mean)}};
+  return {{"left", json_number(a.left)},
+          {"right", json_number(a.right)},
+          {"mean", json_number(a.mean)}};
 }
 
 nlohmann::json bell_to_json(const BellFit& f) {
-  return {{"a", num(f.a)},           {"b", num(f.b)},
-          {"c", num(f.c)},           {"d", num(f.d)},
-          {"se_a", num(f.se_a)},     {"se_b", num(f.se_b)},
-          {"se_c", num(f.se_c)},     {"se_d", num(f.se_d)},
-          {"rms", num(f.rms)},       {"with_offset", f.with_offset},
-          {"converged", f.converged}};
+  return {
+      {"a", json_number(f.a)},        {"b", json_number(f.b)},       {"c", json_number(f.c)},
+      {"d", json_number(f.d)},        {"se_a", json_number(f.se_a)}, {"se_b", json_number(f.se_b)},
+      {"se_c", json_number(f.se_c)},  {"se_d", json_number(f.se_d)}, {"rms", json_number(f.rms)},
+      {"with_offset", f.with_offset}, {"converged", f.converged}};
 }
 
 nlohmann::json view_to_json(const PileImageMeasurement& m, const std::string& file) {
-  return {{"file", file},
-          {"angle", angle_block(m.line.angles, m.line.angles, m.gaussian)},
-          {"gaussian", bell_to_json(m.bell)},
-          {"line_fit",
-           {{"band_low", m.band_low},
-            {"band_high", m.band_high},
-            {"left", {{"slope", num(m.line.left.slope)}, {"points", m.line.left.points}}},
-            {"right", {{"slope", num(m.line.right.slope)}, {"points", m.line.right.points}}}}},
-          {"mm_per_px", m.mm_per_px},
-          {"image", {{"width", m.width}, {"height", m.height}}},
-          {"base_row", m.base_row},
-          {"base_origin", m.base_origin},
-          {"tilt_deg", m.tilt_deg},
-          {"threshold", m.threshold},
-          {"pile", m.pile_dark ? "dark" : "light"},
-          {"pile_height_mm", m.pile_height_mm},
-          {"pile_width_mm", m.pile_width_mm},
-          {"outline_points", m.contour.size()},
-          {"warnings", m.warnings}};
+  return {
+      {"file", file},
+      {"angle", angle_block(m.line.angles, m.line.angles, m.gaussian)},
+      {"gaussian", bell_to_json(m.bell)},
+      {"line_fit",
+       {{"band_low", m.band_low},
+        {"band_high", m.band_high},
+        {"left", {{"slope", json_number(m.line.left.slope)}, {"points", m.line.left.points}}},
+        {"right", {{"slope", json_number(m.line.right.slope)}, {"points", m.line.right.points}}}}},
+      {"mm_per_px", m.mm_per_px},
+      {"image", {{"width", m.width}, {"height", m.height}}},
+      {"base_row", m.base_row},
+      {"base_origin", m.base_origin},
+      {"tilt_deg", m.tilt_deg},
+      {"threshold", m.threshold},
+      {"pile", m.pile_dark ? "dark" : "light"},
+      {"pile_height_mm", m.pile_height_mm},
+      {"pile_width_mm", m.pile_width_mm},
+      {"outline_points", m.contour.size()},
+      {"warnings", m.warnings}};
 }
 
 nlohmann::json photo_to_json(const std::vector<PileImageMeasurement>& views,
@@ -71,7 +68,7 @@ nlohmann::json photo_to_json(const std::vector<PileImageMeasurement>& views,
   nlohmann::json j = view_to_json(views.front(), files.front());
   j.erase("file");
   j["angle"] = angle_block(s.headline, s.line, s.gaussian);
-  j["angle"]["std"] = num(s.std_deg);
+  j["angle"]["std"] = json_number(s.std_deg);
   j["gaussian"] = bell_to_json(s.bell);
   j["length_unit"] = "mm";
   j["views"] = nlohmann::json::array();

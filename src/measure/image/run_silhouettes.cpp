@@ -1,8 +1,7 @@
 // Four silhouettes of a pile, measured (see run_silhouettes.hpp).
 #include "measure/image/run_silhouettes.hpp"
 
-#include <cmath>
-
+#include "io/json_number.hpp"
 #include "measure/image/photo_json.hpp"
 
 namespace repose {
@@ -49,16 +48,15 @@ ImageSummary summarize_silhouettes(const std::vector<SilhouetteView>& views) {
 }
 
 nlohmann::json silhouettes_to_json(const std::vector<SilhouetteView>& views) {
-  auto num = [](double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); };
   const ImageSummary s = summarize_silhouettes(views);
   nlohmann::json directions = nlohmann::json::object(), bells = nlohmann::json::object();
   std::vector<std::string> warnings;
   for (const auto& v : views) {
     const PileImageMeasurement& m = v.measurement;
     directions[v.silhouette.view] = {
-        {"left", num(m.line.angles.left)},     {"right", num(m.line.angles.right)},
-        {"mean", num(m.line.angles.mean)},     {"left_dir", v.silhouette.left_dir},
-        {"right_dir", v.silhouette.right_dir}, {"gaussian_angle", num(m.gaussian.mean)},
+        {"left", json_number(m.line.angles.left)}, {"right", json_number(m.line.angles.right)},
+        {"mean", json_number(m.line.angles.mean)}, {"left_dir", v.silhouette.left_dir},
+        {"right_dir", v.silhouette.right_dir},     {"gaussian_angle", json_number(m.gaussian.mean)},
         {"pile_height_mm", m.pile_height_mm}};
     BellFit b = m.bell;
     b.b -= v.silhouette.origin_px * v.silhouette.mm_per_px;  // from the axis, not the edge
@@ -66,10 +64,10 @@ nlohmann::json silhouettes_to_json(const std::vector<SilhouetteView>& views) {
     warnings.insert(warnings.end(), m.warnings.begin(), m.warnings.end());
   }
   return {{"angle",
-           {{"left", num(s.headline.left)},
-            {"right", num(s.headline.right)},
-            {"mean", num(s.headline.mean)},
-            {"std", num(s.std_deg)},
+           {{"left", json_number(s.headline.left)},
+            {"right", json_number(s.headline.right)},
+            {"mean", json_number(s.headline.mean)},
+            {"std", json_number(s.std_deg)},
             {"method", kHeadlineMethod},
             {"line", angles_to_json(s.line)},
             {"gaussian", angles_to_json(s.gaussian)}}},
