@@ -11,6 +11,8 @@
 #include <utility>
 
 #include "dem/errors.hpp"
+#include "numerics/line_fit.hpp"
+#include "numerics/mean_std.hpp"
 
 namespace repose {
 namespace {
@@ -81,37 +83,16 @@ void keep_highest(SurfacePoint& p, double h, double r) {
   if (h > p.h) p = {h, r};
 }
 
-struct LineFit {
-  double slope = 0.0, intercept = 0.0;
-  int points = 0;
-  bool ok = false;  // at least two distinct r
-};
-
 // Least-squares h = intercept + slope * r over the points whose h lies in [lo, hi].
 LineFit fit_line_in_band(const std::vector<double>& r, const std::vector<double>& h, double lo,
                          double hi) {
-  LineFit f;
-  double sr = 0, sh = 0;
+  std::vector<double> band_r, band_h;
   for (std::size_t i = 0; i < r.size(); ++i) {
     if (h[i] < lo || h[i] > hi) continue;
-    sr += r[i];
-    sh += h[i];
-    ++f.points;
+    band_r.push_back(r[i]);
+    band_h.push_back(h[i]);
   }
-  if (f.points < 2) return f;
-  const double mr = sr / f.points, mh = sh / f.points;
-  // Centred sums: r is about 0.1 m and the spread a few mm, so raw sums would lose digits.
-  double srr = 0, srh = 0;
-  for (std::size_t i = 0; i < r.size(); ++i) {
-    if (h[i] < lo || h[i] > hi) continue;
-    srr += (r[i] - mr) * (r[i] - mr);
-    srh += (r[i] - mr) * (h[i] - mh);
-  }
-  if (!(srr > 0)) return f;
-  f.slope = srh / srr;
-  f.intercept = mh - f.slope * mr;
-  f.ok = true;
-  return f;
+  return fit_line(band_r, band_h);
 }
 
 DirectionProfile profile_along(const Direction& dir, const PileSample& s, const ProfileOptions& o,
@@ -141,10 +122,10 @@ DirectionProfile profile_along(const Direction& dir, const PileSample& s, const 
 void fit_flank(DirectionProfile& p, const ProfileOptions& o, double H,
                std::vector<std::string>& warnings) {
   const LineFit f = fit_line_in_band(p.r, p.h, o.band_low * H, o.band_high * H);
-  p.bins_used = f.points;
-  p.valid = f.ok && f.points >= o.min_bins;
+  p.bins_used = f.count;
+  p.valid = f.valid && f.count >= o.min_bins;
   if (!p.valid) {
-    warnings.push_back("direction " + p.name + ": " + std::to_string(f.points) +
+    warnings.push_back("direction " + p.name + ": " + std::to_string(f.count) +
                        " bin(s) in the height band " + fmt("%gH..%gH", o.band_low, o.band_high) +
                        ", need " + std::to_string(o.min_bins) + "; left out of the mean");
     p.slope = p.intercept = p.angle_deg = kNaN;
@@ -175,8 +156,8 @@ double cone_fit_angle(const PileSample& s, const ProfileOptions& o, double d, do
     h.push_back(top.h);
   }
   const LineFit f = fit_line_in_band(rho, h, o.band_low * H, o.band_high * H);
-  if (!f.ok || f.points < o.min_bins) {
-    warnings.push_back("cone fit: " + std::to_string(f.points) +
+  if (!f.valid || f.count < o.min_bins) {
+    warnings.push_back("cone fit: " + std::to_string(f.count) +
                        " surface cell(s) in the height band, need " + std::to_string(o.min_bins));
     return kNaN;
   }
@@ -209,23 +190,22 @@ PileMeasurement measure_pile(const PileSample& s, const ProfileOptions& o) {
 
   // Diagonals are only extra diagnostics unless asked for: the study's method is four sides.
   const std::size_t averaged = o.diagonals ? m.directions.size() : 4;
-  double sum = 0, toe_sum = 0;
-  int n = 0, toes = 0;
+  std::vector<double> angles;
+  double toe_sum = 0;
+  int toes = 0;
   for (std::size_t k = 0; k < averaged; ++k) {
     const DirectionProfile& p = m.directions[k];
     if (!p.valid) continue;
-    sum += p.angle_deg;
-    ++n;
+    angles.push_back(p.angle_deg);
     if (p.slope < 0) {
       toe_sum += -p.intercept / p.slope;
       ++toes;
     }
   }
-  m.angle_mean = n > 0 ? sum / n : kNaN;
-  double sq = 0;
-  for (std::size_t k = 0; k < averaged; ++k)
-    if (m.directions[k].valid) sq += std::pow(m.directions[k].angle_deg - m.angle_mean, 2);
-  m.angle_std = n > 1 ? std::sqrt(sq / (n - 1)) : kNaN;
+  const MeanStd a = mean_std(angles);
+  const int n = a.count;
+  m.angle_mean = a.mean;
+  m.angle_std = a.std;
   m.base_radius = toes > 0 ? toe_sum / toes : kNaN;
   if (n == 0) m.warnings.push_back("no valid direction: the angle of repose is undefined");
   if (n == 1) m.warnings.push_back("only one valid direction: no standard deviation");
