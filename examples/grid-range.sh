@@ -2,7 +2,7 @@
 # Can the study's friction grid reach the lab angles? For each of the seven groups, runs the
 # preset at the two corners of the grid of the varied pair (mu_s 0.1 / mu_r 0.05 and
 # mu_s 0.6 / mu_r 0.55; the angle grows with both, so the corners bound what the grid gives)
-# and prints the range beside the lab angle (lab angles: docs/study.md). Criterion 3 of the
+# and prints the range beside the lab angle (lab angles: `repose study-data`, docs/study.md). Criterion 3 of the
 # container choice in docs/geometry.md.
 #
 # usage: examples/grid-range.sh [OUT_DIR] [--set key=value]...   (two runs at a time)
@@ -12,11 +12,14 @@ out=${1:-runs/grid-range-$(date +%Y%m%d-%H%M%S)}
 shift $(( $# > 0 ? 1 : 0 )) || true
 repose=${REPOSE:-build/repose}
 mkdir -p "$out"
-declare -A pair=([P-P]=pellet-pellet [S-S]=sinter-sinter [C-C]=coke-coke [P-C]=pellet-coke
-                 [P-Steel]=pellet-steel [S-Steel]=sinter-steel [C-Steel]=coke-steel)
-declare -A lab=([P-P]=24.73 [S-S]=24.96 [C-C]=27.40 [P-C]=24.91 [P-Steel]=17.68
-                [S-Steel]=23.72 [C-Steel]=27.22)
+# The groups, their varied pairs and lab angles, from the program's study data.
+study=$("$repose" study-data --json)
+declare -A pair lab
 groups=(P-P S-S C-C P-C P-Steel S-Steel C-Steel)
+for g in "${groups[@]}"; do
+  pair[$g]=$(jq -r --arg g "$g" '.groups[$g].varied_pair' <<< "$study")
+  lab[$g]=$(jq -r --arg g "$g" '.groups[$g].lab_angle' <<< "$study")
+done
 jobs=()
 for g in "${groups[@]}"; do
   for corner in low high; do
