@@ -91,6 +91,10 @@ if(BUILD_TESTING)
   add_test(NAME cli_speed_study
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/speed_study.sh $<TARGET_FILE:repose>)
   set_tests_properties(cli_speed_study PROPERTIES LABELS cli)
+  # Replicates: seeds, layout, statistics, bit-identity with single runs, bad input.
+  add_test(NAME cli_replicates
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/replicates.sh $<TARGET_FILE:repose>)
+  set_tests_properties(cli_replicates PROPERTIES LABELS cli)
   add_test(NAME cli_run_and_measure
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/run_and_measure.sh $<TARGET_FILE:repose>)
   # Output folders: never delete a user's NAME.partial; --out DIR/, ., .. and "" handled up front.

@@ -1,6 +1,7 @@
 // `repose run <preset|file.toml> [--set k=v]... [--out DIR] [--threads N] [--quiet]`:
-// one lifting-cylinder test, end to end. Files are written into a staging folder that is
-// renamed to DIR at the end (StagedFolder), so a failed run never leaves a half-written result.
+// one lifting-cylinder test, end to end; with `--replicates N [--jobs J]` the same test with N
+// seeds (cli/run_replicates.cpp). Files are written into a staging folder that is renamed to
+// DIR at the end (StagedFolder), so a failed run never leaves a half-written result.
 #include <unistd.h>
 
 #include <chrono>
@@ -8,30 +9,18 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
-#include <optional>
-#include <thread>
 
 #include "cli/commands.hpp"
+#include "cli/run_args.hpp"
 #include "cli/staged_folder.hpp"
 #include "dem/errors.hpp"
-#include "io/atomic_file.hpp"
-#include "io/result_files.hpp"
-#include "io/run_image_files.hpp"
+#include "io/run_folder.hpp"
 #include "io/scenario_toml.hpp"
 #include "io/vtk_writer.hpp"
-#include "measure/measurement_json.hpp"
 #include "pile/protocol.hpp"
 
 namespace repose::cli {
 namespace {
-
-struct RunArgs {
-  std::string scenario;
-  std::vector<std::string> overrides;
-  std::optional<std::string> out;  // unset: the default; --out "" is refused, not the default
-  int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  bool quiet = false;
-};
 
 void print_progress(const ProgressInfo& p, bool tty) {
   std::printf(
@@ -72,13 +61,8 @@ void run(const RunArgs& a) {
     throw;  // the staging folder goes with `folder`
   }
   if (tty) std::printf("\n");
-  nlohmann::json result = result_to_json(r, a.threads);
   std::vector<std::string> image_warnings;
-  result["image"] = write_run_images(r, staging, image_warnings);  // the silhouettes
-  for (const auto& w : image_warnings) result["warnings"].push_back(w);
-  write_file_atomically(staging + "/result.json", result.dump(2) + "\n");
-  write_file_atomically(staging + "/profile.csv", profile_csv(r.measurement));
-  write_file_atomically(staging + "/final.csv", final_csv(r));
+  const nlohmann::json result = write_run_folder(r, a.threads, staging, image_warnings);
   folder.commit();
 
   const PileMeasurement& m = r.measurement;
@@ -114,9 +98,28 @@ void register_run(CLI::App& app) {
   c->add_option("--set", a->overrides, "override a scenario key, e.g. pairs.pellet-steel.mu_s=0.45")
       ->allow_extra_args(false);  // one key=value per --set; the scenario may follow
   c->add_option("--out", a->out, "output folder (default runs/<name>-<timestamp>)");
-  c->add_option("--threads", a->threads, "OpenMP threads")->capture_default_str();
+  CLI::Option* threads =
+      c->add_option("--threads", a->threads, "OpenMP threads of one run")->capture_default_str();
+  c->add_option("--replicates", a->replicates,
+                "run seeds seed ... seed+N-1 (one thread each) into one folder, with the mean, "
+                "standard error and 95 % interval of the angle")
+      ->capture_default_str();
+  c->add_option("--jobs", a->jobs, "replicates at a time (default: one per core)");
   c->add_flag("--quiet", a->quiet, "no progress display");
-  c->callback([a]() { run(*a); });
+  c->footer(
+      "With --replicates N > 1: each replicate's files under DIR/replicates/<seed>/, and "
+      "DIR/result.json with the statistics. Exit code 0 when every replicate succeeded, or "
+      "when only some failed (a warning names how many); 3 when all failed (nothing is "
+      "written); 2 for bad input.\n");
+  c->callback([a, threads]() {
+    a->threads_given = threads->count() > 0;
+    if (a->replicates != 1)
+      run_replicates_command(*a);
+    else if (a->jobs)
+      throw InputError("--jobs sets how many replicates run at a time: give --replicates N > 1");
+    else
+      run(*a);
+  });
 }
 
 }  // namespace repose::cli

@@ -186,14 +186,24 @@ void run_speed_study_command(const SpeedStudyArgs& a) {
   for (const auto& m : r.speeds)
     std::printf("  %10.3f  %4d  %10.2f  %14.2f  %6.2f  %6.2f  %8.2f\n", m.speed, m.runs,
                 m.angle_mean, m.angle_std, m.angle_min, m.angle_max, m.image_angle_mean);
-  std::printf(
-      "spread (max - min of the means, %.2f-%.2f m/s, %d speeds): %.2f deg (silhouettes %.2f "
-      "deg)\n",
-      o.band_low, o.band_high, r.speeds_in_band, r.spread, r.image_spread);
-  std::printf(
-      "trend (least-squares line through the runs, change over %.2f-%.2f m/s): %+.2f +- %.2f "
-      "deg (silhouettes %+.2f +- %.2f deg)\n",
-      o.band_low, o.band_high, r.trend, r.trend_se, r.image_trend, r.image_trend_se);
+  if (std::isfinite(r.spread))
+    std::printf(
+        "spread (max - min of the means, %.2f-%.2f m/s, %d speeds): %.2f deg (silhouettes %.2f "
+        "deg)\n",
+        o.band_low, o.band_high, r.speeds_in_band, r.spread, r.image_spread);
+  else
+    std::printf("spread: none, it needs two speeds in %.2f-%.2f m/s (%d given there)\n", o.band_low,
+                o.band_high, r.speeds_in_band);
+  if (std::isfinite(r.trend))
+    std::printf(
+        "trend (least-squares line through the runs, change over %.2f-%.2f m/s): %+.2f +- %.2f "
+        "deg (silhouettes %+.2f +- %.2f deg)\n",
+        o.band_low, o.band_high, r.trend, r.trend_se, r.image_trend, r.image_trend_se);
+  else
+    std::printf(
+        "trend: none, it needs three runs at two speeds or more in %.2f-%.2f m/s (null in "
+        "study.json)\n",
+        o.band_low, o.band_high);
   int failed = 0;
   for (const auto& run : r.runs) failed += !run.ok;
   if (failed) std::printf("warning: %d runs failed (see study.json)\n", failed);

@@ -66,8 +66,9 @@ class StagedFolder {
     namespace fs = std::filesystem;
     const fs::path parent = fs::path(out_).parent_path();
     create_parents(parent.empty() ? fs::path(".") : parent);
-    staging_ =
-        make_unique_folder(parent / ("." + fs::path(out_).filename().string() + ".partial-"));
+    std::string hidden = ".";  // appended piece by piece: GCC 12 misreads "." + name (-Wrestrict)
+    hidden.append(fs::path(out_).filename().string()).append(".partial-");
+    staging_ = make_unique_folder(parent / hidden);
   }
   StagedFolder(const StagedFolder&) = delete;
   StagedFolder& operator=(const StagedFolder&) = delete;

@@ -3,7 +3,7 @@
 # study (2 speeds x 2 seeds, 120 pellets) writes speed.csv with its stable columns, the
 # per-speed means, study.json with the spread, the plot with its script and every run's files;
 # a scenario name with a quote is printed in the plot's title, never run by gnuplot; a study
-# whose every run fails exits 3 and leaves nothing.
+# whose every run fails exits 3 and leaves nothing; one speed has no trend and no spread.
 set -euo pipefail
 repose=$1
 dir=$(mktemp -d)
@@ -60,4 +60,15 @@ grep -q '"spread"' "$dir/study/study.json" || { echo "study.json lacks spread"; 
 grep -q "spread" "$dir/log" || { echo "no spread printed"; cat "$dir/log"; exit 1; }
 grep -qF "set title 'P+S_test.1: angle against lift speed' noenhanced" "$dir/study/speed.gp" ||
   { echo "speed.gp title:"; grep title "$dir/study/speed.gp"; exit 1; }
+# One speed: no trend and no spread, said in words and null in study.json (never a number
+# like "+9.60 +- 4.6e15").
+"$repose" speed-study P-Steel --speeds 0.4:0.4:0.1 --seeds 2 --jobs 2 \
+  --set sample.count=120 --set container.inner_diameter=0.08 --set container.height=0.12 \
+  --set protocol.rest_detection=false --set protocol.settle_time=0.2 \
+  --set protocol.lift_distance=0.08 --set protocol.final_time=0.25 --set output.vtk=false \
+  --out "$dir/one" > "$dir/log"
+grep -q "trend: none, it needs three runs at two speeds" "$dir/log" || { cat "$dir/log"; exit 1; }
+grep -q "spread: none, it needs two speeds" "$dir/log" || { cat "$dir/log"; exit 1; }
+[ "$(jq -c '[.trend.change, .trend.standard_error, .spread, .image_trend.change]' "$dir/one/study.json")" = \
+  "[null,null,null,null]" ] || { echo "one speed: $(jq -c '.trend, .spread' "$dir/one/study.json")"; exit 1; }
 echo "speed-study ok"

@@ -1,0 +1,20 @@
+// The files of one finished run in its folder: result.json (with the silhouettes' `image`
+// object), profile.csv, final.csv and the silhouette pictures. `repose run` writes them for a
+// single run and for each replicate.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "pile/protocol.hpp"
+
+namespace repose {
+
+// Writes the files into `dir` (which exists) and returns the result.json it wrote; the image
+// pipeline's warnings are added to `image_warnings` (and to result.json's warnings).
+nlohmann::json write_run_folder(const PileResult& r, int threads, const std::string& dir,
+                                std::vector<std::string>& image_warnings);
+
+}  // namespace repose
