@@ -24,7 +24,8 @@ void register_demo(CLI::App& app) {
       ->capture_default_str();
   c->add_option("--mu-s", o->mu_s, "pellet-pellet static friction")->capture_default_str();
   c->add_option("--mu-r", o->mu_r, "pellet-pellet rolling friction")->capture_default_str();
-  c->add_option("--rolling", o->rolling, "rolling model: epsd, epsd2, cdt, none")
+  c->add_option("--rolling", o->rolling,
+                "rolling model: epsd, epsd2, cdt, edem_rvd, edem_standard, none")
       ->capture_default_str();
   c->add_option("--time-step", o->time_step, "time step (s); 0 = automatic")
       ->check(finite_in(0.0, 1.0))

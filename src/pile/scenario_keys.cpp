@@ -171,7 +171,9 @@ std::vector<ScenarioKey> make_keys() {
              "mindlin: the no-slip spring with its Coulomb cap; none: frictionless"),
       choice("contact.rolling", rolling_model_names(), &in<&S::contact, &C::rolling>,
              "epsd: elastic-plastic spring-dashpot; epsd2: LIGGGHTS' epsd2 (k_r = k_t R*^2, no "
-             "dashpot); cdt: constant torque; none"),
+             "dashpot); cdt: constant torque against the relative spin; edem_rvd: EDEM's RVD, "
+             "constant torque against the summed spins; edem_standard: EDEM's standard, each "
+             "body braked against its own spin; none"),
       flag("contact.limit_normal_force", &in<&S::contact, &C::limit_normal_force>,
            "clip the total normal force at 0 (no viscous attraction)"),
       number("contact.rolling_viscosity", "", non_negative_range(10),

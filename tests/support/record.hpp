@@ -22,6 +22,17 @@ inline void record(const std::string& test, const std::string& quantity, double 
   }
 }
 
+// A figure checked against an upper bound: the expected column reads "<= bound".
+inline void record_bound(const std::string& test, const std::string& quantity, double bound,
+                         double measured) {
+  const char* path = std::getenv("REPOSE_VERIFICATION_TABLE");
+  if (path == nullptr || *path == '\0') return;
+  if (FILE* f = std::fopen(path, "a")) {
+    std::fprintf(f, "%s\t%s\t<= %.6g\t%.6g\t-\n", test.c_str(), quantity.c_str(), bound, measured);
+    std::fclose(f);
+  }
+}
+
 }  // namespace repose::testing
 
 #include <gtest/gtest.h>
@@ -33,6 +44,14 @@ inline void expect_near_recorded(const std::string& test, const std::string& qua
                                  double expected, double measured, double tolerance) {
   record(test, quantity, expected, measured);
   EXPECT_NEAR(measured, expected, tolerance) << test << ": " << quantity;
+}
+
+// EXPECT_LE (and not NaN) that also records the figure as a bound.
+inline void expect_at_most_recorded(const std::string& test, const std::string& quantity,
+                                    double bound, double measured) {
+  record_bound(test, quantity, bound, measured);
+  EXPECT_LE(measured, bound) << test << ": " << quantity;
+  EXPECT_FALSE(std::isnan(measured)) << test << ": " << quantity;
 }
 
 }  // namespace repose::testing

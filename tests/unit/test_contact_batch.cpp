@@ -127,8 +127,9 @@ std::vector<ContactOptions> option_sets(RollingModel rolling) {
   return sets;
 }
 
-const RollingModel kModels[] = {RollingModel::none, RollingModel::cdt, RollingModel::epsd,
-                                RollingModel::epsd2};
+const RollingModel kModels[] = {RollingModel::none,     RollingModel::cdt,
+                                RollingModel::epsd,     RollingModel::epsd2,
+                                RollingModel::edem_rvd, RollingModel::edem_standard};
 // On an AVX-512 machine `widest` is eight lanes; `four` is the AVX2 or baseline clone.
 const SimdWidth kWidths[] = {SimdWidth::widest, SimdWidth::four};
 

@@ -1,6 +1,6 @@
 // Verification of friction and rolling resistance on a plane (physics.md Tests 6-9):
 // rolling without slip or sliding down an incline, and the deceleration and holding
-// angle set by rolling friction (cdt and epsd).
+// angle set by rolling friction (cdt, epsd, EDEM's RVD and standard models).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -14,6 +14,7 @@
 namespace repose {
 namespace {
 
+using testing::expect_at_most_recorded;
 using testing::expect_near_recorded;
 
 constexpr double kG = 9.81, kR = 0.005, kDeg = M_PI / 180.0;
@@ -82,7 +83,8 @@ TEST(Incline, SlidesAndSpinsUpAboveTheRollingLimit) {
 // physics.md Test 8: a sphere rolling on a flat plane is braked at (5/7) mu_r g.
 TEST(RollingResistance, DeceleratesAtFiveSeventhsMuRGOnAFlatPlane) {
   const double v0 = 0.5, mu_r = 0.1;
-  for (RollingModel model : {RollingModel::cdt, RollingModel::epsd}) {
+  for (RollingModel model : {RollingModel::cdt, RollingModel::epsd, RollingModel::edem_rvd,
+                             RollingModel::edem_standard}) {
     World w = incline(0.0, 0.5, mu_r, model, {v0, 0, 0}, {0, v0 / kR, 0});
     const double a = -5.0 / 7.0 * mu_r * kG;
     const double t_stop = 7.0 * v0 / (5.0 * mu_r * kG);
@@ -120,6 +122,59 @@ TEST(RollingResistance, EpsdHoldsBelowAndRollsAboveTheThreshold) {
     const double a = 5.0 / 7.0 * kG * (std::sin(th) - mu_r * std::cos(th));
     expect_near_recorded("4 epsd incline tan=" + std::to_string(tan_th).substr(0, 3) + " > mu_r",
                          "a (m/s2)", a, (v2 - v1) / 0.2, 0.01 * a);
+  }
+}
+
+// physics.md Test 9 for the constant-torque models (cdt, edem_rvd, edem_standard). On a slope
+// with tan(theta) below mu_r the torque flips with the spin every step, so the sphere chatters:
+// its spin stays within one step's change, dw = (mu_r Fn R + m g sin(theta) R) dt / I, and it
+// creeps downhill no faster than dw R, without gaining energy beyond that chatter (0.7 m
+// (dw R)^2 rolling). The creep is these models' defect at rest; epsd holds still (above). At
+// rest on a flat plane nothing moves. Above mu_r the sphere rolls at (5/7) g (sin - mu_r cos).
+TEST(RollingResistance, ConstantTorqueModelsHoldUpToChatterAndRollAboveTheThreshold) {
+  const double mu_r = 0.3, mu_s = 0.9;
+  const double m = 4.0 / 3.0 * M_PI * kR * kR * kR * study::pellet().density;
+  const double inertia = 0.4 * m * kR * kR;
+  for (RollingModel model :
+       {RollingModel::cdt, RollingModel::edem_rvd, RollingModel::edem_standard}) {
+    const std::string name = rolling_model_name(model);
+    {
+      World w = incline(0.0, mu_s, mu_r, model);
+      w.run(50000);
+      expect_near_recorded(
+          "4 " + name + " at rest on a flat plane", "distance moved in 0.5 s (m)", 0.0,
+          norm(w.particles().position[0] - Vec3{0, 0, w.particles().position[0].z}), 1e-12);
+      expect_near_recorded("4 " + name + " at rest on a flat plane", "spin after 0.5 s (rad/s)",
+                           0.0, norm(w.particles().omega[0]), 1e-12);
+    }
+    {
+      const double th = std::atan(0.2);
+      World w = incline(th, mu_s, mu_r, model);
+      w.prepare();  // fixes the step
+      const double dw = (mu_r * std::cos(th) + std::sin(th)) * m * kG * kR * w.dt() / inertia;
+      const double chatter_speed = dw * kR;
+      double worst_energy = 0;
+      for (int k = 0; k < 100; ++k) {  // 1 s
+        w.run(1000);
+        worst_energy = std::max(worst_energy, w.kinetic_energy());
+      }
+      const std::string t = "4 " + name + " incline tan=0.2 < mu_r=0.3";
+      // Recorded as fractions of the bounds, so the table shows how close each comes.
+      const double creep = w.particles().position[0].x / w.time();
+      expect_at_most_recorded(t, "creep speed / chatter speed dw R", 1.0, creep / chatter_speed);
+      EXPECT_GT(creep, 0.0) << t << ": the creep the bound is about";
+      expect_at_most_recorded(t, "largest kinetic energy / 0.7 m (dw R)^2", 1.0,
+                              worst_energy / (0.7 * m * chatter_speed * chatter_speed));
+    }
+    for (double tan_th : {0.4, 0.6}) {
+      const double th = std::atan(tan_th);
+      World w = incline(th, mu_s, mu_r, model);
+      const double v1 = vx_at(w, 0.1), v2 = vx_at(w, 0.3);
+      const double a = 5.0 / 7.0 * kG * (std::sin(th) - mu_r * std::cos(th));
+      expect_near_recorded(
+          "4 " + name + " incline tan=" + std::to_string(tan_th).substr(0, 3) + " > mu_r",
+          "a (m/s2)", a, (v2 - v1) / 0.2, 0.01 * a);
+    }
   }
 }
 

@@ -20,6 +20,8 @@ constexpr NameTable<TangentialModel> kTangential = {{"mindlin", TangentialModel:
 constexpr NameTable<RollingModel> kRolling = {{"epsd", RollingModel::epsd},
                                               {"epsd2", RollingModel::epsd2},
                                               {"cdt", RollingModel::cdt},
+                                              {"edem_rvd", RollingModel::edem_rvd},
+                                              {"edem_standard", RollingModel::edem_standard},
                                               {"none", RollingModel::none}};
 
 template <class Model>

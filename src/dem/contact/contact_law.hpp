@@ -19,11 +19,11 @@ namespace repose {
 // Sub-model names as a scenario gives them (contact.normal, contact.damping,
 // contact.tangential, contact.rolling). Normal: "hertz". Damping: "viscous" (Hertz-Mindlin
 // from e) or "none". Tangential: "mindlin" (no-slip spring, Coulomb cap) or "none"
-// (frictionless). Rolling: "epsd", "epsd2", "cdt", "none".
+// (frictionless). Rolling: "epsd", "epsd2", "cdt", "edem_rvd", "edem_standard", "none".
 enum class NormalModel { hertz };
 enum class DampingModel { viscous, none };
 enum class TangentialModel { mindlin, none };
-enum class RollingModel { none, cdt, epsd, epsd2 };
+enum class RollingModel { none, cdt, epsd, epsd2, edem_rvd, edem_standard };
 
 // The names of each family, in the order messages list them.
 std::vector<std::string> normal_model_names();
@@ -73,13 +73,13 @@ struct ContactLaw {
     const Vec3T<T> ft = o.tangential_model == TangentialModel::mindlin
                             ? MindlinTangential::apply(c, p, fn, o.tangential, dt, h)
                             : Vec3T<T>{};
-    const Vec3T<T> tr = Rolling::apply(c, p, fn, o.rolling_options, dt, h);
+    const RollingTorqueT<T> tr = Rolling::apply(c, p, fn, o.rolling_options, dt, h);
     // tau_i = r_i x F_t with r_i = arm_i n; tau_j = r_j x (-F_t) with r_j = -arm_j n.
     const Vec3T<T> nxf = cross(c.n, ft);
     ContactResultT<T> r;
     r.force_i = ft - fn.total * c.n;
-    r.torque_i = nxf * arm_i + tr;
-    r.torque_j = nxf * arm_j - tr;
+    r.torque_i = nxf * arm_i + tr.i;
+    r.torque_j = nxf * arm_j + tr.j;  // + (-t) is the same IEEE operation as - t
     r.fn = fn.total;
     return r;
   }
@@ -96,6 +96,10 @@ decltype(auto) dispatch_rolling(RollingModel m, F&& f) {
       return f.template operator()<RollingCdt>();
     case RollingModel::epsd2:
       return f.template operator()<RollingEpsd2>();
+    case RollingModel::edem_rvd:
+      return f.template operator()<RollingEdemRvd>();
+    case RollingModel::edem_standard:
+      return f.template operator()<RollingEdemStandard>();
     case RollingModel::epsd:
     default:
       return f.template operator()<RollingEpsd>();

@@ -10,13 +10,15 @@ namespace repose {
 // One contact between body i (always a particle) and body j (a particle or a wall).
 template <class T>
 struct ContactFrameT {
-  Vec3T<T> n;          // unit normal from i towards j (towards the wall for wall contacts)
-  T overlap{};         // delta_n > 0
-  T R_eff{};           // R* (E3); R_i for walls
-  T m_eff{};           // m* (E4); m_i for walls (and for a frozen partner)
-  T I_roll{};          // rolling inertia I_r (E21d)
-  Vec3T<T> v_rel;      // velocity of i relative to j at the contact point (E0)
-  Vec3T<T> omega_rel;  // omega_i - omega_j (omega_i for walls)
+  Vec3T<T> n;                 // unit normal from i towards j (towards the wall for wall contacts)
+  T overlap{};                // delta_n > 0
+  T R_eff{};                  // R* (E3); R_i for walls
+  T m_eff{};                  // m* (E4); m_i for walls (and for a frozen partner)
+  T I_roll{};                 // rolling inertia I_r (E21d)
+  Vec3T<T> v_rel;             // velocity of i relative to j at the contact point (E0)
+  Vec3T<T> omega_rel;         // omega_i - omega_j (omega_i for walls)
+  Vec3T<T> omega_i, omega_j;  // each body's own spin (omega_j = 0 for walls)
+  T arm_i{}, arm_j{};         // centre to contact point along n and -n (arm_j = 0 for walls)
 };
 using ContactFrame = ContactFrameT<double>;
 
@@ -39,5 +41,6 @@ struct NormalForceT {
   T sqrt_Rd{};    // sqrt(R* delta)
   T damp_coef{};  // 2 sqrt(5/6) (-beta) sqrt(Sn m*), so Fn_d = damp_coef * vn
 };
+using NormalForce = NormalForceT<double>;
 
 }  // namespace repose

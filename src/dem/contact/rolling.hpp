@@ -1,10 +1,15 @@
 // Rolling resistance models, physics.md section 3. Each adds a torque pair and no force.
-//   RollingNone  - no resistance
-//   RollingCdt   - constant directional torque (E20), LIGGGHTS cdt
-//   RollingEpsd  - elastic-plastic spring-dashpot (E21), Ai et al. Type C; the default
-//   RollingEpsd2 - epsd with k_r = St R*^2 and no dashpot (LIGGGHTS epsd2)
-// All cap the torque at mu_r R* Fn. Each returns the rolling torque on i; on j it is the
-// negative (the models conserve angular momentum).
+//   RollingNone         - no resistance
+//   RollingCdt          - constant directional torque (E20), LIGGGHTS cdt
+//   RollingEpsd         - elastic-plastic spring-dashpot (E21), Ai et al. Type C; the default
+//   RollingEpsd2        - epsd with k_r = St R*^2 and no dashpot (LIGGGHTS epsd2)
+//   RollingEdemRvd      - EDEM's "RVD rolling friction" (E17-E19): constant torque against
+//                         the summed spins, the same vector on both bodies
+//   RollingEdemStandard - EDEM's "standard rolling friction" (E16): each body braked
+//                         against its own spin, with its own arm to the contact point
+// All cap the torque at mu_r R* Fn, except edem_standard (mu_r R_i Fn). Each returns the
+// rolling torques on i and on j; the models that conserve angular momentum give j the
+// negative of i's. Walls take no reaction torque.
 #pragma once
 
 #include <cmath>
@@ -20,18 +25,26 @@ struct RollingOptions {
   bool epsd_project_history = true;  // keep M_k in the tangent plane (LAMMPS does; LIGGGHTS not)
 };
 
+// The rolling torques on the two bodies of a contact.
+template <class T>
+struct RollingTorqueT {
+  Vec3T<T> i, j;
+};
+using RollingTorque = RollingTorqueT<double>;
+
 template <class T>
 inline T rolling_fn(const NormalForceT<T>& fn, const RollingOptions& o) {
   return o.use_total_fn ? lane_abs(fn.total) : fn.elastic;
 }
 
-// Each model: apply() returns the rolling torque on i. Written without data-dependent
-// branches (lane_select), so that it also evaluates several contacts at once.
+// Each model: apply() returns the rolling torques. Written without data-dependent branches
+// (lane_select), so that it also evaluates several contacts at once.
 struct RollingNone {
   static constexpr const char* name = "none";
   template <class T>
-  static Vec3T<T> apply(const ContactFrameT<T>&, const PairParamsT<T>&, const NormalForceT<T>&,
-                        const RollingOptions&, double, ContactHistoryT<T>&) {
+  static RollingTorqueT<T> apply(const ContactFrameT<T>&, const PairParamsT<T>&,
+                                 const NormalForceT<T>&, const RollingOptions&, double,
+                                 ContactHistoryT<T>&) {
     return {};
   }
 };
@@ -40,13 +53,14 @@ struct RollingCdt {
   static constexpr const char* name = "cdt";
   static constexpr double kEpsilon = 1e-12;  // rad/s, guards the unit vector
   template <class T>
-  static Vec3T<T> apply(const ContactFrameT<T>& c, const PairParamsT<T>& p,
-                        const NormalForceT<T>& fn, const RollingOptions& o, double,
-                        ContactHistoryT<T>&) {
+  static RollingTorqueT<T> apply(const ContactFrameT<T>& c, const PairParamsT<T>& p,
+                                 const NormalForceT<T>& fn, const RollingOptions& o, double,
+                                 ContactHistoryT<T>&) {
     const Vec3T<T> w = tangential_part(c.omega_rel, c.n);  // (E20) torsion removed
     const T wn = norm(w);
     const Vec3T<T> torque = w * (-p.mu_r * rolling_fn(fn, o) * c.R_eff / wn);
-    return lane_select(wn < kEpsilon, Vec3T<T>{}, torque);
+    const Vec3T<T> ti = lane_select(wn < kEpsilon, Vec3T<T>{}, torque);
+    return {ti, -ti};
   }
 };
 
@@ -55,9 +69,9 @@ template <bool kEpsd2>
 struct RollingSpringDashpot {
   static constexpr const char* name = kEpsd2 ? "epsd2" : "epsd";
   template <class T>
-  static Vec3T<T> apply(const ContactFrameT<T>& c, const PairParamsT<T>& p,
-                        const NormalForceT<T>& fn, const RollingOptions& o, double dt,
-                        ContactHistoryT<T>& h) {
+  static RollingTorqueT<T> apply(const ContactFrameT<T>& c, const PairParamsT<T>& p,
+                                 const NormalForceT<T>& fn, const RollingOptions& o, double dt,
+                                 ContactHistoryT<T>& h) {
     const Vec3T<T> w = tangential_part(c.omega_rel, c.n);  // (E21)
     const T R2 = c.R_eff * c.R_eff;
     T kr;
@@ -75,14 +89,51 @@ struct RollingSpringDashpot {
     const auto at_limit = M2 > Mmax * Mmax;
     if (lane_any(at_limit)) M = lane_select(at_limit, M * (Mmax / lane_sqrt(M2)), M);
     if constexpr (kEpsd2) {
-      return -M;
+      return {-M, M};
     } else {
       const T Cr = 2.0 * o.epsd_viscosity * lane_sqrt(c.I_roll * kr);  // (E21d)
-      return lane_select(at_limit, -M, -(M + w * Cr));                 // (E21e)
+      const Vec3T<T> ti = lane_select(at_limit, -M, -(M + w * Cr));    // (E21e)
+      return {ti, -ti};
     }
   }
 };
 using RollingEpsd = RollingSpringDashpot<false>;
 using RollingEpsd2 = RollingSpringDashpot<true>;
+
+// EDEM's RVD model (E17-E19): the direction is that of the summed tangential spins,
+// unit((omega_i + omega_j)_t) (unit((omega_i)_t) on a wall), and both bodies get the same
+// torque -mu_r R* Fn times it, as EDEM's help page states. So it resists the rotational part
+// of the contact's slip, not the relative rolling, and does not conserve angular momentum.
+struct RollingEdemRvd {
+  static constexpr const char* name = "edem_rvd";
+  static constexpr double kEpsilon = 1e-12;  // rad/s, guards the unit vector
+  template <class T>
+  static RollingTorqueT<T> apply(const ContactFrameT<T>& c, const PairParamsT<T>& p,
+                                 const NormalForceT<T>& fn, const RollingOptions& o, double,
+                                 ContactHistoryT<T>&) {
+    const Vec3T<T> w = tangential_part(c.omega_i + c.omega_j, c.n);  // (E18)
+    const T wn = norm(w);
+    const Vec3T<T> torque = w * (-p.mu_r * rolling_fn(fn, o) * c.R_eff / wn);  // (E19)
+    const Vec3T<T> t = lane_select(wn < kEpsilon, Vec3T<T>{}, torque);
+    return {t, t};
+  }
+};
+
+// EDEM's standard model (E16): each body is braked against its own full spin, with its own
+// distance to the contact point as the arm: -mu_r Fn R_i unit(omega_i) on i and likewise on j.
+struct RollingEdemStandard {
+  static constexpr const char* name = "edem_standard";
+  static constexpr double kEpsilon = 1e-12;  // rad/s
+  template <class T>
+  static RollingTorqueT<T> apply(const ContactFrameT<T>& c, const PairParamsT<T>& p,
+                                 const NormalForceT<T>& fn, const RollingOptions& o, double,
+                                 ContactHistoryT<T>&) {
+    const T m = -p.mu_r * rolling_fn(fn, o);
+    const T wi = norm(c.omega_i), wj = norm(c.omega_j);
+    const Vec3T<T> ti = lane_select(wi < kEpsilon, Vec3T<T>{}, c.omega_i * (m * c.arm_i / wi));
+    const Vec3T<T> tj = lane_select(wj < kEpsilon, Vec3T<T>{}, c.omega_j * (m * c.arm_j / wj));
+    return {ti, tj};
+  }
+};
 
 }  // namespace repose
