@@ -29,7 +29,9 @@ nlohmann::json study_json() {
                                    {"mu_s", p.coefficients.mu_s},
                                    {"mu_r", p.coefficients.mu_r},
                                    {"varied_only", p.varied_only}};
-  j["protocol"] = {{"time_step", study::kTimeStep}, {"lift_speed", study::kLiftSpeed}};
+  j["protocol"] = {{"time_step", study::kTimeStep},
+                   {"lift_speed", study::kLiftSpeed},
+                   {"rolling", study::kRollingModel}};
   return j;
 }
 

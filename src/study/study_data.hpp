@@ -38,9 +38,12 @@ struct Group {
   bool particle_base() const { return base != "steel"; }
 };
 
-// The study's protocol.
-constexpr double kTimeStep = 1.5e-5;  // s
-constexpr double kLiftSpeed = 0.4;    // m/s, along +z
+// The study's protocol and contact model (EDEM's Hertz-Mindlin no slip with RVD rolling
+// friction). The presets keep epsd rolling: under edem_rvd sinter and coke piles do not come
+// to rest (docs/physics.md, 3.5).
+constexpr double kTimeStep = 1.5e-5;               // s
+constexpr double kLiftSpeed = 0.4;                 // m/s, along +z
+constexpr const char* kRollingModel = "edem_rvd";  // contact.rolling
 
 const std::vector<StudyMaterial>& materials();  // pellet, sinter, coke, steel
 const std::vector<StudyPair>& pairs();          // the seven pairs of the study

@@ -92,5 +92,32 @@ TEST(RollingModels, CappedModelsStillGiveJTheNegative) {
   expect_vec(-t.i, t.j, "epsd");
 }
 
+// Neither EDEM model can add energy: the power of the rolling torques, t_i . w_i + t_j . w_j,
+// is -mu_r Fn R* |(w_i + w_j)_t| for RVD and -mu_r Fn (R_i |w_i| + R_j |w_j|) for the standard
+// model, never positive, for any pair of spins.
+TEST(RollingModels, EdemModelsOnlyDissipate) {
+  unsigned state = 12345;
+  auto u = [&] {
+    state = state * 1103515245u + 12345u;
+    return (state >> 8) * (2.0 / 16777216.0) - 1.0;
+  };
+  int checked = 0;
+  for (int k = 0; k < 2000; ++k) {
+    const Vec3 wi{50 * u(), 50 * u(), 50 * u()}, wj{50 * u(), 50 * u(), 50 * u()};
+    Contact c = pair(wi, wj);
+    const RollingTorque rvd = torques<RollingEdemRvd>(c);
+    const double p_rvd = dot(rvd.i, wi) + dot(rvd.j, wj);
+    const Vec3 sum_t = (wi + wj) - c.frame.n * dot(wi + wj, c.frame.n);
+    EXPECT_NEAR(p_rvd, -kMuR * kFn * c.frame.R_eff * norm(sum_t), 1e-12);
+    const RollingTorque std = torques<RollingEdemStandard>(c);
+    const double p_std = dot(std.i, wi) + dot(std.j, wj);
+    EXPECT_NEAR(p_std, -kMuR * kFn * (c.frame.arm_i * norm(wi) + c.frame.arm_j * norm(wj)), 1e-12);
+    EXPECT_LE(p_rvd, 0.0);
+    EXPECT_LE(p_std, 0.0);
+    ++checked;
+  }
+  EXPECT_EQ(checked, 2000);
+}
+
 }  // namespace
 }  // namespace repose
