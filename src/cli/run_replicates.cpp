@@ -3,6 +3,7 @@
 // DIR/result.json with the angle's statistics over the replicates.
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <filesystem>
 #include <string>
 
@@ -63,34 +64,44 @@ void run_replicates_command(const RunArgs& a) {
                 static_cast<unsigned long long>(s.seed),
                 static_cast<unsigned long long>(s.seed + a.replicates - 1), out.c_str());
 
-  // Each replicate's files are written as it finishes (the calls are serialised).
+  // Each replicate's files are written as it finishes (the calls are serialised). A write
+  // that fails (a full disk, say) must not escape the worker thread: it is kept, the other
+  // replicates finish, and it is thrown here afterwards (the staging folder then goes).
   namespace fs = std::filesystem;
   int finished = 0;
+  std::exception_ptr write_error;
   std::vector<std::vector<std::string>> image_warnings(a.replicates);
-  const ReplicatesResult r =
-      run_replicates(s, a.replicates, jobs, [&](std::size_t k, const RunOutcome& o) {
-        ++finished;
-        const std::uint64_t seed = s.seed + k;
-        if (o.ok) {
-          const fs::path dir = fs::path(folder.path()) / folder_of(seed);
-          fs::create_directories(dir);
-          const nlohmann::json result =
-              write_run_folder(o.result, 1, dir.string(), image_warnings[k]);
-          if (!a.quiet) {
-            const auto& image = result["image"];
-            const bool has_image = image.contains("angle") && image["angle"]["mean"].is_number();
-            std::printf("  [%d/%d] seed %llu: %.2f deg (silhouettes %.2f deg), %.1f s\n", finished,
-                        a.replicates, static_cast<unsigned long long>(seed),
-                        o.result.measurement.angle_mean,
-                        has_image ? image["angle"]["mean"].get<double>() : NAN,
-                        o.result.wall_seconds);
-          }
-        } else if (!a.quiet) {
-          std::printf("  [%d/%d] seed %llu: failed: %s\n", finished, a.replicates,
-                      static_cast<unsigned long long>(seed), o.error.c_str());
-        }
-        std::fflush(stdout);
-      });
+  auto on_done = [&](std::size_t k, const RunOutcome& o) {
+    ++finished;
+    const std::uint64_t seed = s.seed + k;
+    if (!o.ok) {
+      if (!a.quiet)
+        std::printf("  [%d/%d] seed %llu: failed: %s\n", finished, a.replicates,
+                    static_cast<unsigned long long>(seed), o.error.c_str());
+      std::fflush(stdout);
+      return;
+    }
+    if (write_error) return;
+    nlohmann::json result;
+    try {
+      const fs::path dir = fs::path(folder.path()) / folder_of(seed);
+      fs::create_directories(dir);
+      result = write_run_folder(o.result, 1, dir.string(), image_warnings[k]);
+    } catch (...) {
+      write_error = std::current_exception();
+      return;
+    }
+    if (a.quiet) return;
+    const auto& image = result["image"];
+    const bool has_image = image.contains("angle") && image["angle"]["mean"].is_number();
+    std::printf("  [%d/%d] seed %llu: %.2f deg (silhouettes %.2f deg), %.1f s\n", finished,
+                a.replicates, static_cast<unsigned long long>(seed),
+                o.result.measurement.angle_mean,
+                has_image ? image["angle"]["mean"].get<double>() : NAN, o.result.wall_seconds);
+    std::fflush(stdout);
+  };
+  const ReplicatesResult r = run_replicates(s, a.replicates, jobs, on_done);
+  if (write_error) std::rethrow_exception(write_error);
 
   int failed = 0;
   for (const auto& run : r.runs) failed += !run.ok;
