@@ -28,7 +28,6 @@ Contact pair(Vec3 wi, Vec3 wj) {
   c.frame.arm_j = 0.0059;
   c.frame.omega_i = wi;
   c.frame.omega_j = wj;
-  c.frame.omega_rel = wi - wj;
   c.params.mu_r = kMuR;
   c.fn.elastic = c.fn.total = kFn;
   return c;

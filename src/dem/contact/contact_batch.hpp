@@ -124,7 +124,6 @@ inline ContactFrameT<T> pair_contact_frame(const Vec3T<T>& d, const Vec3T<T>& dv
   arm_j = Rj - 0.5 * c.overlap;
   // (E0) with r_i = arm_i n, r_j = -arm_j n.
   c.v_rel = dv + cross(wi * arm_i + wj * arm_j, c.n);
-  c.omega_rel = wi - wj;
   c.omega_i = wi;
   c.omega_j = wj;
   c.arm_i = arm_i;
@@ -146,7 +145,6 @@ inline ContactFrameT<T> wall_contact_frame(const Vec3T<T>& n, T overlap, const V
   c.I_roll = 1.0 / inv_roll;
   arm = R - overlap;
   c.v_rel = v + cross(w, n * arm) - v_wall;
-  c.omega_rel = w;
   c.omega_i = w;
   c.arm_i = arm;
   return c;

@@ -16,7 +16,6 @@ struct ContactFrameT {
   T m_eff{};                  // m* (E4); m_i for walls (and for a frozen partner)
   T I_roll{};                 // rolling inertia I_r (E21d)
   Vec3T<T> v_rel;             // velocity of i relative to j at the contact point (E0)
-  Vec3T<T> omega_rel;         // omega_i - omega_j (omega_i for walls)
   Vec3T<T> omega_i, omega_j;  // each body's own spin (omega_j = 0 for walls)
   T arm_i{}, arm_j{};         // centre to contact point along n and -n (arm_j = 0 for walls)
 };

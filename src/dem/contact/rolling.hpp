@@ -37,6 +37,25 @@ inline T rolling_fn(const NormalForceT<T>& fn, const RollingOptions& o) {
   return o.use_total_fn ? lane_abs(fn.total) : fn.elastic;
 }
 
+// The relative spin of the two bodies, omega_i - omega_j (omega_i on a wall, where
+// omega_j = 0 and x - 0 is x).
+template <class T>
+inline Vec3T<T> relative_spin(const ContactFrameT<T>& c) {
+  return c.omega_i - c.omega_j;
+}
+
+// A constant torque of size mu_r Fn arm against `spin`: -mu_r Fn arm spin / |spin|, and none
+// below kRollingEpsilon (rad/s), which guards the unit vector. The constant-torque models
+// differ only in the spin they brake and the arm.
+inline constexpr double kRollingEpsilon = 1e-12;
+template <class T>
+inline Vec3T<T> braking_torque(const Vec3T<T>& spin, const PairParamsT<T>& p,
+                               const NormalForceT<T>& fn, const RollingOptions& o, T arm) {
+  const T w = norm(spin);
+  const Vec3T<T> torque = spin * (-p.mu_r * rolling_fn(fn, o) * arm / w);
+  return lane_select(w < kRollingEpsilon, Vec3T<T>{}, torque);
+}
+
 // Each model: apply() returns the rolling torques. Written without data-dependent branches
 // (lane_select), so that it also evaluates several contacts at once.
 struct RollingNone {
@@ -51,15 +70,12 @@ struct RollingNone {
 
 struct RollingCdt {
   static constexpr const char* name = "cdt";
-  static constexpr double kEpsilon = 1e-12;  // rad/s, guards the unit vector
   template <class T>
   static RollingTorqueT<T> apply(const ContactFrameT<T>& c, const PairParamsT<T>& p,
                                  const NormalForceT<T>& fn, const RollingOptions& o, double,
                                  ContactHistoryT<T>&) {
-    const Vec3T<T> w = tangential_part(c.omega_rel, c.n);  // (E20) torsion removed
-    const T wn = norm(w);
-    const Vec3T<T> torque = w * (-p.mu_r * rolling_fn(fn, o) * c.R_eff / wn);
-    const Vec3T<T> ti = lane_select(wn < kEpsilon, Vec3T<T>{}, torque);
+    const Vec3T<T> w = tangential_part(relative_spin(c), c.n);  // (E20) torsion removed
+    const Vec3T<T> ti = braking_torque(w, p, fn, o, c.R_eff);
     return {ti, -ti};
   }
 };
@@ -72,7 +88,7 @@ struct RollingSpringDashpot {
   static RollingTorqueT<T> apply(const ContactFrameT<T>& c, const PairParamsT<T>& p,
                                  const NormalForceT<T>& fn, const RollingOptions& o, double dt,
                                  ContactHistoryT<T>& h) {
-    const Vec3T<T> w = tangential_part(c.omega_rel, c.n);  // (E21)
+    const Vec3T<T> w = tangential_part(relative_spin(c), c.n);  // (E21)
     const T R2 = c.R_eff * c.R_eff;
     T kr;
     if constexpr (kEpsd2) {
@@ -106,15 +122,12 @@ using RollingEpsd2 = RollingSpringDashpot<true>;
 // of the contact's slip, not the relative rolling, and does not conserve angular momentum.
 struct RollingEdemRvd {
   static constexpr const char* name = "edem_rvd";
-  static constexpr double kEpsilon = 1e-12;  // rad/s, guards the unit vector
   template <class T>
   static RollingTorqueT<T> apply(const ContactFrameT<T>& c, const PairParamsT<T>& p,
                                  const NormalForceT<T>& fn, const RollingOptions& o, double,
                                  ContactHistoryT<T>&) {
     const Vec3T<T> w = tangential_part(c.omega_i + c.omega_j, c.n);  // (E18)
-    const T wn = norm(w);
-    const Vec3T<T> torque = w * (-p.mu_r * rolling_fn(fn, o) * c.R_eff / wn);  // (E19)
-    const Vec3T<T> t = lane_select(wn < kEpsilon, Vec3T<T>{}, torque);
+    const Vec3T<T> t = braking_torque(w, p, fn, o, c.R_eff);         // (E19)
     return {t, t};
   }
 };
@@ -123,16 +136,12 @@ struct RollingEdemRvd {
 // distance to the contact point as the arm: -mu_r Fn R_i unit(omega_i) on i and likewise on j.
 struct RollingEdemStandard {
   static constexpr const char* name = "edem_standard";
-  static constexpr double kEpsilon = 1e-12;  // rad/s
   template <class T>
   static RollingTorqueT<T> apply(const ContactFrameT<T>& c, const PairParamsT<T>& p,
                                  const NormalForceT<T>& fn, const RollingOptions& o, double,
                                  ContactHistoryT<T>&) {
-    const T m = -p.mu_r * rolling_fn(fn, o);
-    const T wi = norm(c.omega_i), wj = norm(c.omega_j);
-    const Vec3T<T> ti = lane_select(wi < kEpsilon, Vec3T<T>{}, c.omega_i * (m * c.arm_i / wi));
-    const Vec3T<T> tj = lane_select(wj < kEpsilon, Vec3T<T>{}, c.omega_j * (m * c.arm_j / wj));
-    return {ti, tj};
+    return {braking_torque(c.omega_i, p, fn, o, c.arm_i),
+            braking_torque(c.omega_j, p, fn, o, c.arm_j)};
   }
 };
 
