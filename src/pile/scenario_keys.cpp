@@ -294,10 +294,6 @@ std::vector<ScenarioKey> make_keys() {
   };
 }
 
-std::string number_text(double v) {
-  return ValueRange::number_text(v);
-}
-
 // The family part of a dotted name: "materials.pellet.density" -> ("pellet", key of
 // "materials.NAME.density"); pairs likewise with "A-B".
 struct Resolved {
@@ -359,7 +355,7 @@ std::string default_text(const ScenarioKey& k, const Scenario& d) {
     return "–";  // no default: to be given when the key is used
   const KeyValue v = key_value(k, d);
   if (const double* x = std::get_if<double>(&v))
-    return k.type == KeyType::number_or_auto && *x == 0 ? "\"auto\"" : number_text(*x);
+    return k.type == KeyType::number_or_auto && *x == 0 ? "\"auto\"" : ValueRange::number_text(*x);
   if (const int* x = std::get_if<int>(&v)) return std::to_string(*x);
   if (const auto* x = std::get_if<std::uint64_t>(&v)) return std::to_string(*x);
   if (const bool* x = std::get_if<bool>(&v)) return *x ? "true" : "false";
@@ -455,8 +451,8 @@ void set_scenario_number(Scenario& s, std::string_view dotted, double value) {
         } else if constexpr (std::is_same_v<F, int& (*)(Scenario&)> ||
                              std::is_same_v<F, std::uint64_t& (*)(Scenario&)>) {
           if (value != std::floor(value))
-            throw InputError("key '" + std::string(dotted) + "' = " + number_text(value) +
-                             " must be an integer");
+            throw InputError("key '" + std::string(dotted) +
+                             "' = " + ValueRange::number_text(value) + " must be an integer");
           field(s) = static_cast<std::remove_reference_t<decltype(field(s))>>(value);
         }
       },
@@ -471,7 +467,7 @@ void check_key_range(const ScenarioKey& k, std::string_view dotted, double v) {
   } else if (k.range.contains(v)) {
     return;
   }
-  std::string msg = "key '" + std::string(dotted) + "' = " + number_text(v) +
+  std::string msg = "key '" + std::string(dotted) + "' = " + ValueRange::number_text(v) +
                     " is out of range; allowed " + k.allowed();
   if (!k.rule.empty()) msg += " (" + std::string(k.rule) + ")";
   throw InputError(msg);

@@ -57,8 +57,7 @@ ReplicatesResult run_replicates(const Scenario& s, int n, int jobs,
     if (run.ok) {
       const PileResult& p = done[k].result;
       run.angle = p.measurement.angle_mean;
-      if (!p.silhouettes.empty())
-        run.image_angle = summarize_silhouettes(p.silhouettes).headline.mean;
+      run.image_angle = headline_silhouette_angle(p.silhouettes);
       run.wall_seconds = p.wall_seconds;
     }
     angles.push_back(run.angle);

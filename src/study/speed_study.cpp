@@ -144,9 +144,7 @@ SpeedStudyResult run_speed_study(const Scenario& base, const SpeedStudyOptions& 
     run.seed = scenarios[k].seed;
     run.ok = out.ok;
     run.error = out.error;
-    // The headline silhouette angle (NaN when no view had a valid one).
-    if (out.ok && !out.result.silhouettes.empty())
-      run.image_angle_mean = summarize_silhouettes(out.result.silhouettes).headline.mean;
+    if (out.ok) run.image_angle_mean = headline_silhouette_angle(out.result.silhouettes);
     if (out.ok) {
       run.angle_mean = out.result.measurement.angle_mean;
       run.angle_std = out.result.measurement.angle_std;

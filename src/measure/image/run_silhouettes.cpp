@@ -1,6 +1,8 @@
 // Four silhouettes of a pile, measured (see run_silhouettes.hpp).
 #include "measure/image/run_silhouettes.hpp"
 
+#include <cmath>
+
 #include "io/json_number.hpp"
 #include "measure/image/photo_json.hpp"
 
@@ -45,6 +47,10 @@ ImageSummary summarize_silhouettes(const std::vector<SilhouetteView>& views) {
   std::vector<PileImageMeasurement> ms;
   for (const auto& v : views) ms.push_back(v.measurement);
   return summarize_views(ms);
+}
+
+double headline_silhouette_angle(const std::vector<SilhouetteView>& views) {
+  return views.empty() ? std::nan("") : summarize_silhouettes(views).headline.mean;
 }
 
 nlohmann::json silhouettes_to_json(const std::vector<SilhouetteView>& views) {

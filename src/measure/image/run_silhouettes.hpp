@@ -36,6 +36,9 @@ std::vector<SilhouetteView> measure_silhouettes(const PileSample& pile,
 
 // The four views averaged (the `angle` of the JSON below). Throws InputError for no views.
 ImageSummary summarize_silhouettes(const std::vector<SilhouetteView>& views);
+// The headline angle of a run's silhouettes (degrees): NaN without views, or when no view had
+// a valid one. What a study records per run beside the profile angle.
+double headline_silhouette_angle(const std::vector<SilhouetteView>& views);
 
 // {"angle": {...averaged, as in photo.json}, "directions": {"+x": {"left", "right", "mean",
 // "left_dir", "right_dir", "gaussian_angle"}, ...}, "gaussian": {"+x": {"a", "b", "c", "d",
