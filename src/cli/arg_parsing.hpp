@@ -53,4 +53,12 @@ inline CLI::Validator finite_in(double lo, double hi) {
       "FINITE in " + allowed);
 }
 
+// --jobs of the commands that run many one-thread runs at once (0: one per core).
+inline void check_jobs(int jobs) {
+  constexpr int kMaxJobs = 1024;
+  if (jobs < 0 || jobs > kMaxJobs)
+    throw InputError("--jobs = " + std::to_string(jobs) + " is out of range; allowed [0, " +
+                     std::to_string(kMaxJobs) + "]");
+}
+
 }  // namespace repose::cli

@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "cli/arg_parsing.hpp"
 #include "cli/commands.hpp"
 #include "cli/staged_folder.hpp"
 #include "dem/errors.hpp"
@@ -109,8 +110,7 @@ void run_speed_study_command(const SpeedStudyArgs& a) {
   o.speeds = parse_speed_list(a.speeds, "--speeds");
   o.seeds = a.seeds;
   o.jobs = a.jobs;
-  if (a.jobs < 0 || a.jobs > 1024)
-    throw InputError("--jobs = " + std::to_string(a.jobs) + " is out of range; allowed [0, 1024]");
+  check_jobs(a.jobs);
   StagedFolder folder(a.out.value_or(default_output_folder("speed-" + base.name)), "--out");
   const std::string out = folder.final_path();
   const std::size_t total = o.speeds.size() * static_cast<std::size_t>(o.seeds);

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <string>
 
+#include "cli/arg_parsing.hpp"
 #include "cli/run_args.hpp"
 #include "cli/staged_folder.hpp"
 #include "dem/errors.hpp"
@@ -52,8 +53,7 @@ void run_replicates_command(const RunArgs& a) {
         "--threads sets the threads of one run; replicates run one thread each, --jobs at a "
         "time");
   const int jobs = a.jobs.value_or(0);
-  if (jobs < 0 || jobs > 1024)
-    throw InputError("--jobs = " + std::to_string(jobs) + " is out of range; allowed [0, 1024]");
+  check_jobs(jobs);
   const Scenario s = load_scenario(a.scenario, a.overrides);
   replicate_scenarios(s, a.replicates);  // refuses a bad count before any folder is made
   StagedFolder folder(a.out.value_or(default_output_folder(s.name)), "--out");
