@@ -10,27 +10,34 @@
 
 namespace repose::testing {
 
-inline void record(const std::string& test, const std::string& quantity, double expected,
-                   double measured) {
+// One row of the table: expected and error as the table prints them.
+inline void append_row(const std::string& test, const std::string& quantity,
+                       const std::string& expected, double measured, const std::string& error) {
   const char* path = std::getenv("REPOSE_VERIFICATION_TABLE");
   if (path == nullptr || *path == '\0') return;
   if (FILE* f = std::fopen(path, "a")) {
-    const double err = expected != 0.0 ? (measured - expected) / std::fabs(expected) : measured;
-    std::fprintf(f, "%s\t%s\t%.6g\t%.6g\t%.3g\n", test.c_str(), quantity.c_str(), expected,
-                 measured, err);
+    std::fprintf(f, "%s\t%s\t%s\t%.6g\t%s\n", test.c_str(), quantity.c_str(), expected.c_str(),
+                 measured, error.c_str());
     std::fclose(f);
   }
+}
+
+inline std::string table_number(const char* format, double v) {
+  char text[64];
+  std::snprintf(text, sizeof text, format, v);
+  return text;
+}
+
+inline void record(const std::string& test, const std::string& quantity, double expected,
+                   double measured) {
+  const double err = expected != 0.0 ? (measured - expected) / std::fabs(expected) : measured;
+  append_row(test, quantity, table_number("%.6g", expected), measured, table_number("%.3g", err));
 }
 
 // A figure checked against an upper bound: the expected column reads "<= bound".
 inline void record_bound(const std::string& test, const std::string& quantity, double bound,
                          double measured) {
-  const char* path = std::getenv("REPOSE_VERIFICATION_TABLE");
-  if (path == nullptr || *path == '\0') return;
-  if (FILE* f = std::fopen(path, "a")) {
-    std::fprintf(f, "%s\t%s\t<= %.6g\t%.6g\t-\n", test.c_str(), quantity.c_str(), bound, measured);
-    std::fclose(f);
-  }
+  append_row(test, quantity, "<= " + table_number("%.6g", bound), measured, "-");
 }
 
 }  // namespace repose::testing
