@@ -28,10 +28,13 @@ struct MeasureArgs {
   std::optional<std::string> out;  // unset: <the file's folder>/measure; "" is refused
   std::string axis = "auto";
   std::string base_z = "auto";
+  std::string flank = "ruler";
+  double toe = ProfileOptions{}.toe_height;
+  double window = ProfileOptions{}.window_residual;
   std::string band = "0.2,0.8";
-  double slab = 1.5;
-  double bin = 1.0;
-  bool diagonals = false;
+  double slab = ProfileOptions{}.slab_half_width;
+  double bin = ProfileOptions{}.bin_width;
+  bool four_directions = false;
   bool exclude_frozen = true;
 };
 
@@ -50,7 +53,11 @@ void run_measure(const MeasureArgs& a) {
   ProfileOptions o;
   o.slab_half_width = a.slab;
   o.bin_width = a.bin;
-  o.diagonals = a.diagonals;
+  o.diagonals = !a.four_directions;
+  if (!parse_flank_method(a.flank, o.method))
+    throw InputError("--flank '" + a.flank + "': expected ruler or band");
+  o.toe_height = a.toe;
+  o.window_residual = a.window;
   std::tie(o.band_low, o.band_high) = parse_flag_pair("--band", a.band, "LOW,HIGH fractions of H");
   const char* base_origin = "given";
   if (a.base_z == "auto") {
@@ -78,13 +85,16 @@ void run_measure(const MeasureArgs& a) {
               o.base_z, base_origin);
   for (const auto& p : m.directions) {
     if (p.valid)
-      std::printf("  %-5s %6.2f deg  (%d bins in the band)\n", p.name.c_str(), p.angle_deg,
-                  p.bins_used);
+      std::printf("  %-5s %6.2f deg  (%d bins fitted, r %.4f..%.4f m)\n", p.name.c_str(),
+                  p.angle_deg, p.bins_used, p.r_min, p.r_max);
     else
-      std::printf("  %-5s   invalid    (%d bins in the band)\n", p.name.c_str(), p.bins_used);
+      std::printf("  %-5s   invalid    (%d bins)\n", p.name.c_str(), p.bins_used);
   }
-  std::printf("angle of repose %.2f +- %.2f deg (mean +- std over the directions)\n", m.angle_mean,
-              m.angle_std);
+  std::printf(
+      "angle of repose %.2f +- %.2f deg (mean +- standard error over %zu directions, "
+      "flank rule %s)\n",
+      m.angle_mean, m.angle_sem, m.directions.size(), flank_method_name(o.method));
+  std::printf("four directions %.2f deg (+x, -x, +y, -y)\n", m.four_mean);
   std::printf("cone fit        %.2f deg\n", m.cone_angle_deg);
   std::printf("pile height %.4f m, base radius %.4f m, mean diameter %.4f m\n", m.height,
               m.base_radius, m.mean_diameter);
@@ -126,11 +136,17 @@ void register_measure(CLI::App& app) {
                 "folder; an existing non-empty folder is refused)");
   c->add_option("--axis", a->axis, "pile axis X,Y in m, or auto (centroid)")->capture_default_str();
   c->add_option("--base-z", a->base_z, "top of the base in m, or auto")->capture_default_str();
-  c->add_option("--band", a->band, "fit band LOW,HIGH as fractions of the pile height")
+  c->add_option("--flank", a->flank, "flank line: ruler (the straight part) or band")
+      ->capture_default_str();
+  c->add_option("--toe", a->toe, "ruler: toe height in mean diameters")->capture_default_str();
+  c->add_option("--window", a->window, "ruler: window residual in mean diameters")
+      ->capture_default_str();
+  c->add_option("--band", a->band, "band: heights LOW,HIGH as fractions of the pile height")
       ->capture_default_str();
   c->add_option("--slab", a->slab, "slab half-width in mean diameters")->capture_default_str();
   c->add_option("--bin", a->bin, "bin width in mean diameters")->capture_default_str();
-  c->add_flag("--diagonals", a->diagonals, "also the four 45-degree directions (all averaged)");
+  c->add_flag("--four-directions", a->four_directions,
+              "only +x, -x, +y and -y (the study's four) instead of eight directions");
   c->add_flag("--exclude-frozen,!--keep-frozen", a->exclude_frozen,
               "leave out frozen (base) particles (default; --keep-frozen measures them too)");
   c->callback([a]() { run_measure(*a); });

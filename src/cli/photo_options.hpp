@@ -24,6 +24,7 @@ struct PhotoArgs {
   std::string base_row;
   bool fit_offset = false;
   std::string band = "0.2,0.8";
+  std::string particle_mm;
 };
 
 inline void add_photo_options(CLI::App* c, PhotoArgs& a) {
@@ -38,6 +39,9 @@ inline void add_photo_options(CLI::App* c, PhotoArgs& a) {
   c->add_flag("--fit-offset", a.fit_offset, "fit h = a exp(...) + d instead of d = 0");
   c->add_option("--band", a.band, "line-fit band LOW,HIGH as fractions of the pile height")
       ->capture_default_str();
+  c->add_option("--particle-mm", a.particle_mm,
+                "the grains' diameter in mm, in (0, 1000]: fit the straight part of each flank "
+                "(the ruler rule) instead of the --band");
 }
 
 // One overlay name per picture: <stem>-overlay.png, numbered when two stems are the same.
@@ -97,9 +101,17 @@ inline PileImageOptions photo_image_options(const PhotoArgs& a) {
     if (o.base_row < 0) throw InputError("--base-row " + a.base_row + ": must be >= 0");
   }
   o.fit_offset = a.fit_offset;
-  std::tie(o.band_low, o.band_high) = parse_flag_pair("--band", a.band, "LOW,HIGH fractions of H");
-  if (!(o.band_low >= 0 && o.band_low < o.band_high && o.band_high <= 1))
+  std::tie(o.flank.band_low, o.flank.band_high) =
+      parse_flag_pair("--band", a.band, "LOW,HIGH fractions of H");
+  if (!(o.flank.band_low >= 0 && o.flank.band_low < o.flank.band_high && o.flank.band_high <= 1))
     throw InputError("--band " + a.band + ": expected 0 <= LOW < HIGH <= 1");
+  if (!a.particle_mm.empty()) {
+    const double d = parse_flag_number("--particle-mm", a.particle_mm, "a diameter in mm");
+    if (!(d > 0 && d <= 1000))
+      throw InputError("--particle-mm " + a.particle_mm + ": expected a diameter in (0, 1000] mm");
+    o.flank.method = FlankMethod::ruler;
+    o.flank.rule = flank_rule_for_diameter(d);
+  }
   return o;
 }
 

@@ -3,6 +3,7 @@
 
 #include <sstream>
 
+#include "io/json_number.hpp"
 #include "io/number_text.hpp"
 #include "io/scenario_toml.hpp"
 #include "measure/measurement_json.hpp"
@@ -11,6 +12,7 @@ namespace repose {
 nlohmann::json result_to_json(const PileResult& r, int threads) {
   nlohmann::json j = measurement_to_json(r.measurement, r.measurement_options);
   j["scenario"] = scenario_to_json(r.scenario);
+  j["pile"]["settled_height"] = json_number(r.settled_height);
   j["particles"] = r.particles;
   j["base_particles"] = r.base_particles;
   j["steps"] = r.steps;

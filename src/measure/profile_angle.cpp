@@ -1,5 +1,5 @@
-// Slab profiles in four (or eight) directions, a straight line over the height band of each,
-// and the surface cone fit; see physics.md 7.1 and 7.2.
+// Slab profiles in eight (or four) directions, the flank line of each, and the whole-surface
+// fit (see profile_angle.hpp).
 #include "measure/profile_angle.hpp"
 
 #include <algorithm>
@@ -11,17 +11,12 @@
 #include <utility>
 
 #include "dem/errors.hpp"
-#include "numerics/line_fit.hpp"
 #include "numerics/mean_std.hpp"
 
 namespace repose {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-double degrees(double radians) {
-  return radians * 180.0 / 3.14159265358979323846;
-}
 
 std::string fmt(const char* format, double a, double b = 0.0, double c = 0.0) {
   char buf[256];
@@ -51,6 +46,12 @@ void check_options(const ProfileOptions& o) {
     refuse(fmt("slab_half_width = %g must be in (0, inf) (units of d)", o.slab_half_width));
   if (!(o.bin_width > 0) || !std::isfinite(o.bin_width))
     refuse(fmt("bin_width = %g must be in (0, inf) (units of d)", o.bin_width));
+  if (!(o.toe_height >= 0) || !std::isfinite(o.toe_height))
+    refuse(fmt("toe_height = %g must be in [0, inf) (units of d)", o.toe_height));
+  if (!(o.top_margin >= 0) || !std::isfinite(o.top_margin))
+    refuse(fmt("top_margin = %g must be in [0, inf) (units of d)", o.top_margin));
+  if (!(o.window_residual > 0) || !std::isfinite(o.window_residual))
+    refuse(fmt("window_residual = %g must be in (0, inf) (units of d)", o.window_residual));
   if (!(o.band_low >= 0 && o.band_low < o.band_high && o.band_high <= 1))
     refuse(fmt("band_low, band_high = %g, %g must satisfy 0 <= low < high <= 1 (fractions of H)",
                o.band_low, o.band_high));
@@ -83,16 +84,13 @@ void keep_highest(SurfacePoint& p, double h, double r) {
   if (h > p.h) p = {h, r};
 }
 
-// Least-squares h = intercept + slope * r over the points whose h lies in [lo, hi].
-LineFit fit_line_in_band(const std::vector<double>& r, const std::vector<double>& h, double lo,
-                         double hi) {
-  std::vector<double> band_r, band_h;
-  for (std::size_t i = 0; i < r.size(); ++i) {
-    if (h[i] < lo || h[i] > hi) continue;
-    band_r.push_back(r[i]);
-    band_h.push_back(h[i]);
-  }
-  return fit_line(band_r, band_h);
+FlankSettings flank_settings(const ProfileOptions& o, double d) {
+  FlankSettings f;
+  f.method = o.method;
+  f.rule = {o.toe_height * d, o.top_margin * d, o.window_residual * d, o.min_bins};
+  f.band_low = o.band_low;
+  f.band_high = o.band_high;
+  return f;
 }
 
 DirectionProfile profile_along(const Direction& dir, const PileSample& s, const ProfileOptions& o,
@@ -119,30 +117,31 @@ DirectionProfile profile_along(const Direction& dir, const PileSample& s, const 
   return p;
 }
 
-void fit_flank(DirectionProfile& p, const ProfileOptions& o, double H,
-               std::vector<std::string>& warnings) {
-  const LineFit f = fit_line_in_band(p.r, p.h, o.band_low * H, o.band_high * H);
-  p.bins_used = f.count;
-  p.valid = f.valid && f.count >= o.min_bins;
+void fit_direction(DirectionProfile& p, const FlankSettings& settings, double H,
+                   std::vector<std::string>& warnings) {
+  const FlankFit f = fit_flank(p.r, p.h, H, settings);
+  p.bins_used = f.points;
+  p.valid = f.valid;
   if (!p.valid) {
-    warnings.push_back("direction " + p.name + ": " + std::to_string(f.count) +
-                       " bin(s) in the height band " + fmt("%gH..%gH", o.band_low, o.band_high) +
-                       ", need " + std::to_string(o.min_bins) + "; left out of the mean");
+    warnings.push_back("direction " + p.name + ": " + f.why_invalid + ", need " +
+                       std::to_string(settings.rule.min_points) + "; left out of the mean");
     p.slope = p.intercept = p.angle_deg = kNaN;
     return;
   }
   p.slope = f.slope;
   p.intercept = f.intercept;
-  p.angle_deg = degrees(std::atan(std::fabs(f.slope)));
+  p.angle_deg = f.angle_deg;
+  p.r_min = f.r_min;
+  p.r_max = f.r_max;
   if (f.slope > 0)
     warnings.push_back("direction " + p.name +
                        ": the flank rises away from the axis (slope > 0); is the axis right?");
 }
 
-// physics.md 7.2 with the apex fixed on the axis: the highest particle of each d x d cell is
-// a surface particle, and h = h0 - tan(alpha) * rho is a straight line in rho.
-double cone_fit_angle(const PileSample& s, const ProfileOptions& o, double d, double H,
-                      std::vector<std::string>& warnings) {
+// The whole surface with the apex fixed on the axis: the highest particle of each d x d cell
+// is a surface particle, and its height against rho is the flank of every azimuth at once.
+double surface_fit_angle(const PileSample& s, const ProfileOptions& o, double d, double H,
+                         std::vector<std::string>& warnings) {
   std::map<std::pair<long, long>, SurfacePoint> cells;
   for (std::size_t i = 0; i < s.centre.size(); ++i) {
     const double dx = s.centre[i].x - o.axis_x, dy = s.centre[i].y - o.axis_y;
@@ -155,13 +154,13 @@ double cone_fit_angle(const PileSample& s, const ProfileOptions& o, double d, do
     rho.push_back(top.r);
     h.push_back(top.h);
   }
-  const LineFit f = fit_line_in_band(rho, h, o.band_low * H, o.band_high * H);
-  if (!f.valid || f.count < o.min_bins) {
-    warnings.push_back("cone fit: " + std::to_string(f.count) +
-                       " surface cell(s) in the height band, need " + std::to_string(o.min_bins));
+  const FlankFit f = fit_flank(rho, h, H, flank_settings(o, d));
+  if (!f.valid) {
+    warnings.push_back("surface fit: " + f.why_invalid + " (surface cells), need " +
+                       std::to_string(o.min_bins));
     return kNaN;
   }
-  return degrees(std::atan(std::fabs(f.slope)));
+  return f.angle_deg;
 }
 
 }  // namespace
@@ -183,20 +182,20 @@ PileMeasurement measure_pile(const PileSample& s, const ProfileOptions& o) {
             "%g m) is not above base_z = %g m",
             m.height, top, o.base_z));
 
+  const FlankSettings settings = flank_settings(o, m.mean_diameter);
   for (const auto& dir : directions_to_measure(o.diagonals)) {
     m.directions.push_back(profile_along(dir, s, o, m.mean_diameter));
-    fit_flank(m.directions.back(), o, m.height, m.warnings);
+    fit_direction(m.directions.back(), settings, m.height, m.warnings);
   }
 
-  // Diagonals are only extra diagnostics unless asked for: the study's method is four sides.
-  const std::size_t averaged = o.diagonals ? m.directions.size() : 4;
-  std::vector<double> angles;
+  std::vector<double> angles, four;
   double toe_sum = 0;
   int toes = 0;
-  for (std::size_t k = 0; k < averaged; ++k) {
+  for (std::size_t k = 0; k < m.directions.size(); ++k) {
     const DirectionProfile& p = m.directions[k];
     if (!p.valid) continue;
     angles.push_back(p.angle_deg);
+    if (k < 4) four.push_back(p.angle_deg);
     if (p.slope < 0) {
       toe_sum += -p.intercept / p.slope;
       ++toes;
@@ -206,11 +205,13 @@ PileMeasurement measure_pile(const PileSample& s, const ProfileOptions& o) {
   const int n = a.count;
   m.angle_mean = a.mean;
   m.angle_std = a.std;
+  m.angle_sem = n >= 2 ? a.std / std::sqrt(static_cast<double>(n)) : kNaN;
+  m.four_mean = mean_std(four).mean;
   m.base_radius = toes > 0 ? toe_sum / toes : kNaN;
   if (n == 0) m.warnings.push_back("no valid direction: the angle of repose is undefined");
   if (n == 1) m.warnings.push_back("only one valid direction: no standard deviation");
 
-  m.cone_angle_deg = cone_fit_angle(s, o, m.mean_diameter, m.height, m.warnings);
+  m.cone_angle_deg = surface_fit_angle(s, o, m.mean_diameter, m.height, m.warnings);
   return m;
 }
 

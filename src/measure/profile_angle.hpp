@@ -1,10 +1,13 @@
-// Angle of repose of a settled pile from its free-surface profile (physics.md 7.1), with the
-// cone fit of 7.2 (apex on the axis) as a cross-check. Plain data in, plain data out.
+// Angle of repose of a settled pile from its free-surface profile: slab profiles in eight
+// (or the study's four) directions, the straight part of each flank found by the flank rule
+// (flank_rule.hpp), and a surface fit over the whole pile (apex on the axis) as a
+// cross-check. Plain data in, plain data out.
 #pragma once
 
 #include <string>
 #include <vector>
 
+#include "measure/flank_rule.hpp"
 #include "measure/pile_sample.hpp"
 
 namespace repose {
@@ -13,11 +16,17 @@ struct ProfileOptions {
   double axis_x = 0.0, axis_y = 0.0;  // m, the vertical pile axis
   double base_z = 0.0;                // m, top of the base: heights are measured from it
   double slab_half_width = 1.5;       // in mean diameters d
-  double bin_width = 1.0;             // in mean diameters d
-  double band_low = 0.2;              // fit band, fractions of the pile height H
+  double bin_width = 0.5;             // in mean diameters d
+  FlankMethod method = FlankMethod::ruler;
+  // The ruler rule (flank_rule.hpp), in mean diameters d: toe, top and window.
+  double toe_height = 1.2;
+  double top_margin = 0.0;
+  double window_residual = 0.5;
+  // The band rule: a least-squares line over the heights in [band_low H, band_high H].
+  double band_low = 0.2;
   double band_high = 0.8;
-  bool diagonals = false;  // add the four 45-degree directions (and average over all eight)
-  int min_bins = 3;        // fewer bins in the band make a direction invalid
+  bool diagonals = true;  // eight directions for the headline mean; false: the study's four
+  int min_bins = 3;       // fewer bins in the fit make a direction invalid
 };
 
 // The profile seen along one horizontal direction and the straight line fitted to its flank.
@@ -25,20 +34,23 @@ struct DirectionProfile {
   std::string name;        // "+x", "-x", "+y", "-y", or "+x+y" etc. for diagonals
   std::vector<double> r;   // m, horizontal distance from the axis of each bin's top particle
   std::vector<double> h;   // m, surface height of each bin above base_z
-  double slope = 0.0;      // dh/dr of the line fitted over the band
+  double slope = 0.0;      // dh/dr of the flank line
   double intercept = 0.0;  // m, h of that line at r = 0
   double angle_deg = 0.0;  // atan(|slope|)
-  int bins_used = 0;       // bins inside the height band
-  bool valid = false;      // enough bins in the band for a line
+  double r_min = 0.0, r_max = 0.0;  // m, the span of the bins the line was fitted to
+  int bins_used = 0;                // bins in the fit
+  bool valid = false;               // enough bins for a line
 };
 
 struct PileMeasurement {
-  double angle_mean = 0.0;  // degrees, over the valid directions (NaN if none)
+  double angle_mean = 0.0;  // degrees, over the valid directions (NaN if none): the headline
   double angle_std = 0.0;   // degrees, sample standard deviation (NaN if fewer than two)
+  double angle_sem = 0.0;   // degrees, this pile's standard error, angle_std / sqrt(n)
+  double four_mean = 0.0;   // degrees, over the valid ones of +x, -x, +y, -y (the study's)
   std::vector<DirectionProfile> directions;
   double height = 0.0;          // m, H: highest particle top above base_z
   double base_radius = 0.0;     // m, mean toe radius (where the fitted lines reach h = 0)
-  double cone_angle_deg = 0.0;  // degrees, cone fit with the apex on the axis (NaN if no fit)
+  double cone_angle_deg = 0.0;  // degrees, whole-surface fit, apex on the axis (NaN if no fit)
   double mean_diameter = 0.0;   // m, d
   std::vector<std::string> warnings;
 };

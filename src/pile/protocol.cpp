@@ -80,12 +80,11 @@ int insert_sample(const Scenario& s, const DrawnSample& d, World& w, double lowe
 // Settle in the container, lift it (a fixed distance, or until its lower edge is a margin
 // above the pile's apex), let the pile come to rest.
 void run_phases(const Scenario& s, const std::vector<int>& container, double lower_edge0,
-                double mean_diameter, World& w, PhaseRunner& run, PileResult& r) {
+                double base_top, double mean_diameter, World& w, PhaseRunner& run, PileResult& r) {
   const ProtocolSpec& p = s.protocol;
   const PhaseReport settle = run.phase("settle", p.settle_time, p.rest_detection);
   run.warn_if_not_at_rest(settle, "protocol.settle_time");
 
-  for (int c : container) w.wall(c).velocity = {0, 0, p.lift_speed};
   auto apex = [&] {
     double top = 0;
     const Particles& q = w.particles();
@@ -93,6 +92,8 @@ void run_phases(const Scenario& s, const std::vector<int>& container, double low
       if (!q.frozen[i]) top = std::max(top, q.position[i].z + q.radius[i]);
     return top;
   };
+  r.settled_height = apex() - base_top;
+  for (int c : container) w.wall(c).velocity = {0, 0, p.lift_speed};
   const bool auto_lift = p.lift_distance <= 0;
   const double lift_limit = auto_lift ? p.lift_max_time : p.lift_distance / p.lift_speed;
   const PhaseReport lift = run.phase("lift", lift_limit, false, [&] {
@@ -136,6 +137,10 @@ void measure_final_pile(const Scenario& s, const World& w, int first_sample, dou
   mo.base_z = base_top;
   mo.slab_half_width = s.measure.slab_half_width;
   mo.bin_width = s.measure.bin_width;
+  parse_flank_method(s.measure.flank, mo.method);  // the scenario checks allow only these
+  mo.toe_height = s.measure.toe_height;
+  mo.top_margin = s.measure.top_margin;
+  mo.window_residual = s.measure.window_residual;
   mo.band_low = s.measure.band_low;
   mo.band_high = s.measure.band_high;
   mo.diagonals = s.measure.diagonals;
@@ -204,7 +209,7 @@ PileResult simulate_pile(const Scenario& s, const RunOptions& o) {
   w.prepare();
   for (const auto& warn : w.warnings()) r.warnings.push_back(warn);
 
-  run_phases(s, container, lower_edge0, drawn.mean_diameter, w, run, r);
+  run_phases(s, container, lower_edge0, base_top, drawn.mean_diameter, w, run, r);
   if (o.frame && s.output.vtk) o.frame(w, "final");
   measure_final_pile(s, w, first_sample, base_top, r);
 

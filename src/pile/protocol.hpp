@@ -54,6 +54,9 @@ struct PileResult {
   // like lab photos; empty with silhouette_error set when the pile cannot be measured so.
   std::vector<SilhouetteView> silhouettes;
   std::string silhouette_error;
+  // m above the base top: the highest sample particle once the sample has settled in the
+  // container. A pile formed by flow ends clearly lower (docs/geometry.md).
+  double settled_height = 0;
   int particles = 0;       // of the sample
   int base_particles = 0;  // glued layer
   long steps = 0;

@@ -10,8 +10,11 @@ src=$2
 photo="$src/docs/image/lab-pile.jpg"
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
+# 50 pellets spread into one layer: only the height band finds a "flank" in it, which the
+# folder checks below need (compare reads the silhouette angle).
 tiny=(--set sample.count=50 --set protocol.settle_time=0.2 --set protocol.final_time=0.2
-  --set protocol.lift_max_time=0.3 --set output.vtk=false --threads 1 --quiet)
+  --set protocol.lift_max_time=0.3 --set measure.flank=band --set output.vtk=false --threads 1
+  --quiet)
 # 3000 pellets in a 2 cm tube: their insertion column rises above the domain's top (10 m),
 # so the run fails at its first step (exit 3). (The scenario checks do not refuse it yet;
 # when they do, another quick failure is needed here and in speed_study.sh.)

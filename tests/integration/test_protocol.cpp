@@ -40,7 +40,7 @@ TEST(SimulatePile, FormsAPileAndLosesNothing) {
     EXPECT_GT(x.z, 0.0) << "particle " << i << " below the plate";
     EXPECT_LT(std::hypot(x.x, x.y), 0.5) << "particle " << i << " ran away";
   }
-  ASSERT_EQ(r.measurement.directions.size(), 4u);
+  ASSERT_EQ(r.measurement.directions.size(), 8u);
   for (const auto& d : r.measurement.directions) EXPECT_TRUE(d.valid) << d.name;
   EXPECT_TRUE(std::isfinite(r.measurement.angle_mean));
   EXPECT_GT(r.measurement.angle_mean, 5.0);

@@ -83,7 +83,7 @@ TEST(ImageBellFit, FlankAnglesFollowTheirDefinitions) {
     if (y > 0.9 * H) y = 0.9 * H + 0.3 * (y - 0.9 * H);         // rounded apex
     h.push_back(std::max(y, 0.0) + (y < 0.1 * H ? 2.0 : 0.0));  // toe
   }
-  const LineAngles l = line_angles(x, h, 0.2, 0.8);
+  const LineAngles l = line_angles(x, h, FlankSettings{FlankMethod::band, {}, 0.2, 0.8});
   EXPECT_NEAR(l.left.angle_deg, 20.0, 1e-6);
   EXPECT_NEAR(l.right.angle_deg, 35.0, 1e-6);
   EXPECT_NEAR(l.angles.mean, 27.5, 1e-6);

@@ -65,17 +65,17 @@ TEST(Measure, AnalyticConesGiveTheirAngleInEveryDirection) {
   for (double alpha : {20.0, 25.0, 30.0, 35.0}) {
     SCOPED_TRACE("alpha = " + std::to_string(alpha));
     const PileMeasurement m = measure_pile(column_cone(alpha), ProfileOptions{});
-    ASSERT_EQ(m.directions.size(), 4u);
-    for (const char* name : {"+x", "-x", "+y", "-y"}) {
-      const DirectionProfile& p = direction(m, name);
-      EXPECT_TRUE(p.valid) << name;
-      EXPECT_NEAR(p.angle_deg, alpha, 1.0) << name;
-      RecordProperty("column_cone_" + std::to_string(int(alpha)) + "_" + name,
+    ASSERT_EQ(m.directions.size(), 8u);
+    for (const DirectionProfile& p : m.directions) {
+      EXPECT_TRUE(p.valid) << p.name;
+      EXPECT_NEAR(p.angle_deg, alpha, 0.5) << p.name;
+      RecordProperty("column_cone_" + std::to_string(int(alpha)) + "_" + p.name,
                      std::to_string(p.angle_deg));
     }
-    EXPECT_NEAR(m.angle_mean, alpha, 1.0);
-    EXPECT_LT(m.angle_std, 1.0);
-    EXPECT_NEAR(m.cone_angle_deg, alpha, 1.0);
+    EXPECT_NEAR(m.angle_mean, alpha, 0.5);
+    EXPECT_NEAR(m.four_mean, alpha, 0.5);
+    EXPECT_LT(m.angle_std, 0.5);
+    EXPECT_NEAR(m.cone_angle_deg, alpha, 0.5);
     EXPECT_NEAR(m.height, kBaseRadius * std::tan(radians(alpha)), 1e-9);
     EXPECT_NEAR(m.base_radius, kBaseRadius, kD / 2);
     EXPECT_NEAR(m.mean_diameter, kD, 1e-12);
@@ -162,19 +162,25 @@ TEST(Measure, JsonHasTheStableFieldNames) {
   const nlohmann::json j = measurement_to_json(m, o);
   using Keys = std::set<std::string>;
   EXPECT_EQ(keys(j), (Keys{"angle", "pile", "method", "warnings"}));
-  EXPECT_EQ(keys(j["angle"]), (Keys{"mean", "std", "directions", "cone_fit"}));
-  EXPECT_EQ(keys(j["angle"]["directions"]), (Keys{"+x", "-x", "+y", "-y"}));
+  EXPECT_EQ(keys(j["angle"]),
+            (Keys{"mean", "std", "sem", "four_directions", "directions", "cone_fit"}));
+  EXPECT_EQ(keys(j["angle"]["directions"]),
+            (Keys{"+x", "-x", "+y", "-y", "+x+y", "-x+y", "-x-y", "+x-y"}));
   EXPECT_EQ(keys(j["pile"]), (Keys{"height", "base_radius"}));
   EXPECT_EQ(keys(j["method"]),
-            (Keys{"axis_x", "axis_y", "base_z", "slab_half_width", "bin_width", "band_low",
-                  "band_high", "diagonals", "min_bins", "mean_diameter"}));
+            (Keys{"axis_x", "axis_y", "base_z", "flank", "toe_height", "top_margin",
+                  "window_residual", "slab_half_width", "bin_width", "band_low", "band_high",
+                  "diagonals", "min_bins", "mean_diameter"}));
   EXPECT_DOUBLE_EQ(j["angle"]["mean"].get<double>(), m.angle_mean);
   EXPECT_DOUBLE_EQ(j["angle"]["directions"]["-x"].get<double>(), direction(m, "-x").angle_deg);
   EXPECT_DOUBLE_EQ(j["angle"]["cone_fit"].get<double>(), m.cone_angle_deg);
   EXPECT_DOUBLE_EQ(j["pile"]["height"].get<double>(), m.height);
   EXPECT_DOUBLE_EQ(j["method"]["base_z"].get<double>(), 0.002);
   EXPECT_EQ(j["method"]["min_bins"].get<int>(), 3);
-  EXPECT_FALSE(j["method"]["diagonals"].get<bool>());
+  EXPECT_TRUE(j["method"]["diagonals"].get<bool>());
+  EXPECT_EQ(j["method"]["flank"].get<std::string>(), "ruler");
+  EXPECT_DOUBLE_EQ(j["angle"]["sem"].get<double>(), m.angle_sem);
+  EXPECT_DOUBLE_EQ(j["angle"]["four_directions"].get<double>(), m.four_mean);
   EXPECT_TRUE(j["warnings"].is_array());
 }
 

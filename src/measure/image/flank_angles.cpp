@@ -4,34 +4,33 @@
 #include <cmath>
 #include <limits>
 
-#include "numerics/line_fit.hpp"
-
 namespace repose {
 namespace {
 
 constexpr double kDeg = 180.0 / M_PI;
 
-FlankLine fit_flank(const std::vector<double>& x, const std::vector<double>& h, bool left,
-                    double apex_x, double lo, double hi) {
-  std::vector<double> side_x, side_h;
-  FlankLine f;
-  f.x_min = std::numeric_limits<double>::infinity();
-  f.x_max = -f.x_min;
+// One side of the outline as a flank seen from the apex (r = |x - apex_x|), fitted there and
+// turned back into a line in x.
+FlankLine fit_side(const std::vector<double>& x, const std::vector<double>& h, bool left,
+                   double apex_x, double H, const FlankSettings& flank) {
+  std::vector<double> r, side_h;
   for (std::size_t i = 0; i < x.size(); ++i) {
-    if ((left ? x[i] >= apex_x : x[i] <= apex_x) || h[i] < lo || h[i] > hi) continue;
-    side_x.push_back(x[i]);
+    if (left ? x[i] >= apex_x : x[i] <= apex_x) continue;
+    r.push_back(left ? apex_x - x[i] : x[i] - apex_x);
     side_h.push_back(h[i]);
-    f.x_min = std::min(f.x_min, x[i]);
-    f.x_max = std::max(f.x_max, x[i]);
   }
-  const LineFit line = fit_line(side_x, side_h);
-  f.points = line.count;
-  f.valid = line.valid && line.count >= 3;
+  const FlankFit fit = fit_flank(r, side_h, H, flank);
+  FlankLine f;
+  f.points = fit.points;
+  f.valid = fit.valid;
   f.angle_deg = std::numeric_limits<double>::quiet_NaN();
   if (!f.valid) return f;
-  f.slope = line.slope;
-  f.intercept = line.intercept;
-  f.angle_deg = std::atan(std::abs(f.slope)) * kDeg;
+  const double sign = left ? -1.0 : 1.0;  // r = sign * (x - apex_x)
+  f.slope = sign * fit.slope;
+  f.intercept = fit.intercept - f.slope * apex_x;
+  f.x_min = left ? apex_x - fit.r_max : apex_x + fit.r_min;
+  f.x_max = left ? apex_x - fit.r_min : apex_x + fit.r_max;
+  f.angle_deg = fit.angle_deg;
   return f;
 }
 
@@ -48,8 +47,8 @@ FlankAngles bell_angles(const BellFit& f) {
   return {t, t, t};
 }
 
-LineAngles line_angles(const std::vector<double>& x, const std::vector<double>& h, double band_low,
-                       double band_high) {
+LineAngles line_angles(const std::vector<double>& x, const std::vector<double>& h,
+                       const FlankSettings& flank) {
   LineAngles out;
   double sum_apex = 0;
   int at_apex = 0;
@@ -65,9 +64,8 @@ LineAngles line_angles(const std::vector<double>& x, const std::vector<double>& 
     }
   }
   out.apex_x = at_apex > 0 ? sum_apex / at_apex : 0.0;
-  const double lo = band_low * out.height, hi = band_high * out.height;
-  out.left = fit_flank(x, h, true, out.apex_x, lo, hi);
-  out.right = fit_flank(x, h, false, out.apex_x, lo, hi);
+  out.left = fit_side(x, h, true, out.apex_x, out.height, flank);
+  out.right = fit_side(x, h, false, out.apex_x, out.height, flank);
   out.angles = {out.left.angle_deg, out.right.angle_deg,
                 mean_of_valid(out.left.angle_deg, out.right.angle_deg)};
   return out;

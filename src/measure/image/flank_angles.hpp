@@ -5,6 +5,7 @@
 
 #include <vector>
 
+#include "measure/flank_rule.hpp"
 #include "measure/image/bell_fit.hpp"
 
 namespace repose {
@@ -30,9 +31,9 @@ struct LineAngles {
 
 FlankAngles bell_angles(const BellFit& fit);
 
-// Lines over the points whose height is within [band_low H, band_high H]; a flank with fewer
-// than 3 points there is invalid (NaN).
-LineAngles line_angles(const std::vector<double>& x, const std::vector<double>& h, double band_low,
-                       double band_high);
+// The flank lines left and right of the apex by the flank rule or the height band
+// (flank_rule.hpp; lengths in mm); a flank with too few points is invalid (NaN).
+LineAngles line_angles(const std::vector<double>& x, const std::vector<double>& h,
+                       const FlankSettings& flank);
 
 }  // namespace repose

@@ -23,8 +23,12 @@ void check_options(const PileImageOptions& o, const std::string& label, const cv
   if (o.base_row >= gray.rows)
     throw InputError(label + ": base row (--base-row) " + std::to_string(o.base_row) +
                      " is outside the picture (rows 0.." + std::to_string(gray.rows) + ")");
-  if (!(o.band_low >= 0 && o.band_low < o.band_high && o.band_high <= 1))
+  const FlankSettings& f = o.flank;
+  if (f.method == FlankMethod::band &&
+      !(f.band_low >= 0 && f.band_low < f.band_high && f.band_high <= 1))
     throw InputError(label + ": line-fit band must satisfy 0 <= low < high <= 1");
+  if (f.method == FlankMethod::ruler && !flank_rule_problem(f.rule).empty())
+    throw InputError(label + ": flank rule: " + flank_rule_problem(f.rule));
   if (gray.cols < 16 || gray.rows < 16)
     throw InputError(label + ": picture of " + std::to_string(gray.cols) + " x " +
                      std::to_string(gray.rows) + " px is too small (at least 16 x 16)");
@@ -40,8 +44,7 @@ PileImageMeasurement measure_pile_image(const RasterImage& image, const PileImag
   m.width = gray.cols;
   m.height = gray.rows;
   m.mm_per_px = o.mm_per_px;
-  m.band_low = o.band_low;
-  m.band_high = o.band_high;
+  m.flank = o.flank;
 
   // 1. The base line: given, or the plate's edge. Without either, the blob's bottom (below).
   bool have_base = false;
@@ -93,11 +96,11 @@ PileImageMeasurement measure_pile_image(const RasterImage& image, const PileImag
   m.bell = fit_bell(x, h, o.fit_offset);
   if (!m.bell.converged) m.warnings.push_back(label + ": the bell fit did not converge");
   m.gaussian = bell_angles(m.bell);
-  m.line = line_angles(x, h, o.band_low, o.band_high);
+  m.line = line_angles(x, h, o.flank);
   m.pile_height_mm = m.line.height;
   m.pile_width_mm = x.back() - x.front();
   if (!m.line.left.valid || !m.line.right.valid)
-    m.warnings.push_back(label + ": fewer than 3 outline points in the line-fit band on the " +
+    m.warnings.push_back(label + ": too few outline points for a flank line on the " +
                          std::string(!m.line.left.valid ? "left" : "right") + " flank");
   if (std::abs(m.tilt_deg) > 3.0)
     m.warnings.push_back(label + ": the base line is tilted by " + std::to_string(m.tilt_deg) +

@@ -23,8 +23,9 @@ struct PileImageOptions {
   double threshold = -1.0;  // grey level 0..255; < 0: Otsu
   PilePolarity polarity = PilePolarity::automatic;
   bool fit_offset = false;  // fit h = a exp(...) + d rather than d = 0
-  double band_low = 0.2;    // line-fit band, fractions of the contour height H
-  double band_high = 0.8;
+  // The flank lines (flank_rule.hpp, lengths in mm). A photo's grain size is not known, so
+  // the default is the height band; a run's silhouettes use the ruler rule.
+  FlankSettings flank{FlankMethod::band, {}, 0.2, 0.8};
 };
 
 struct PileImageMeasurement {
@@ -42,7 +43,7 @@ struct PileImageMeasurement {
   LineAngles line;       // degrees and mm
   double pile_height_mm = 0;
   double pile_width_mm = 0;  // span of the outline along the base
-  double band_low = 0.2, band_high = 0.8;
+  FlankSettings flank;
   std::vector<std::string> warnings;
 };
 

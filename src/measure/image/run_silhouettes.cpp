@@ -10,6 +10,14 @@ namespace repose {
 
 std::vector<SilhouetteView> measure_silhouettes(const PileSample& pile,
                                                 const SilhouetteSetOptions& o) {
+  double diameter_sum = 0;
+  for (double r : pile.radius) diameter_sum += 2 * r;
+  const double d_mm = pile.radius.empty() ? 0.0 : 1e3 * diameter_sum / pile.radius.size();
+  FlankSettings flank;
+  flank.method = o.method;
+  flank.rule = {o.toe_height * d_mm, o.top_margin * d_mm, o.window_residual * d_mm, 3};
+  flank.band_low = o.band_low;
+  flank.band_high = o.band_high;
   std::vector<SilhouetteView> out;
   for (const char* view : {"+x", "-x", "+y", "-y"}) {
     SilhouetteOptions so;
@@ -25,8 +33,7 @@ std::vector<SilhouetteView> measure_silhouettes(const PileSample& pile,
     po.base_row = v.silhouette.base_row;
     po.polarity = PilePolarity::dark;
     po.threshold = 64;  // between the pile (0) and both the plate (128) and background (255)
-    po.band_low = o.band_low;
-    po.band_high = o.band_high;
+    po.flank = flank;
     v.measurement = measure_pile_image(v.silhouette.image, po, std::string("silhouette ") + view);
     out.push_back(std::move(v));
   }
@@ -38,6 +45,10 @@ SilhouetteSetOptions silhouette_options_for(const ProfileOptions& profile) {
   o.axis_x = profile.axis_x;
   o.axis_y = profile.axis_y;
   o.base_z = profile.base_z;
+  o.method = profile.method;
+  o.toe_height = profile.toe_height;
+  o.top_margin = profile.top_margin;
+  o.window_residual = profile.window_residual;
   o.band_low = profile.band_low;
   o.band_high = profile.band_high;
   return o;

@@ -23,6 +23,9 @@ struct SilhouetteSetOptions {
   double axis_x = 0, axis_y = 0;  // m
   double base_z = 0;              // m
   double mm_per_px = 0;           // 0: d/20
+  // The flank lines: the profile method's rule, its lengths in mean sphere diameters.
+  FlankMethod method = FlankMethod::ruler;
+  double toe_height = 1.2, top_margin = 0.0, window_residual = 0.5;
   double band_low = 0.2, band_high = 0.8;
 };
 
