@@ -58,7 +58,7 @@ TEST(FlankRule, TooFewPointsSaySo) {
 
 // Errors over one set of rough piles: per pile the headline's, per direction the worst.
 struct SetErrors {
-  std::vector<double> headline, oracle_headline;
+  std::vector<double> headline, oracle_headline, four, cone;
   double worst_direction = 0, worst_oracle_direction = 0;
   int directions = 0, directions_within_2 = 0;
   double bias() const { return mean(headline); }
@@ -87,6 +87,8 @@ SetErrors measure_rough_piles(double height_d, FlankMethod method) {
         o.method = method;
         const PileMeasurement m = measure_pile(pile, o);
         out.headline.push_back(m.angle_mean - alpha);
+        out.four.push_back(m.four_mean - alpha);
+        out.cone.push_back(m.cone_angle_deg - alpha);
         double oracle_sum = 0;
         for (const DirectionProfile& p : m.directions) {
           const double e = p.valid ? std::fabs(p.angle_deg - alpha) : 90.0;
@@ -117,10 +119,13 @@ void record(const char* name, double height_d, const SetErrors& e) {
                       testing::table_number("rms %.2f", e.rms()));
   std::printf(
       "%s: headline bias %+.2f rms %.2f (oracle %+.2f rms %.2f); worst direction "
-      "%.2f (oracle %.2f); %d of %d directions within 2 deg\n",
+      "%.2f (oracle %.2f); %d of %d directions within 2 deg; four directions %+.2f rms %.2f; "
+      "cone fit %+.2f rms %.2f\n",
       set.c_str(), e.bias(), e.rms(), SetErrors::mean(e.oracle_headline),
       SetErrors::root_mean_square(e.oracle_headline), e.worst_direction, e.worst_oracle_direction,
-      e.directions_within_2, e.directions);
+      e.directions_within_2, e.directions, SetErrors::mean(e.four),
+      SetErrors::root_mean_square(e.four), SetErrors::mean(e.cone),
+      SetErrors::root_mean_square(e.cone));
 }
 
 // Piles of 6 and 8 diameters, the presets' range: the headline (eight directions) is unbiased
@@ -156,7 +161,7 @@ TEST(FlankRule, LowPilesAreRecordedWithTheirLimit) {
 // halves the band's error on piles with a monolayer toe.
 TEST(FlankRule, SilhouettesOfRoughPiles) {
   for (double height : {6.0, 8.0}) {
-    std::vector<double> ruler, band;
+    std::vector<double> ruler, band, bell;
     for (double alpha : {15.0, 25.0, 35.0})
       for (PileTop top : {PileTop::flat, PileTop::rounded})
         for (unsigned seed = 1; seed <= 2; ++seed) {
@@ -164,17 +169,23 @@ TEST(FlankRule, SilhouettesOfRoughPiles) {
           for (FlankMethod method : {FlankMethod::ruler, FlankMethod::band}) {
             SilhouetteSetOptions so;
             so.method = method;
-            const double e = headline_silhouette_angle(measure_silhouettes(pile, so)) - alpha;
-            (method == FlankMethod::ruler ? ruler : band).push_back(e);
+            const std::vector<SilhouetteView> views = measure_silhouettes(pile, so);
+            (method == FlankMethod::ruler ? ruler : band)
+                .push_back(headline_silhouette_angle(views) - alpha);
+            if (method == FlankMethod::ruler)
+              bell.push_back(summarize_silhouettes(views).gaussian.mean - alpha);
           }
         }
     const double ruler_bias = SetErrors::mean(ruler), band_bias = SetErrors::mean(band);
     testing::append_row("rough piles silhouettes H=" + std::to_string(int(height)) + "d",
                         "ruler bias (deg)", "0", ruler_bias,
                         testing::table_number("band %+.2f", band_bias));
-    std::printf("silhouettes H=%.0fd: ruler bias %+.2f rms %.2f, band bias %+.2f rms %.2f\n",
-                height, ruler_bias, SetErrors::root_mean_square(ruler), band_bias,
-                SetErrors::root_mean_square(band));
+    std::printf(
+        "silhouettes H=%.0fd: ruler bias %+.2f rms %.2f, band bias %+.2f rms %.2f, "
+        "bell inflection bias %+.2f rms %.2f\n",
+        height, ruler_bias, SetErrors::root_mean_square(ruler), band_bias,
+        SetErrors::root_mean_square(band), SetErrors::mean(bell),
+        SetErrors::root_mean_square(bell));
     EXPECT_LT(std::fabs(ruler_bias), 2.0);
     EXPECT_LT(SetErrors::root_mean_square(ruler), SetErrors::root_mean_square(band));
   }
