@@ -7,6 +7,8 @@
 #include <limits>
 #include <numeric>
 #include <stdexcept>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "numerics/line_fit.hpp"
@@ -36,15 +38,9 @@ Points slice(const Points& p, std::size_t first, std::size_t last) {
   return out;
 }
 
-double median_of(std::vector<double> v) {
-  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  if (v.size() % 2 == 1) return *mid;
-  return 0.5 * (*mid + *std::max_element(v.begin(), mid));
-}
-
 // Dense outlines (an image's columns, a surface's cells) become one point per bin of r: the
-// median r and h of the bin. The plateau search below is quadratic in the points.
+// median r and h of the bin. The plateau search below fits one line per split, each over
+// every pair of points.
 Points medians_in_bins(const Points& p, double width) {
   Points out;
   for (std::size_t first = 0; first < p.r.size();) {
@@ -52,8 +48,8 @@ Points medians_in_bins(const Points& p, double width) {
     std::size_t last = first + 1;
     while (last < p.r.size() && std::floor(p.r[last] / width) == index) ++last;
     const Points bin = slice(p, first, last);
-    out.r.push_back(median_of(bin.r));
-    out.h.push_back(median_of(bin.h));
+    out.r.push_back(median(bin.r));
+    out.h.push_back(median(bin.h));
     first = last;
   }
   return out;
@@ -68,7 +64,7 @@ Points without_plateau(const Points& p, int min_points) {
   for (std::size_t k = 0; k + static_cast<std::size_t>(min_points) <= p.r.size(); ++k) {
     double cost = 0;
     if (k > 0) {
-      const double level = median_of(std::vector<double>(p.h.begin(), p.h.begin() + k));
+      const double level = median(std::vector<double>(p.h.begin(), p.h.begin() + k));
       for (std::size_t i = 0; i < k; ++i) cost += std::fabs(p.h[i] - level);
     }
     const Points rest = slice(p, k, p.r.size());

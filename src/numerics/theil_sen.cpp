@@ -2,23 +2,21 @@
 #include "numerics/theil_sen.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace repose {
-namespace {
-
-// The median of v (reordered); v not empty. An even count gives the mean of the middle two.
-double median(std::vector<double>& v) {
+double median(std::vector<double> v) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
   const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
   std::nth_element(v.begin(), mid, v.end());
   const double upper = *mid;
   if (v.size() % 2 == 1) return upper;
   return 0.5 * (upper + *std::max_element(v.begin(), mid));
 }
-
-}  // namespace
 
 RobustLine fit_theil_sen(std::span<const double> x, std::span<const double> y) {
   if (x.size() != y.size())
@@ -32,10 +30,10 @@ RobustLine fit_theil_sen(std::span<const double> x, std::span<const double> y) {
     for (std::size_t j = i + 1; j < x.size(); ++j)
       if (x[j] != x[i]) slopes.push_back((y[j] - y[i]) / (x[j] - x[i]));
   if (slopes.empty()) return f;
-  f.slope = median(slopes);
+  f.slope = median(std::move(slopes));
   std::vector<double> offsets(x.size());
   for (std::size_t i = 0; i < x.size(); ++i) offsets[i] = y[i] - f.slope * x[i];
-  f.intercept = median(offsets);
+  f.intercept = median(std::move(offsets));
   f.valid = true;
   return f;
 }

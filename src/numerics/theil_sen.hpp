@@ -6,6 +6,7 @@
 
 #include <limits>
 #include <span>
+#include <vector>
 
 namespace repose {
 
@@ -15,6 +16,9 @@ struct RobustLine {
   double slope = kNaN, intercept = kNaN;
   bool valid = false;  // at least 2 points with different x
 };
+
+// The median of v (the mean of the middle two for an even count; NaN when v is empty).
+double median(std::vector<double> v);
 
 // x and y of the same length (std::invalid_argument if not). Pairs with equal x are skipped.
 RobustLine fit_theil_sen(std::span<const double> x, std::span<const double> y);

@@ -1,6 +1,7 @@
 // The Theil–Sen line: exact on a line, unmoved by a minority of wild points, and its edges.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <stdexcept>
 #include <vector>
 
@@ -27,6 +28,12 @@ TEST(TheilSen, AFifthOfWildPointsDoesNotMoveIt) {
   const RobustLine f = fit_theil_sen(x, y);
   EXPECT_NEAR(f.slope, -0.25, 1e-12);
   EXPECT_NEAR(f.intercept, 0.5, 1e-12);
+}
+
+TEST(TheilSen, MedianOfOddEvenAndEmpty) {
+  EXPECT_DOUBLE_EQ(median({3, 1, 2}), 2.0);
+  EXPECT_DOUBLE_EQ(median({4, 1, 3, 2}), 2.5);
+  EXPECT_TRUE(std::isnan(median({})));
 }
 
 TEST(TheilSen, NoSpreadInXIsInvalidAndLengthsMustMatch) {
