@@ -1,25 +1,43 @@
 #!/usr/bin/env bash
-# Runs every built-in preset once at full size and prints a markdown table of the results
-# (the table of docs/results.md, which adds each run's silhouette angle from its result.json
-# and the lab angle). Usage: examples/run-all-presets.sh [OUT_DIR] [THREADS]
-# Extra arguments after THREADS are passed to every run (e.g. --set seed=2).
+# Runs every built-in preset at full size with replicates and prints the markdown table of
+# docs/results.md: per group the headline angle (mean over the replicates with its 95 %
+# interval and seed-to-seed std), the study's four-direction mean, the silhouettes' angle,
+# the mean pile height, settled fill height, simulated and wall seconds of one run, and the
+# lab angle (`repose study-data`).
+#
+# usage: examples/run-all-presets.sh [OUT_DIR] [REPLICATES] [EXTRA RUN ARGUMENTS...]
+#   OUT_DIR      default runs/presets-<timestamp>; finished presets are kept (resumable)
+#   REPLICATES   default 10 (one-thread jobs filling the cores)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-runs/presets-$(date +%Y%m%d-%H%M%S)}
-threads=${2:-1}
+replicates=${2:-10}
 shift $(( $# > 2 ? 2 : $# )) || true
 repose=${REPOSE:-build/repose}
 mkdir -p "$out"
-echo "| group | particles (+ base) | mean angle (deg) | spread (std, deg) | +x / -x / +y / -y (deg) | pile height (m) | simulated (s) | wall (s) | particle-steps/s |"
-echo "|---|---|---|---|---|---|---|---|---|"
+study=$("$repose" study-data --json)
+echo "| group | particles (+ base) | angle (deg) [95 %] | seed std | four directions | silhouettes [95 %] | pile height (m) | settled fill (m) | simulated (s) | wall (s) | lab angle (deg) |"
+echo "|---|---|---|---|---|---|---|---|---|---|---|"
 for preset in $("$repose" presets | awk '{print $1}'); do
-  "$repose" run "$preset" --out "$out/$preset" --threads "$threads" --quiet "$@" > "$out/$preset.log" 2>&1 ||
-    { echo "run-all-presets: $preset failed:" >&2; cat "$out/$preset.log" >&2; exit 1; }
-  # The summary lines of `repose run`: directions, then mean/height, then counts and times.
-  awk -v g="$preset" '
-    /^angle of repose/ { for (i = 1; i <= NF; ++i) if ($i ~ /^[+-][xy]$/) dirs = dirs (dirs ? " / " : "") $(i+1) }
-    /^  mean/ { mean = $2; std = $4; height = $12 }
-    /particles \(\+/ { parts = $1 " (+" substr($3, 3) ")"; sim = $7; wall = $10; rate = $13 }
-    END { printf "| %s | %s | %s | %s | %s | %s | %s | %s | %s |\n", g, parts, mean, std, dirs, height, sim, wall, rate }
-  ' "$out/$preset.log"
+  dir="$out/$preset"
+  if [ ! -f "$dir/result.json" ]; then
+    "$repose" run "$preset" --replicates "$replicates" --out "$dir" --quiet "$@" > "$dir.log" 2>&1 ||
+      { echo "run-all-presets: $preset failed:" >&2; cat "$dir.log" >&2; exit 1; }
+  fi
+  lab=$(jq -r --arg g "$preset" '.groups[$g].lab_angle' <<< "$study")
+  # Means over the replicates of the per-run figures.
+  per_run=$(jq -s -r '
+    def mean(f): (map(f) | add / length);
+    [mean(.particles), mean(.base_particles), mean(.angle.four_directions), mean(.pile.height),
+     mean(.pile.settled_height), mean(.simulated_seconds), mean(.wall_seconds)]
+    | map(tostring) | join(" ")' "$dir"/replicates/*/result.json)
+  read -r parts base four height settled sim wall <<< "$per_run"
+  jq -r --arg g "$preset" --arg lab "$lab" --arg parts "$parts" --arg base "$base" \
+    --arg four "$four" --arg h "$height" --arg s "$settled" --arg sim "$sim" --arg wall "$wall" '
+    def f(x): x * 100 | round / 100 | tostring;
+    def ci(a): f(a.mean) + " [" + f(a.ci95[0]) + ", " + f(a.ci95[1]) + "]";
+    "| \($g) | \($parts | tonumber | round) (+\($base | tonumber | round)) | \(ci(.angle)) | " +
+    "\(f(.angle.seed_std)) | \(f($four | tonumber)) | \(ci(.image.angle)) | " +
+    "\(($h | tonumber) * 10000 | round / 10000) | \(($s | tonumber) * 10000 | round / 10000) | " +
+    "\(f($sim | tonumber)) | \(($wall | tonumber) * 10 | round / 10) | \($lab) |"' "$dir/result.json"
 done
