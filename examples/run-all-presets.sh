@@ -32,12 +32,10 @@ for preset in $("$repose" presets | awk '{print $1}'); do
      mean(.pile.settled_height), mean(.simulated_seconds), mean(.wall_seconds)]
     | map(tostring) | join(" ")' "$dir"/replicates/*/result.json)
   read -r parts base four height settled sim wall <<< "$per_run"
-  jq -r --arg g "$preset" --arg lab "$lab" --arg parts "$parts" --arg base "$base" \
-    --arg four "$four" --arg h "$height" --arg s "$settled" --arg sim "$sim" --arg wall "$wall" '
-    def f(x): x * 100 | round / 100 | tostring;
-    def ci(a): f(a.mean) + " [" + f(a.ci95[0]) + ", " + f(a.ci95[1]) + "]";
-    "| \($g) | \($parts | tonumber | round) (+\($base | tonumber | round)) | \(ci(.angle)) | " +
-    "\(f(.angle.seed_std)) | \(f($four | tonumber)) | \(ci(.image.angle)) | " +
-    "\(($h | tonumber) * 10000 | round / 10000) | \(($s | tonumber) * 10000 | round / 10000) | " +
-    "\(f($sim | tonumber)) | \(($wall | tonumber) * 10 | round / 10) | \($lab) |"' "$dir/result.json"
+  jq -r '[.angle.mean, .angle.ci95[0], .angle.ci95[1], .angle.seed_std, .image.angle.mean,
+          .image.angle.ci95[0], .image.angle.ci95[1]] | map(tostring) | join(" ")' \
+    "$dir/result.json" | awk -v g="$preset" -v lab="$lab" -v parts="$parts" -v base="$base" \
+    -v four="$four" -v h="$height" -v s="$settled" -v sim="$sim" -v wall="$wall" '{
+      printf "| %s | %d (+%d) | %.2f [%.2f, %.2f] | %.2f | %.2f | %.2f [%.2f, %.2f] | %.4f | %.4f | %.2f | %.1f | %s |\n",
+        g, parts, base, $1, $2, $3, $4, four, $5, $6, $7, h, s, sim, wall, lab }'
 done
