@@ -70,11 +70,13 @@ void run(const RunArgs& a) {
   for (const auto& d : m.directions)
     std::printf("  %s %.2f", d.name.c_str(), d.valid ? d.angle_deg : NAN);
   std::printf(
-      "\n  mean %.2f +- %.2f deg (cone fit %.2f deg), pile height %.4f m, base radius "
-      "%.4f m\n  %d particles (+%d base), %ld steps, %.2f s simulated, %.1f s wall, "
+      "\n  mean %.2f +- %.2f deg (standard error over the %zu directions, std %.2f; four "
+      "directions %.2f; cone fit %.2f)\n  pile height %.4f m (settled fill %.4f m), base "
+      "radius %.4f m\n  %d particles (+%d base), %ld steps, %.2f s simulated, %.1f s wall, "
       "%.3g particle-steps/s\n",
-      m.angle_mean, m.angle_std, m.cone_angle_deg, m.height, m.base_radius, r.particles,
-      r.base_particles, r.steps, r.simulated_seconds, r.wall_seconds, r.particle_steps_per_second);
+      m.angle_mean, m.angle_sem, m.directions.size(), m.angle_std, m.four_mean, m.cone_angle_deg,
+      m.height, r.settled_height, m.base_radius, r.particles, r.base_particles, r.steps,
+      r.simulated_seconds, r.wall_seconds, r.particle_steps_per_second);
   if (result["image"].contains("angle"))
     std::printf("  image (silhouettes): line fit %.2f deg, bell inflection %.2f deg\n",
                 result["image"]["angle"]["mean"].is_number()
