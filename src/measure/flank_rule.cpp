@@ -153,7 +153,7 @@ FlankFit fit_flank(std::span<const double> r, std::span<const double> h, double 
 }
 
 FlankRule flank_rule_for_diameter(double d) {
-  return {1.2 * d, 0.0, 0.5 * d, 3};
+  return {kToeHeightD * d, kTopMarginD * d, kWindowResidualD * d, 3};
 }
 
 std::string flank_rule_problem(const FlankRule& rule) {

@@ -27,8 +27,12 @@ struct FlankRule {
   int min_points = 3;          // fewer in the final window make the flank invalid
 };
 
-// The rule for particles of diameter d: toe 1.2 d (a grain lying on the base reaches
-// d), no top margin (the plateau search finds a flat top), window d / 2.
+// The rule's lengths in grain diameters d: the toe 1.2 d (a grain lying on the base reaches
+// d, one resting on another about 1.8 d), no top margin (the plateau split finds a flat
+// top), the window d / 2. Every default (profile, silhouettes, scenario keys) takes these.
+inline constexpr double kToeHeightD = 1.2, kTopMarginD = 0.0, kWindowResidualD = 0.5;
+
+// The rule for particles of diameter d, with the lengths above.
 FlankRule flank_rule_for_diameter(double d);
 
 struct FlankFit {

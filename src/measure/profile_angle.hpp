@@ -19,9 +19,9 @@ struct ProfileOptions {
   double bin_width = 0.5;             // in mean diameters d
   FlankMethod method = FlankMethod::ruler;
   // The ruler rule (flank_rule.hpp), in mean diameters d: toe, top and window.
-  double toe_height = 1.2;
-  double top_margin = 0.0;
-  double window_residual = 0.5;
+  double toe_height = kToeHeightD;
+  double top_margin = kTopMarginD;
+  double window_residual = kWindowResidualD;
   // The band rule: a least-squares line over the heights in [band_low H, band_high H].
   double band_low = 0.2;
   double band_high = 0.8;

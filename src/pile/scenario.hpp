@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "dem/material.hpp"
+#include "measure/flank_rule.hpp"
 
 namespace repose {
 
@@ -95,13 +96,13 @@ struct ProtocolSpec {
 
 // The angle measurement (physics.md 7.1); lengths in mean sample diameters d.
 struct MeasureSpec {
-  double slab_half_width = 1.5;  // d: particles this close to the vertical plane of a direction
-  double bin_width = 0.5;        // d: radial bins of the surface profile
-  std::string flank = "ruler";   // the flank line: "ruler" (the straight part) or "band"
-  double toe_height = 1.2;       // d: ruler: lower points are the run-out toe
-  double top_margin = 0.0;       // d: ruler: points above H - this are left out too
-  double window_residual = 0.5;  // d: ruler: the window ends this far below the first line
-  double band_low = 0.2;         // band: the flank fit uses heights in [band_low H, band_high H]
+  double slab_half_width = 1.5;     // d: particles this close to the vertical plane of a direction
+  double bin_width = 0.5;           // d: radial bins of the surface profile
+  std::string flank = "ruler";      // the flank line: "ruler" (the straight part) or "band"
+  double toe_height = kToeHeightD;  // d: ruler: lower points are the run-out toe
+  double top_margin = kTopMarginD;  // d: ruler: points above H - this are left out too
+  double window_residual = kWindowResidualD;  // d: ruler: the window ends this far below the line
+  double band_low = 0.2;  // band: the flank fit uses heights in [band_low H, band_high H]
   double band_high = 0.8;
   bool diagonals = true;  // eight directions for the headline; false: the study's four
 };

@@ -25,7 +25,7 @@ struct SilhouetteSetOptions {
   double mm_per_px = 0;           // 0: d/20
   // The flank lines: the profile method's rule, its lengths in mean sphere diameters.
   FlankMethod method = FlankMethod::ruler;
-  double toe_height = 1.2, top_margin = 0.0, window_residual = 0.5;
+  double toe_height = kToeHeightD, top_margin = kTopMarginD, window_residual = kWindowResidualD;
   double band_low = 0.2, band_high = 0.8;
 };
 
