@@ -62,6 +62,11 @@ struct SetErrors {
   double worst_direction = 0, worst_oracle_direction = 0;
   int directions = 0, directions_within_2 = 0;
   double bias() const { return mean(headline); }
+  static int beyond(const std::vector<double>& v, double limit) {
+    int n = 0;
+    for (double e : v) n += std::fabs(e) > limit;
+    return n;
+  }
   double rms() const { return root_mean_square(headline); }
   static double mean(const std::vector<double>& v) {
     double s = 0;
@@ -120,12 +125,13 @@ void record(const char* name, double height_d, const SetErrors& e) {
   std::printf(
       "%s: headline bias %+.2f rms %.2f (oracle %+.2f rms %.2f); worst direction "
       "%.2f (oracle %.2f); %d of %d directions within 2 deg; four directions %+.2f rms %.2f; "
-      "cone fit %+.2f rms %.2f\n",
+      "cone fit %+.2f rms %.2f; headlines more than 1 deg off: %d (oracle %d) of %zu\n",
       set.c_str(), e.bias(), e.rms(), SetErrors::mean(e.oracle_headline),
       SetErrors::root_mean_square(e.oracle_headline), e.worst_direction, e.worst_oracle_direction,
       e.directions_within_2, e.directions, SetErrors::mean(e.four),
       SetErrors::root_mean_square(e.four), SetErrors::mean(e.cone),
-      SetErrors::root_mean_square(e.cone));
+      SetErrors::root_mean_square(e.cone), SetErrors::beyond(e.headline, 1.0),
+      SetErrors::beyond(e.oracle_headline, 1.0), e.headline.size());
 }
 
 // Piles of 6 and 8 diameters, the presets' range: the headline (eight directions) is unbiased
