@@ -56,11 +56,26 @@ std::string plot_body(const BellComparison& c, const BellCurve& sim, const BellC
          "  '' skip 1 using 1:2 with lines lw 2 dt 2 lc rgb '#c0392b' title 'simulated bell'\n";
 }
 
+// A photo's flank lines by the run's own rule, so that the two line angles compare like with
+// like: a run measured by the flank rule lends its mean sphere diameter as the grains' size,
+// unless --particle-mm gave one.
+void match_run_flank_rule(const nlohmann::json& run, const PhotoArgs& photo,
+                          PileImageOptions& options) {
+  if (!photo.particle_mm.empty() || !run.contains("method")) return;
+  const nlohmann::json& m = run["method"];
+  if (m.value("flank", "") != "ruler" || !m.contains("mean_diameter") ||
+      !m["mean_diameter"].is_number() || !(m["mean_diameter"].get<double>() > 0))
+    return;
+  options.flank.method = FlankMethod::ruler;
+  options.flank.rule = flank_rule_for_diameter(1e3 * m["mean_diameter"].get<double>());
+}
+
 void run_compare(const CompareArgs& a) {
   const std::string result_path = (fs::path(a.run_dir) / "result.json").string();
   if (!fs::is_directory(a.run_dir))
     throw InputError("run folder '" + a.run_dir + "': not a folder (give a `repose run` output)");
-  const BellCurve sim = bell_from_result_json(read_json(result_path), result_path);
+  const nlohmann::json run = read_json(result_path);
+  const BellCurve sim = bell_from_result_json(run, result_path);
 
   nlohmann::json photo;
   PhotoSet set;
@@ -70,7 +85,9 @@ void run_compare(const CompareArgs& a) {
     photo = read_json(a.lab.front());
     lab_source = a.lab.front();
   } else {
-    set = measure_photo_files(a.lab, photo_scale(a.photo), photo_image_options(a.photo));
+    PileImageOptions options = photo_image_options(a.photo);
+    match_run_flank_rule(run, a.photo, options);
+    set = measure_photo_files(a.lab, photo_scale(a.photo), options);
     photo = photo_to_json(set.views, set.files);
     lab_source =
         a.lab.front() +

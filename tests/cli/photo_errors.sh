@@ -38,6 +38,9 @@ expect_error zero-scale "--mm-per-px 0: outside the allowed range [0.001, 50]" \
 expect_error huge-scale "outside the allowed range" photo "$photo" --mm-per-px 1e6
 expect_error word-scale "--mm-per-px: expected" photo "$photo" --mm-per-px half
 expect_error both-scales "not both" photo "$photo" --mm-per-px 0.5 --ref-width-mm 100 --ref-x 10,200
+expect_error zero-grain "--particle-mm 0: expected a diameter in (0, 1000] mm" \
+  photo "$photo" --mm-per-px 0.5 --particle-mm 0
+expect_error word-grain "--particle-mm" photo "$photo" --mm-per-px 0.5 --particle-mm pellet
 expect_error ref-alone "--ref-width-mm needs --ref-x" photo "$photo" --ref-width-mm 100
 expect_error ref-same "at least 2 px apart" photo "$photo" --ref-width-mm 100 --ref-x 40,40
 expect_error ref-outside "outside the picture" photo "$photo" --ref-width-mm 100 --ref-x 10,99999

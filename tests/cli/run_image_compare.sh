@@ -21,7 +21,8 @@ for field in '"image"' '"directions"' '"gaussian"' '"left_dir"' '"gaussian_angle
 done
 grep -q "image (silhouettes)" "$dir/log" || { echo "run printed no image angle"; exit 1; }
 
-"$repose" photo "$photo" --mm-per-px 0.7 --out "$dir/lab" > /dev/null
+# The photo by the run's flank rule, with the run's 10 mm spheres as its grain size.
+"$repose" photo "$photo" --mm-per-px 0.7 --particle-mm 10 --out "$dir/lab" > /dev/null
 "$repose" compare "$dir/run" "$dir/lab/photo.json" --out "$dir/cmp" > "$dir/log2"
 for f in compare.json compare.csv compare.gp compare.png compare.svg; do
   [ -s "$dir/cmp/$f" ] || { echo "compare: missing $f"; exit 1; }
@@ -34,7 +35,10 @@ grep -q "angle difference" "$dir/log2" || { echo "compare printed no summary"; e
 "$repose" compare "$dir/run" "$photo" --mm-per-px 0.7 > /dev/null
 [ -s "$dir/run/compare/compare.png" ] && [ -s "$dir/run/compare/photo.json" ] &&
   [ -s "$dir/run/compare/lab-pile-overlay.png" ] || { echo "compare from photos: files missing"; exit 1; }
-# The same angles either way.
+# Measured again inside compare, the photo takes the run's rule and mean diameter by itself:
+# the same angles either way.
+grep -q '"flank": "ruler"' "$dir/run/compare/photo.json" ||
+  { echo "compare did not measure the photo by the run's flank rule"; exit 1; }
 diff <(grep -F '"angle_difference"' "$dir/cmp/compare.json") \
      <(grep -F '"angle_difference"' "$dir/run/compare/compare.json") > /dev/null ||
   { echo "compare from photo.json and from the photo disagree"; exit 1; }
