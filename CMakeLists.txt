@@ -95,6 +95,9 @@ if(BUILD_TESTING)
   add_test(NAME cli_replicates
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/replicates.sh $<TARGET_FILE:repose>)
   set_tests_properties(cli_replicates PROPERTIES LABELS cli)
+  add_test(NAME cli_sweep
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/sweep.sh $<TARGET_FILE:repose>)
+  set_tests_properties(cli_sweep PROPERTIES LABELS cli)
   add_test(NAME cli_run_and_measure
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/run_and_measure.sh $<TARGET_FILE:repose>)
   # Output folders: never delete a user's NAME.partial; --out DIR/, ., .. and "" handled up front.

@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# `repose sweep` as a user calls it: bad ranges and keys exit 2 before anything runs and leave
+# no folder; a small sweep writes one folder per case and seed, sweep.json, sweep.csv and
+# sweep-mean.csv; the same command again runs nothing more; another definition into the same
+# folder is refused.
+set -euo pipefail
+repose=$1
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+tiny=(--set sample.count=150 --set container.inner_diameter=0.08 --set protocol.final_time=0.3
+  --set output.vtk=false --jobs 2 --quiet)
+
+expect_refused() {  # NAME FRAGMENT ARGS...
+  local name=$1 fragment=$2
+  shift 2
+  set +e
+  "$repose" sweep P-Steel "$@" "${tiny[@]}" --out "$dir/bad" > /dev/null 2> "$dir/err"
+  local rc=$?
+  set -e
+  [ "$rc" -eq 2 ] || { echo "$name: exit $rc, expected 2"; cat "$dir/err"; exit 1; }
+  grep -qF -- "$fragment" "$dir/err" || { echo "$name: message lacks '$fragment'"; cat "$dir/err"; exit 1; }
+  [ ! -e "$dir/bad" ] || { echo "$name: left a folder"; exit 1; }
+}
+expect_refused unknown-key "unknown scenario key 'pairs.pellet-steel.mu_z'" \
+  --vary pairs.pellet-steel.mu_z=0.1:0.2:0.1
+expect_refused text-key "is not a number" --vary contact.rolling=1:2:1
+expect_refused reversed "reversed" --mu-s 0.6:0.1:0.1
+expect_refused zero-step "STEP 0 must be > 0" --mu-r 0.1:0.2:0
+expect_refused out-of-range "out of range" --mu-s -0.1:0.1:0.1
+expect_refused no-axis "at least one varied key"
+expect_refused replicates "--replicates" --mu-s 0.3:0.3:0.1 --replicates 0
+
+"$repose" sweep P-Steel --mu-s 0.3:0.5:0.2 --replicates 2 "${tiny[@]}" --out "$dir/s" > "$dir/log"
+for f in sweep.json sweep.csv sweep-mean.csv cases/c0000/1/result.json cases/c0001/2/final.csv; do
+  [ -s "$dir/s/$f" ] || { echo "sweep: missing $f"; exit 1; }
+done
+[ "$(wc -l < "$dir/s/sweep.csv")" -eq 5 ] || { echo "sweep.csv: expected 4 rows"; exit 1; }
+[ "$(wc -l < "$dir/s/sweep-mean.csv")" -eq 3 ] || { echo "sweep-mean.csv: expected 2 cases"; exit 1; }
+head -1 "$dir/s/sweep.csv" | grep -q "^pairs.pellet-steel.mu_s,seed,status,angle" ||
+  { echo "sweep.csv header wrong"; exit 1; }
+grep -q "4 jobs, 0 already done, 4 run, 0 failed" "$dir/log" || { echo "first run summary"; cat "$dir/log"; exit 1; }
+cp "$dir/s/sweep-mean.csv" "$dir/mean-before.csv"
+
+# Resume: a job folder removed runs again, the others are kept, the tables come out equal.
+rm -rf "$dir/s/cases/c0001/2"
+"$repose" sweep P-Steel --mu-s 0.3:0.5:0.2 --replicates 2 "${tiny[@]}" --out "$dir/s" > "$dir/log2"
+grep -q "4 jobs, 3 already done, 1 run, 0 failed" "$dir/log2" || { echo "resume"; cat "$dir/log2"; exit 1; }
+cmp "$dir/s/sweep-mean.csv" "$dir/mean-before.csv" || { echo "resumed sweep differs"; exit 1; }
+
+set +e
+"$repose" sweep P-Steel --mu-s 0.3:0.5:0.1 --replicates 2 "${tiny[@]}" --out "$dir/s" 2> "$dir/err"
+rc=$?
+set -e
+[ "$rc" -eq 2 ] && grep -q "holds a different sweep" "$dir/err" ||
+  { echo "another definition into the folder: exit $rc"; cat "$dir/err"; exit 1; }
+echo "sweep: ok"
