@@ -16,6 +16,7 @@
 #include "io/atomic_file.hpp"
 #include "io/scenario_toml.hpp"
 #include "study/replicates.hpp"
+#include "study/sweep_plots.hpp"
 #include "study/sweep_runner.hpp"
 
 namespace repose::cli {
@@ -75,7 +76,10 @@ void run_sweep_command(const SweepArgs& a) {
                 p.failed, p.eta_seconds);
     std::fflush(stdout);
   });
-  write_sweep_tables(dir, cases, jobs, s.job_errors);
+  const std::vector<AngleStatistic> statistics = write_sweep_tables(dir, cases, jobs, s.job_errors);
+  for (const PlotOutcome& p :
+       write_sweep_plots(dir, base.name + ": angle of repose", axes, cases, statistics))
+    if (!p.rendered) std::printf("warning: %s\n", p.message.c_str());
   std::printf(
       "sweep: %d jobs, %d already done, %d run, %d failed; wrote %s/sweep.csv and "
       "sweep-mean.csv\n",

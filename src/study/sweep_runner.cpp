@@ -131,9 +131,11 @@ SweepRunSummary run_sweep(const std::vector<SweepCase>& cases, const std::vector
   return summary;
 }
 
-void write_sweep_tables(const std::string& dir, const std::vector<SweepCase>& cases,
-                        const std::vector<SweepJob>& jobs,
-                        const std::vector<std::string>& job_errors) {
+std::vector<AngleStatistic> write_sweep_tables(const std::string& dir,
+                                               const std::vector<SweepCase>& cases,
+                                               const std::vector<SweepJob>& jobs,
+                                               const std::vector<std::string>& job_errors) {
+  std::vector<AngleStatistic> statistics;
   std::string header;
   for (const auto& [key, v] : cases.front().values) header += key + ",";
   std::string rows = header +
@@ -181,6 +183,7 @@ void write_sweep_tables(const std::string& dir, const std::vector<SweepCase>& ca
       row += ',';
     }
     const AngleStatistic a = angle_statistic(angles[c]);
+    statistics.push_back(a);
     const AngleStatistic im = angle_statistic(images[c]);
     row += std::to_string(a.n);
     for (double v : {a.mean, a.sem, a.seed_std, a.ci95_low, a.ci95_high, im.mean}) add(row, v);
@@ -188,6 +191,7 @@ void write_sweep_tables(const std::string& dir, const std::vector<SweepCase>& ca
   }
   write_file_atomically((fs::path(dir) / "sweep.csv").string(), rows);
   write_file_atomically((fs::path(dir) / "sweep-mean.csv").string(), means);
+  return statistics;
 }
 
 }  // namespace repose

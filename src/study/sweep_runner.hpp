@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "study/replicates.hpp"
 #include "study/sweep_definition.hpp"
 
 namespace repose {
@@ -44,9 +45,11 @@ SweepRunSummary run_sweep(const std::vector<SweepCase>& cases, const std::vector
 // directions, the silhouettes' angle, the bell's a and c in mm, pile height and base radius
 // in m, wall seconds, error) and sweep-mean.csv (per case: the varied keys, n, mean, sem, seed
 // std, the silhouettes' mean) from the folders present, written atomically into dir.
-// job_errors (one per job, as run_sweep returns them) mark the jobs that failed.
-void write_sweep_tables(const std::string& dir, const std::vector<SweepCase>& cases,
-                        const std::vector<SweepJob>& jobs,
-                        const std::vector<std::string>& job_errors);
+// job_errors (one per job, as run_sweep returns them) mark the jobs that failed. Returns the
+// headline angle's statistic per case.
+std::vector<AngleStatistic> write_sweep_tables(const std::string& dir,
+                                               const std::vector<SweepCase>& cases,
+                                               const std::vector<SweepJob>& jobs,
+                                               const std::vector<std::string>& job_errors);
 
 }  // namespace repose

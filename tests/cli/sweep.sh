@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # `repose sweep` as a user calls it: bad ranges and keys exit 2 before anything runs and leave
 # no folder; a small sweep writes one folder per case and seed, sweep.json, sweep.csv and
-# sweep-mean.csv; the same command again runs nothing more; another definition into the same
-# folder is refused.
+# sweep-mean.csv and its plots; the same command again runs nothing more; another definition
+# into the same folder is refused.
 set -euo pipefail
 repose=$1
 dir=$(mktemp -d)
@@ -31,7 +31,8 @@ expect_refused no-axis "at least one varied key"
 expect_refused replicates "--replicates" --mu-s 0.3:0.3:0.1 --replicates 0
 
 "$repose" sweep P-Steel --mu-s 0.3:0.5:0.2 --replicates 2 "${tiny[@]}" --out "$dir/s" > "$dir/log"
-for f in sweep.json sweep.csv sweep-mean.csv cases/c0000/1/result.json cases/c0001/2/final.csv; do
+for f in sweep.json sweep.csv sweep-mean.csv cases/c0000/1/result.json cases/c0001/2/final.csv \
+  sweep.gp sweep.png sweep.svg sweep-curves.dat; do
   [ -s "$dir/s/$f" ] || { echo "sweep: missing $f"; exit 1; }
 done
 [ "$(wc -l < "$dir/s/sweep.csv")" -eq 5 ] || { echo "sweep.csv: expected 4 rows"; exit 1; }
@@ -46,6 +47,13 @@ rm -rf "$dir/s/cases/c0001/2"
 "$repose" sweep P-Steel --mu-s 0.3:0.5:0.2 --replicates 2 "${tiny[@]}" --out "$dir/s" > "$dir/log2"
 grep -q "4 jobs, 3 already done, 1 run, 0 failed" "$dir/log2" || { echo "resume"; cat "$dir/log2"; exit 1; }
 cmp "$dir/s/sweep-mean.csv" "$dir/mean-before.csv" || { echo "resumed sweep differs"; exit 1; }
+
+# Two keys: the curves (the study's figure 6) and the map (figure 7).
+"$repose" sweep P-Steel --mu-s 0.3:0.5:0.2 --mu-r 0.1:0.3:0.2 "${tiny[@]}" --out "$dir/grid" > /dev/null
+for f in sweep-curves.png sweep-curves.svg sweep-map.png sweep-map.svg sweep-map.dat; do
+  [ -s "$dir/grid/$f" ] || { echo "two-key sweep: missing $f"; exit 1; }
+done
+[ "$(grep -c . "$dir/grid/sweep-map.dat")" -eq 4 ] || { echo "sweep-map.dat: expected 4 cells"; exit 1; }
 
 set +e
 "$repose" sweep P-Steel --mu-s 0.3:0.5:0.1 --replicates 2 "${tiny[@]}" --out "$dir/s" 2> "$dir/err"
