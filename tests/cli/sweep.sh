@@ -61,4 +61,22 @@ rc=$?
 set -e
 [ "$rc" -eq 2 ] && grep -q "holds a different sweep" "$dir/err" ||
   { echo "another definition into the folder: exit $rc"; cat "$dir/err"; exit 1; }
+# Shards: each runs its share and leaves the tables to --collect, which says what is missing.
+expect_refused shard "--shard 3/2: allowed 1 <= K <= N" --mu-s 0.3:0.5:0.2 --shard 3/2
+shards=(--mu-s 0.3:0.5:0.2 --replicates 2 "${tiny[@]}" --out "$dir/sh")
+"$repose" sweep P-Steel "${shards[@]}" --shard 1/2 > "$dir/log3"
+[ ! -e "$dir/sh/sweep.csv" ] || { echo "a shard wrote the tables"; exit 1; }
+"$repose" sweep --collect "$dir/sh" > "$dir/log4"
+grep -q "2 of 4 jobs missing" "$dir/log4" || { echo "collect: missing jobs not named"; cat "$dir/log4"; exit 1; }
+SLURM_ARRAY_TASK_ID=2 SLURM_ARRAY_TASK_MIN=1 SLURM_ARRAY_TASK_COUNT=2 \
+  "$repose" sweep P-Steel "${shards[@]}" > "$dir/log5"
+"$repose" sweep --collect "$dir/sh" > "$dir/log6"
+! grep -q "missing" "$dir/log6" || { echo "collect after both shards"; cat "$dir/log6"; exit 1; }
+cmp "$dir/sh/sweep-mean.csv" "$dir/mean-before.csv" ||
+  { echo "two shards and one run differ"; exit 1; }
+set +e
+"$repose" sweep --collect "$dir/nothing" 2> "$dir/err"
+rc=$?
+set -e
+[ "$rc" -eq 2 ] && grep -q "no sweep.json" "$dir/err" || { echo "collect of no sweep: exit $rc"; exit 1; }
 echo "sweep: ok"
