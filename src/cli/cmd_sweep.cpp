@@ -87,9 +87,17 @@ void claim_folder(const std::string& dir, const nlohmann::json& definition) {
   if (fs::exists(file)) {
     std::ifstream in(file);
     const nlohmann::json held = nlohmann::json::parse(in, nullptr, false);
-    if (held != definition)
-      throw InputError("--out " + dir + ": holds a different sweep (sweep.json: " + held.dump() +
-                       "); give another folder, or the same command as before to resume");
+    if (held != definition) {
+      std::string differs;  // the first field that differs, to say what changed
+      for (const auto& [field, value] : definition.items())
+        if (!held.is_object() || !held.contains(field) || held[field] != value) {
+          differs = field;
+          break;
+        }
+      throw InputError("--out " + dir + ": holds a different sweep (sweep.json differs in '" +
+                       differs + "'); give another folder, or the same command as before to " +
+                       "resume");
+    }
     return;
   }
   // Another shard may have made the folder and be writing its sweep.json right now.
@@ -160,7 +168,11 @@ void run_sweep_command(const SweepArgs& a) {
   const std::vector<SweepCase> cases = sweep_cases(base, axes);
   replicate_scenarios(base, a.replicates);  // refuses a bad count
   const std::string dir = a.out.empty() ? default_output_folder("sweep-" + base.name) : a.out;
-  claim_folder(dir, sweep_definition_json(a.scenario, a.overrides, axes, a.replicates, base.seed));
+  // The resolved scenario too: a preset or file changed under the same name is another sweep.
+  nlohmann::json definition =
+      sweep_definition_json(a.scenario, a.overrides, axes, a.replicates, base.seed);
+  definition["resolved_scenario"] = scenario_to_json(base);
+  claim_folder(dir, definition);
 
   const std::vector<SweepJob> all = sweep_jobs(dir, cases, a.replicates, base.seed);
   std::vector<SweepJob> jobs;  // this shard's: every count-th from index - 1

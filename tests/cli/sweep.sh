@@ -61,6 +61,18 @@ rc=$?
 set -e
 [ "$rc" -eq 2 ] && grep -q "holds a different sweep" "$dir/err" ||
   { echo "another definition into the folder: exit $rc"; cat "$dir/err"; exit 1; }
+# A scenario file changed under the same name is another sweep: refused.
+"$repose" presets --show P-Steel > "$dir/mine.toml"
+mine=(--mu-s 0.3:0.3:0.1 "${tiny[@]}" --out "$dir/file")
+"$repose" sweep "$dir/mine.toml" "${mine[@]}" > /dev/null
+sed -i 's/^restitution = 0.62/restitution = 0.6/' "$dir/mine.toml"
+set +e
+"$repose" sweep "$dir/mine.toml" "${mine[@]}" 2> "$dir/err"
+rc=$?
+set -e
+[ "$rc" -eq 2 ] && grep -q "holds a different sweep" "$dir/err" ||
+  { echo "changed scenario file resumed: exit $rc"; exit 1; }
+
 # Shards: each runs its share and leaves the tables to --collect, which says what is missing.
 expect_refused shard "--shard 3/2: allowed 1 <= K <= N" --mu-s 0.3:0.5:0.2 --shard 3/2
 shards=(--mu-s 0.3:0.5:0.2 --replicates 2 "${tiny[@]}" --out "$dir/sh")
