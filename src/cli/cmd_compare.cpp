@@ -4,7 +4,6 @@
 // compare.json, compare.csv and the plot (compare.png, compare.svg, compare.gp kept).
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <optional>
 #include <string>
@@ -14,6 +13,7 @@
 #include "cli/staged_folder.hpp"
 #include "io/atomic_file.hpp"
 #include "io/gnuplot_plot.hpp"
+#include "io/json_file.hpp"
 #include "measure/image/bell_compare.hpp"
 #include "measure/image/overlay.hpp"
 #include "measure/image/photo_json.hpp"
@@ -29,16 +29,6 @@ struct CompareArgs {
   PhotoArgs photo;
   std::optional<std::string> out;  // unset: RUN_DIR/compare; "" is refused
 };
-
-nlohmann::json read_json(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": cannot be read (no such file?)");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(path + ": not valid JSON (" + std::string(e.what()) + ")");
-  }
-}
 
 std::string plot_body(const BellComparison& c, const BellCurve& sim, const BellCurve& lab) {
   char title[256];

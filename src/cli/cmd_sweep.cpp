@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -17,6 +16,7 @@
 #include "cli/staged_folder.hpp"
 #include "dem/errors.hpp"
 #include "io/atomic_file.hpp"
+#include "io/json_file.hpp"
 #include "io/scenario_toml.hpp"
 #include "study/replicates.hpp"
 #include "study/sweep_plots.hpp"
@@ -85,8 +85,7 @@ Shard shard_of(const std::string& flag) {
 void claim_folder(const std::string& dir, const nlohmann::json& definition) {
   const fs::path file = fs::path(dir) / "sweep.json";
   if (fs::exists(file)) {
-    std::ifstream in(file);
-    const nlohmann::json held = nlohmann::json::parse(in, nullptr, false);
+    const nlohmann::json held = read_json(file.string());
     if (held != definition) {
       std::string differs;  // the first field that differs, to say what changed
       for (const auto& [field, value] : definition.items())
@@ -136,8 +135,7 @@ void collect_command(const std::string& dir) {
   const fs::path file = fs::path(dir) / "sweep.json";
   if (!fs::exists(file))
     throw InputError("--collect " + dir + ": no sweep.json (not a sweep folder)");
-  std::ifstream in(file);
-  const nlohmann::json d = nlohmann::json::parse(in, nullptr, false);
+  const nlohmann::json d = read_json(file.string());
   if (!d.is_object() || !d.contains("scenario") || !d.contains("vary") || !d.contains("set") ||
       !d.contains("replicates") || !d.contains("first_seed"))
     throw InputError(file.string() + ": not a sweep definition");

@@ -141,7 +141,7 @@ void fit_direction(DirectionProfile& p, const FlankSettings& settings, double H,
 // The whole surface with the apex fixed on the axis: the highest particle of each d x d cell
 // is a surface particle, and its height against rho is the flank of every azimuth at once.
 double surface_fit_angle(const PileSample& s, const ProfileOptions& o, double d, double H,
-                         std::vector<std::string>& warnings) {
+                         const FlankSettings& settings, std::vector<std::string>& warnings) {
   std::map<std::pair<long, long>, SurfacePoint> cells;
   for (std::size_t i = 0; i < s.centre.size(); ++i) {
     const double dx = s.centre[i].x - o.axis_x, dy = s.centre[i].y - o.axis_y;
@@ -154,7 +154,7 @@ double surface_fit_angle(const PileSample& s, const ProfileOptions& o, double d,
     rho.push_back(top.r);
     h.push_back(top.h);
   }
-  const FlankFit f = fit_flank(rho, h, H, flank_settings(o, d));
+  const FlankFit f = fit_flank(rho, h, H, settings);
   if (!f.valid) {
     warnings.push_back("surface fit: " + f.why_invalid + " (surface cells), need " +
                        std::to_string(o.min_bins));
@@ -169,12 +169,10 @@ PileMeasurement measure_pile(const PileSample& s, const ProfileOptions& o) {
   check_options(o);
   check_sample(s);
   PileMeasurement m;
-  double top = -std::numeric_limits<double>::infinity(), diameter_sum = 0;
-  for (std::size_t i = 0; i < s.centre.size(); ++i) {
+  double top = -std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < s.centre.size(); ++i)
     top = std::max(top, s.centre[i].z + s.radius[i]);
-    diameter_sum += 2 * s.radius[i];
-  }
-  m.mean_diameter = diameter_sum / static_cast<double>(s.centre.size());
+  m.mean_diameter = mean_diameter(s);
   m.height = top - o.base_z;
   if (!(m.height > 0))
     throw InputError(
@@ -211,7 +209,7 @@ PileMeasurement measure_pile(const PileSample& s, const ProfileOptions& o) {
   if (n == 0) m.warnings.push_back("no valid direction: the angle of repose is undefined");
   if (n == 1) m.warnings.push_back("only one valid direction: no standard deviation");
 
-  m.cone_angle_deg = surface_fit_angle(s, o, m.mean_diameter, m.height, m.warnings);
+  m.cone_angle_deg = surface_fit_angle(s, o, m.mean_diameter, m.height, settings, m.warnings);
   return m;
 }
 

@@ -47,6 +47,16 @@ double bell_mean(const nlohmann::json& result, const char* parameter) {
   return n > 0 ? sum / n : NAN;
 }
 
+// The case's varied values, each followed by a comma: the first columns of both tables.
+std::string case_columns(const SweepCase& c) {
+  std::string row;
+  for (const auto& [key, v] : c.values) {
+    append_number(row, v);
+    row += ',';
+  }
+  return row;
+}
+
 void add(std::string& row, double v) {
   row += ',';
   if (std::isfinite(v)) append_number(row, v);
@@ -145,12 +155,7 @@ std::vector<AngleStatistic> write_sweep_tables(const std::string& dir,
   std::vector<std::vector<double>> angles(cases.size()), images(cases.size());
   for (std::size_t k = 0; k < jobs.size(); ++k) {
     const SweepJob& job = jobs[k];
-    std::string row;
-    for (const auto& [key, v] : cases[job.case_index].values) {
-      append_number(row, v);
-      row += ',';
-    }
-    row += std::to_string(job.seed);
+    std::string row = case_columns(cases[job.case_index]) + std::to_string(job.seed);
     if (finished(job)) {
       const nlohmann::json r = read_result(job);
       const double angle = number_at(r, {"angle", "mean"});
@@ -177,11 +182,7 @@ std::vector<AngleStatistic> write_sweep_tables(const std::string& dir,
     rows += row + "\n";
   }
   for (std::size_t c = 0; c < cases.size(); ++c) {
-    std::string row;
-    for (const auto& [key, v] : cases[c].values) {
-      append_number(row, v);
-      row += ',';
-    }
+    std::string row = case_columns(cases[c]);
     const AngleStatistic a = angle_statistic(angles[c]);
     statistics.push_back(a);
     const AngleStatistic im = angle_statistic(images[c]);

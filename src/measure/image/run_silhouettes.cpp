@@ -10,9 +10,7 @@ namespace repose {
 
 std::vector<SilhouetteView> measure_silhouettes(const PileSample& pile,
                                                 const SilhouetteSetOptions& o) {
-  double diameter_sum = 0;
-  for (double r : pile.radius) diameter_sum += 2 * r;
-  const double d_mm = pile.radius.empty() ? 0.0 : 1e3 * diameter_sum / pile.radius.size();
+  const double d_mm = mean_diameter(pile, 1e3);
   FlankSettings flank;
   flank.method = o.method;
   flank.rule = {o.toe_height * d_mm, o.top_margin * d_mm, o.window_residual * d_mm, 3};
