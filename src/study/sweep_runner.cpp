@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "io/atomic_file.hpp"
+#include "io/json_file.hpp"
 #include "io/number_text.hpp"
 #include "io/run_folder.hpp"
 #include "study/parallel_runs.hpp"
@@ -17,22 +18,9 @@ namespace repose {
 namespace fs = std::filesystem;
 namespace {
 
-bool finished(const SweepJob& j) {
-  return fs::exists(fs::path(j.folder) / "result.json");
-}
-
 nlohmann::json read_result(const SweepJob& j) {
   std::ifstream in(fs::path(j.folder) / "result.json");
   return nlohmann::json::parse(in, nullptr, false);
-}
-
-double number_at(const nlohmann::json& j, std::initializer_list<const char*> path) {
-  const nlohmann::json* at = &j;
-  for (const char* k : path) {
-    if (!at->is_object() || !at->contains(k)) return NAN;
-    at = &(*at)[k];
-  }
-  return at->is_number() ? at->get<double>() : NAN;
 }
 
 // The mean over the views of one bell parameter ("a" or "c", mm).
@@ -41,7 +29,7 @@ double bell_mean(const nlohmann::json& result, const char* parameter) {
   int n = 0;
   if (!result.contains("image") || !result["image"].contains("gaussian")) return NAN;
   for (const auto& [view, bell] : result["image"]["gaussian"].items()) {
-    const double v = number_at(bell, {parameter});
+    const double v = json_number_at(bell, {parameter});
     if (std::isfinite(v)) sum += v, ++n;
   }
   return n > 0 ? sum / n : NAN;
@@ -70,6 +58,10 @@ std::string csv_text(std::string text) {
 
 }  // namespace
 
+bool job_finished(const SweepJob& j) {
+  return fs::exists(fs::path(j.folder) / "result.json");
+}
+
 std::vector<SweepJob> sweep_jobs(const std::string& dir, const std::vector<SweepCase>& cases,
                                  int replicates, std::uint64_t first_seed) {
   std::vector<SweepJob> jobs;
@@ -90,7 +82,7 @@ SweepRunSummary run_sweep(const std::vector<SweepCase>& cases, const std::vector
   std::vector<std::size_t> todo;
   std::vector<Scenario> scenarios;
   for (std::size_t k = 0; k < jobs.size(); ++k) {
-    if (finished(jobs[k])) {
+    if (job_finished(jobs[k])) {
       ++summary.skipped;
       continue;
     }
@@ -156,20 +148,20 @@ std::vector<AngleStatistic> write_sweep_tables(const std::string& dir,
   for (std::size_t k = 0; k < jobs.size(); ++k) {
     const SweepJob& job = jobs[k];
     std::string row = case_columns(cases[job.case_index]) + std::to_string(job.seed);
-    if (finished(job)) {
+    if (job_finished(job)) {
       const nlohmann::json r = read_result(job);
-      const double angle = number_at(r, {"angle", "mean"});
-      const double image = number_at(r, {"image", "angle", "mean"});
+      const double angle = json_number_at(r, {"angle", "mean"});
+      const double image = json_number_at(r, {"image", "angle", "mean"});
       row += ",ok";
       add(row, angle);
       for (const char* d : {"+x", "-x", "+y", "-y"})
-        add(row, number_at(r, {"angle", "directions", d}));
+        add(row, json_number_at(r, {"angle", "directions", d}));
       add(row, image);
       add(row, bell_mean(r, "a"));
       add(row, bell_mean(r, "c"));
-      add(row, number_at(r, {"pile", "height"}));
-      add(row, number_at(r, {"pile", "base_radius"}));
-      add(row, number_at(r, {"wall_seconds"}));
+      add(row, json_number_at(r, {"pile", "height"}));
+      add(row, json_number_at(r, {"pile", "base_radius"}));
+      add(row, json_number_at(r, {"wall_seconds"}));
       row += ",";
       angles[job.case_index].push_back(angle);
       images[job.case_index].push_back(image);

@@ -36,6 +36,9 @@ struct SweepRunSummary {
 std::vector<SweepJob> sweep_jobs(const std::string& dir, const std::vector<SweepCase>& cases,
                                  int replicates, std::uint64_t first_seed);
 
+// Whether the job's folder is in place (it holds a result.json): a finished job.
+bool job_finished(const SweepJob& j);
+
 // Runs the jobs not yet finished, `jobs` at a time (0: one per core). A failed job leaves no
 // folder (it runs again on the next resume); its error is in the summary.
 SweepRunSummary run_sweep(const std::vector<SweepCase>& cases, const std::vector<SweepJob>& jobs,
