@@ -47,6 +47,41 @@ std::string case_id(std::size_t index) {
   return id;
 }
 
+// Every combination of the keys' values (the first key varies slowest), each case's
+// scenario checked (every key's range, then the checks of two keys) so that a bad case is
+// refused, naming the key and the case, before anything runs.
+std::vector<SweepCase> product_cases(const Scenario& base, const std::vector<std::string>& keys,
+                                     const std::vector<std::vector<double>>& values) {
+  std::size_t count = 1;
+  for (const auto& v : values) count *= v.size();
+  std::vector<SweepCase> cases;
+  std::vector<std::size_t> at(keys.size(), 0);
+  for (std::size_t index = 0; index < count; ++index) {
+    SweepCase c;
+    c.id = case_id(index);
+    c.scenario = base;
+    for (std::size_t k = 0; k < keys.size(); ++k) {
+      c.values.emplace_back(keys[k], values[k][at[k]]);
+      set_scenario_number(c.scenario, keys[k], values[k][at[k]]);
+    }
+    try {
+      check_scenario_keys(c.scenario);
+      validate_scenario(c.scenario);
+    } catch (const InputError& e) {
+      std::string where;
+      for (const auto& [key, v] : c.values)
+        where += (where.empty() ? "" : ", ") + key + " = " + number_text(v);
+      throw InputError("sweep case " + c.id + " (" + where + "): " + e.what());
+    }
+    cases.push_back(std::move(c));
+    for (std::size_t k = keys.size(); k-- > 0;) {  // the last key varies fastest
+      if (++at[k] < values[k].size()) break;
+      at[k] = 0;
+    }
+  }
+  return cases;
+}
+
 }  // namespace
 
 std::vector<double> SweepAxis::values() const {
@@ -105,34 +140,37 @@ std::vector<SweepCase> sweep_cases(const Scenario& base, const std::vector<Sweep
   if (count > kMaxSweepCases)
     throw InputError("the sweep has " + number_text(count) + " cases, more than " +
                      std::to_string(kMaxSweepCases));
+  std::vector<std::string> keys;
   std::vector<std::vector<double>> values;
-  for (const SweepAxis& a : axes) values.push_back(a.values());
-  std::vector<SweepCase> cases;
-  std::vector<std::size_t> at(axes.size(), 0);
-  for (std::size_t index = 0; index < static_cast<std::size_t>(count); ++index) {
-    SweepCase c;
-    c.id = case_id(index);
-    c.scenario = base;
-    for (std::size_t k = 0; k < axes.size(); ++k) {
-      c.values.emplace_back(axes[k].key, values[k][at[k]]);
-      set_scenario_number(c.scenario, axes[k].key, values[k][at[k]]);
-    }
+  for (const SweepAxis& a : axes) {
+    keys.push_back(a.key);
+    values.push_back(a.values());
+  }
+  return product_cases(base, keys, values);
+}
+
+std::vector<SweepCase> sweep_cases_of_values(const Scenario& base, const std::string& key,
+                                             const std::vector<double>& values,
+                                             const std::string& flag) {
+  const ScenarioKey* k = find_scenario_key(key);
+  if (k == nullptr)
+    throw InputError(flag + ": unknown scenario key '" + key + "' (repose keys lists them)");
+  if (!k->numeric())
+    throw InputError(flag + ": key '" + key + "' is not a number and cannot be swept");
+  if (values.empty()) throw InputError(flag + ": no value given for '" + key + "'");
+  if (values.size() > static_cast<std::size_t>(kMaxSweepValues))
+    throw InputError(flag + ": more than " + std::to_string(kMaxSweepValues) + " values");
+  // A value twice would run the same scenario and seeds twice and count them twice.
+  std::set<double> seen;
+  for (double v : values) {
+    if (!seen.insert(v).second) throw InputError(flag + ": " + number_text(v) + " is listed twice");
     try {
-      check_scenario_keys(c.scenario);
-      validate_scenario(c.scenario);
+      check_key_range(*k, key, v);
     } catch (const InputError& e) {
-      std::string where;
-      for (const auto& [key, v] : c.values)
-        where += (where.empty() ? "" : ", ") + key + " = " + number_text(v);
-      throw InputError("sweep case " + c.id + " (" + where + "): " + e.what());
-    }
-    cases.push_back(std::move(c));
-    for (std::size_t k = axes.size(); k-- > 0;) {  // the last axis varies fastest
-      if (++at[k] < values[k].size()) break;
-      at[k] = 0;
+      throw InputError(flag + ": " + e.what());
     }
   }
-  return cases;
+  return product_cases(base, {key}, {values});
 }
 
 nlohmann::json sweep_definition_json(const std::string& scenario_source,

@@ -1,6 +1,7 @@
 // What a friction (or any) sweep runs: the scenario keys it varies, each over a range
-// A:B:STEP, and the cases their product makes, every case a full scenario checked before the
-// first run starts. Plain data; the runner and the CLI sit on top.
+// A:B:STEP (or one key over listed values), and the cases their product makes, every case a
+// full scenario checked before the first run starts. Plain data; the runner and the CLI sit
+// on top.
 #pragma once
 
 #include <string>
@@ -44,6 +45,15 @@ struct SweepCase {
 // the key and the case, before anything runs. Throws InputError for a repeated key, no
 // axis, or more than kMaxSweepCases cases.
 std::vector<SweepCase> sweep_cases(const Scenario& base, const std::vector<SweepAxis>& axes);
+
+// One key over listed values, in the order given (a study's A,B,C, which no range spells):
+// case c0000 holds the first value. Each value is checked against the key's range and each
+// case's scenario as sweep_cases checks it. Throws InputError naming `flag` for an unknown or
+// non-numeric key, no value, a value listed twice, more than kMaxSweepValues values or a
+// value out of the key's range.
+std::vector<SweepCase> sweep_cases_of_values(const Scenario& base, const std::string& key,
+                                             const std::vector<double>& values,
+                                             const std::string& flag);
 
 // The sweep's definition as sweep.json holds it: the scenario's name, its overrides, the
 // axes and the replicates. Two sweeps with equal definitions may share a folder.

@@ -69,6 +69,56 @@ TEST(SweepDefinition, ACaseTheScenarioChecksRefuseStopsTheWholeSweep) {
   expect_input_error([&] { sweep_cases(base, {a, a}); }, {"varied twice"});
 }
 
+TEST(SweepDefinition, ListedValuesAreCasesInTheOrderGiven) {
+  const Scenario base = load_scenario("P-Steel");
+  const std::vector<SweepCase> cases =
+      sweep_cases_of_values(base, "protocol.lift_speed", {0.5, 0.2, 0.35}, "--speeds");
+  ASSERT_EQ(cases.size(), 3u);
+  EXPECT_EQ(cases[0].id, "c0000");
+  EXPECT_EQ(cases[2].id, "c0002");
+  ASSERT_EQ(cases[1].values.size(), 1u);
+  EXPECT_EQ(cases[1].values[0].first, "protocol.lift_speed");
+  EXPECT_EQ(cases[1].values[0].second, 0.2);
+  EXPECT_EQ(cases[0].scenario.protocol.lift_speed, 0.5);
+  EXPECT_EQ(cases[2].scenario.protocol.lift_speed, 0.35);
+  EXPECT_EQ(cases[2].scenario.seed, base.seed);  // only the key changes
+  // The same values as a range make the same cases, ids and all.
+  const std::vector<SweepCase> range =
+      sweep_cases(base, {parse_sweep_axis("protocol.lift_speed=0.2:0.4:0.1")});
+  const std::vector<SweepCase> listed =
+      sweep_cases_of_values(base, "protocol.lift_speed", {0.2, 0.3, 0.4}, "--speeds");
+  ASSERT_EQ(range.size(), listed.size());
+  for (std::size_t k = 0; k < range.size(); ++k) {
+    EXPECT_EQ(range[k].id, listed[k].id);
+    EXPECT_EQ(range[k].values, listed[k].values);
+  }
+}
+
+TEST(SweepDefinition, BadListedValuesAreRefusedNamingTheFlag) {
+  const Scenario base = load_scenario("P-Steel");
+  const std::string speed = "protocol.lift_speed";
+  expect_input_error([&] { sweep_cases_of_values(base, speed, {}, "--speeds"); },
+                     {"--speeds", "no value"});
+  expect_input_error(
+      [&] {
+        sweep_cases_of_values(base, speed, {0.3, 0.4, 0.3}, "--speeds");
+      },
+      {"--speeds", "0.3 is listed twice"});
+  expect_input_error(
+      [&] {
+        sweep_cases_of_values(base, speed, {0.3, 12}, "--speeds");
+      },
+      {"--speeds", "protocol.lift_speed", "out of range"});
+  expect_input_error([&] { sweep_cases_of_values(base, "protocol.lift_sped", {0.3}, "--x"); },
+                     {"--x", "unknown scenario key 'protocol.lift_sped'"});
+  expect_input_error([&] { sweep_cases_of_values(base, "contact.rolling", {1}, "--x"); },
+                     {"--x", "contact.rolling", "not a number"});
+  std::vector<double> many;
+  for (int k = 1; k <= kMaxSweepValues + 1; ++k) many.push_back(0.001 * k);
+  expect_input_error([&] { sweep_cases_of_values(base, speed, many, "--speeds"); },
+                     {"--speeds", "more than 1000 values"});
+}
+
 TEST(SweepDefinition, DefinitionJsonHoldsWhatMakesTwoSweepsTheSame) {
   const std::vector<SweepAxis> axes{parse_sweep_axis("pairs.pellet-steel.mu_s=0.1:0.3:0.1")};
   const auto a = sweep_definition_json("P-Steel", {"output.vtk=false"}, axes, 3, 1);
