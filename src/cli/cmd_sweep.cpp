@@ -15,10 +15,10 @@
 #include "cli/commands.hpp"
 #include "cli/staged_folder.hpp"
 #include "dem/errors.hpp"
-#include "io/atomic_file.hpp"
 #include "io/json_file.hpp"
 #include "io/scenario_toml.hpp"
 #include "study/replicates.hpp"
+#include "study/study_folder.hpp"
 #include "study/sweep_plots.hpp"
 #include "study/sweep_runner.hpp"
 
@@ -81,35 +81,6 @@ Shard shard_of(const std::string& flag) {
   return {static_cast<int>(k), static_cast<int>(n)};
 }
 
-// The folder's sweep.json: written when new, else it must hold the same definition.
-void claim_folder(const std::string& dir, const nlohmann::json& definition) {
-  const fs::path file = fs::path(dir) / "sweep.json";
-  if (fs::exists(file)) {
-    const nlohmann::json held = read_json(file.string());
-    if (held != definition) {
-      std::string differs;  // the first field that differs, to say what changed
-      for (const auto& [field, value] : definition.items())
-        if (!held.is_object() || !held.contains(field) || held[field] != value) {
-          differs = field;
-          break;
-        }
-      throw InputError("--out " + dir + ": holds a different sweep (sweep.json differs in '" +
-                       differs + "'); give another folder, or the same command as before to " +
-                       "resume");
-    }
-    return;
-  }
-  // Another shard may have made the folder and be writing its sweep.json right now.
-  if (fs::exists(dir))
-    for (const auto& entry : fs::directory_iterator(dir)) {
-      const std::string name = entry.path().filename().string();
-      if (name != "cases" && name.find("sweep.json") == std::string::npos)
-        throw InputError("--out " + dir + ": exists, is not empty and holds no sweep.json");
-    }
-  fs::create_directories(dir);
-  write_file_atomically(file.string(), definition.dump(2) + "\n");
-}
-
 // The tables and plots of every finished job; says which are missing.
 void collect(const std::string& dir, const std::vector<SweepCase>& cases,
              const std::vector<SweepAxis>& axes, const std::vector<SweepJob>& jobs,
@@ -170,7 +141,7 @@ void run_sweep_command(const SweepArgs& a) {
   nlohmann::json definition =
       sweep_definition_json(a.scenario, a.overrides, axes, a.replicates, base.seed);
   definition["resolved_scenario"] = scenario_to_json(base);
-  claim_folder(dir, definition);
+  claim_study_folder(dir, "sweep.json", definition, "sweep");
 
   const std::vector<SweepJob> all = sweep_jobs(dir, cases, a.replicates, base.seed);
   std::vector<SweepJob> jobs;  // this shard's: every count-th from index - 1

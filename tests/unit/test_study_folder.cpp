@@ -1,0 +1,96 @@
+// A resumable study's folder: the definition file is written once, the same definition
+// resumes, a different one is refused naming the field, and a release removes only what the
+// claim made.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "dem/errors.hpp"
+#include "io/json_file.hpp"
+#include "study/study_folder.hpp"
+#include "support/expect_error.hpp"
+
+namespace repose {
+namespace {
+namespace fs = std::filesystem;
+using testing::expect_input_error;
+
+class StudyFolder : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root_ = fs::temp_directory_path() / ("repose_study_folder_" + std::to_string(::getpid()));
+    fs::remove_all(root_);
+    fs::create_directories(root_);
+  }
+  void TearDown() override { fs::remove_all(root_); }
+  fs::path root_;
+  const nlohmann::json definition_ = {{"seeds", 2}, {"speeds", {0.3, 0.6}}};
+};
+
+TEST_F(StudyFolder, ANewFolderGetsTheDefinitionAndTheSameOneResumes) {
+  const std::string dir = (root_ / "new" / "study").string();
+  const StudyFolderClaim first = claim_study_folder(dir, "sweep.json", definition_, "study");
+  EXPECT_TRUE(first.wrote_definition);
+  ASSERT_EQ(first.created.size(), 2u);  // the folder and its missing parent, innermost first
+  EXPECT_EQ(first.created[0], fs::path(dir));
+  EXPECT_EQ(read_json(dir + "/sweep.json"), definition_);
+  // Runs landed meanwhile; the same definition claims the folder again, writing nothing.
+  fs::create_directories(dir + "/cases/c0000/1");
+  const StudyFolderClaim again = claim_study_folder(dir, "sweep.json", definition_, "study");
+  EXPECT_FALSE(again.wrote_definition);
+  EXPECT_TRUE(again.created.empty());
+}
+
+TEST_F(StudyFolder, ADifferentDefinitionIsRefusedNamingTheField) {
+  const std::string dir = (root_ / "s").string();
+  claim_study_folder(dir, "sweep.json", definition_, "speed study");
+  nlohmann::json other = definition_;
+  other["speeds"] = {0.3, 0.5};
+  expect_input_error([&] { claim_study_folder(dir, "sweep.json", other, "speed study"); },
+                     {"--out " + dir, "holds a different speed study",
+                      "sweep.json differs in 'speeds'", "same command as before to resume"});
+  other = definition_;
+  other["first_seed"] = 7;  // a field the folder's file lacks
+  expect_input_error([&] { claim_study_folder(dir, "sweep.json", other, "sweep", "--dir"); },
+                     {"--dir " + dir, "differs in 'first_seed'"});
+  EXPECT_EQ(read_json(dir + "/sweep.json"), definition_);  // left as it was
+}
+
+TEST_F(StudyFolder, AFolderOfOtherFilesIsRefused) {
+  const fs::path dir = root_ / "mine";
+  fs::create_directories(dir);
+  std::ofstream(dir / "notes.txt") << "mine\n";
+  expect_input_error([&] { claim_study_folder(dir.string(), "sweep.json", definition_, "study"); },
+                     {"exists, is not empty and holds no sweep.json"});
+  EXPECT_FALSE(fs::exists(dir / "sweep.json"));
+}
+
+TEST_F(StudyFolder, ReleaseRemovesOnlyWhatTheClaimMade) {
+  const fs::path made = root_ / "a" / "b";
+  release_study_folder(claim_study_folder(made.string(), "sweep.json", definition_, "study"));
+  EXPECT_FALSE(fs::exists(root_ / "a"));
+  EXPECT_TRUE(fs::exists(root_));
+  // An empty folder of the user's stays; so does a folder something else wrote into.
+  const fs::path theirs = root_ / "theirs";
+  fs::create_directories(theirs);
+  release_study_folder(claim_study_folder(theirs.string(), "sweep.json", definition_, "study"));
+  EXPECT_TRUE(fs::is_directory(theirs));
+  EXPECT_TRUE(fs::is_empty(theirs));
+  const fs::path filled = root_ / "filled";
+  const StudyFolderClaim c = claim_study_folder(filled.string(), "sweep.json", definition_, "x");
+  std::ofstream(filled / "speed.csv") << "speed\n";
+  release_study_folder(c);
+  EXPECT_TRUE(fs::exists(filled / "speed.csv"));
+  EXPECT_FALSE(fs::exists(filled / "sweep.json"));
+  // A claim that found the definition already there releases nothing.
+  const fs::path kept = root_ / "kept";
+  claim_study_folder(kept.string(), "sweep.json", definition_, "x");
+  release_study_folder(claim_study_folder(kept.string(), "sweep.json", definition_, "x"));
+  EXPECT_TRUE(fs::exists(kept / "sweep.json"));
+}
+
+}  // namespace
+}  // namespace repose
