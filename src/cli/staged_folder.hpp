@@ -27,11 +27,10 @@ inline std::string default_output_folder(const std::string& name) {
   return "runs/" + name + "-" + stamp;
 }
 
-// `out` as a new output folder: trailing separators stripped and lexically normalised.
-// Throws InputError naming `flag` for paths that cannot become a new folder (empty, `.`,
-// `..`, the root) and for an existing entry that is not an empty folder; nothing is created.
-inline std::filesystem::path checked_output_folder(const std::string& out,
-                                                   const std::string& flag) {
+// `out` as an output folder's path: trailing separators stripped and lexically normalised.
+// Throws InputError naming `flag` for paths that cannot be a folder of the command's own
+// (empty, `.`, `..`, the root); nothing is created.
+inline std::filesystem::path output_folder_path(const std::string& out, const std::string& flag) {
   namespace fs = std::filesystem;
   fs::path p = fs::path(out).lexically_normal();
   // lexically_normal keeps one trailing separator ("a/b/" -> "a/b/"): drop it.
@@ -40,6 +39,15 @@ inline std::filesystem::path checked_output_folder(const std::string& out,
   if (out.empty() || name.empty() || name == "." || name == "..")
     throw InputError(flag + " '" + out +
                      "': not a new folder name (give a folder to create, e.g. --out results/run1)");
+  return p;
+}
+
+// `out` as a new output folder (see output_folder_path). Throws InputError naming `flag` also
+// for an existing entry that is not an empty folder; nothing is created.
+inline std::filesystem::path checked_output_folder(const std::string& out,
+                                                   const std::string& flag) {
+  namespace fs = std::filesystem;
+  const fs::path p = output_folder_path(out, flag);
   if (fs::exists(p) && !(fs::is_directory(p) && fs::is_empty(p)))
     throw InputError("output folder '" + p.string() + "' exists and is not empty; choose another " +
                      flag);
