@@ -8,7 +8,8 @@
 #   SEEDS       default 2
 #   CONTAINERS  names from the list below (default: all)
 # Runs go two at a time (one thread each: --jobs 0); the whole default study is 80 runs
-# (25-50 minutes on 2 cores). Resumable: a finished container is kept. Then
+# (25-50 minutes on 2 cores). Resumable: a finished container is kept and an interrupted
+# one resumes in its folder (as speed-study does with the same command). Then
 # examples/geometry-summary.sh prints the tables and draws the plot.
 set -euo pipefail
 cd "$(dirname "$0")/.."

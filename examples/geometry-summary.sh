@@ -20,9 +20,9 @@ for unit in "$out"/*/; do
   [ -f "$unit/speed.csv" ] || continue
   friction=${name%%-*}; container=${name#*-}
   echo "$friction,$container,$(jq '[.runs[] | select(.ok == false)] | length' "$unit/study.json")" >> "$failed"
-  for r in "$unit"/runs/*/; do
-    r=${r%/}
-    res="$r/result.json"
+  # Each finished run's folder (cases/<case>/<seed>), as study.json names it.
+  for r in $(jq -r '.runs[] | select(.ok) | .folder' "$unit/study.json"); do
+    res="$unit/$r/result.json"
     speed=$(jq -r '.scenario.protocol.lift_speed' "$res")
     seed=$(jq -r '.scenario.seed' "$res")
     image=$(jq -r '.image.angle.mean // "nan"' "$res")  # the run's silhouettes

@@ -1,7 +1,11 @@
 // `repose speed-study GROUP --speeds 0.1:0.7:0.1 [--seeds N] [--set k=v]... [--out DIR]
-// [--jobs N]`: the lifting-speed study. Prints a table, writes DIR/speed.csv (one row per
-// run), DIR/speed-mean.csv (one row per speed), DIR/study.json, the plot speed.png/.svg
-// with its gnuplot script, and each run's result.json and final.csv under DIR/runs/.
+// [--jobs N]`: the lifting-speed study, run as a sweep over protocol.lift_speed and so
+// resumable in DIR (the same command again runs only what is missing; another study into the
+// same folder is refused, DIR/sweep.json holding the definition). Each run's files land in
+// DIR/cases/<case-id>/<seed>/. Prints a table, writes DIR/speed.csv (one row per run),
+// DIR/speed-mean.csv (one row per speed), DIR/study.json and the plot speed.png/.svg with its
+// gnuplot script.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -17,12 +21,13 @@
 #include "io/gnuplot_plot.hpp"
 #include "io/json_number.hpp"
 #include "io/number_text.hpp"
-#include "io/result_files.hpp"
 #include "io/scenario_toml.hpp"
 #include "study/speed_study.hpp"
+#include "study/study_folder.hpp"
 
 namespace repose::cli {
 namespace {
+namespace fs = std::filesystem;
 
 struct SpeedStudyArgs {
   std::string scenario;
@@ -39,13 +44,6 @@ std::string number(double v) {
   std::string s;
   append_number(s, v);
   return s;
-}
-
-std::string run_folder(const SpeedRun& r) {
-  char name[64];
-  std::snprintf(name, sizeof name, "speed-%.3f-seed-%llu", r.speed,
-                static_cast<unsigned long long>(r.seed));
-  return name;
 }
 
 std::string runs_csv(const SpeedStudyResult& r) {
@@ -88,11 +86,9 @@ std::string plot_script(const std::string& title, const SpeedStudyOptions& o) {
          "title 'silhouettes: mean over seeds'\n";
 }
 
-// A study without a single result is a failed simulation (exit 3), not a table of NaN; it
-// leaves no folder. Some failed runs only warn: the others still answer the question.
-void throw_if_every_run_failed(const SpeedStudyResult& r) {
-  for (const auto& run : r.runs)
-    if (run.ok) return;
+// A study without a single result is a failed simulation (exit 3), not a table of NaN.
+// Some failed runs only warn: the others still answer the question.
+SimulationError every_run_failed(const SpeedStudyResult& r) {
   std::string first;
   if (!r.runs.empty()) {
     char where[96];
@@ -100,54 +96,12 @@ void throw_if_every_run_failed(const SpeedStudyResult& r) {
                   static_cast<unsigned long long>(r.runs.front().seed));
     first = std::string("; the first (") + where + "): " + r.runs.front().error;
   }
-  throw SimulationError("speed-study: all " + std::to_string(r.runs.size()) +
-                        " runs failed, no results written" + first);
+  return SimulationError("speed-study: all " + std::to_string(r.runs.size()) +
+                         " runs failed, no results written" + first);
 }
 
-void run_speed_study_command(const SpeedStudyArgs& a) {
-  const Scenario base = load_scenario(a.scenario, a.overrides);
-  SpeedStudyOptions o;
-  o.speeds = parse_speed_list(a.speeds, "--speeds");
-  o.seeds = a.seeds;
-  o.jobs = a.jobs;
-  check_jobs(a.jobs);
-  StagedFolder folder(a.out.value_or(default_output_folder("speed-" + base.name)), "--out");
-  const std::string out = folder.final_path();
-  const std::size_t total = o.speeds.size() * static_cast<std::size_t>(o.seeds);
-  if (!a.quiet)
-    std::printf("repose speed-study %s: %zu speeds x %d seeds = %zu runs, output %s\n",
-                base.name.c_str(), o.speeds.size(), o.seeds, total, out.c_str());
-  std::size_t finished = 0;
-  std::vector<RunOutcome> outcomes;
-  const SpeedStudyResult r = run_speed_study(
-      base, o,
-      [&](const SpeedRun& run) {
-        ++finished;
-        if (a.quiet) return;
-        if (run.ok)
-          std::printf("  [%zu/%zu] speed %.3f m/s seed %llu: %.2f +- %.2f deg, %.1f s\n", finished,
-                      total, run.speed, static_cast<unsigned long long>(run.seed), run.angle_mean,
-                      run.angle_std, run.wall_seconds);
-        else
-          std::printf("  [%zu/%zu] speed %.3f m/s seed %llu: failed: %s\n", finished, total,
-                      run.speed, static_cast<unsigned long long>(run.seed), run.error.c_str());
-        std::fflush(stdout);
-      },
-      &outcomes);
-
-  throw_if_every_run_failed(r);
-
-  namespace fs = std::filesystem;
-  for (std::size_t k = 0; k < r.runs.size(); ++k) {
-    if (!outcomes[k].ok) continue;
-    const fs::path dir = fs::path(folder.path()) / "runs" / run_folder(r.runs[k]);
-    fs::create_directories(dir);
-    write_file_atomically((dir / "result.json").string(),
-                          result_to_json(outcomes[k].result, 1).dump(2) + "\n");
-    write_file_atomically((dir / "final.csv").string(), final_csv(outcomes[k].result));
-  }
-  write_file_atomically(folder.file("speed.csv"), runs_csv(r));
-  write_file_atomically(folder.file("speed-mean.csv"), means_csv(r));
+nlohmann::json study_json(const Scenario& base, const SpeedStudyOptions& o,
+                          const SpeedStudyResult& r, const std::string& out) {
   nlohmann::json j;
   j["scenario"] = scenario_to_json(base);
   j["seeds"] = o.seeds;
@@ -171,16 +125,16 @@ void run_speed_study_command(const SpeedStudyArgs& a) {
       row["angle_std"] = json_number(run.angle_std);
       row["wall_seconds"] = run.wall_seconds;
       row["warnings"] = run.warnings;
-      row["folder"] = "runs/" + run_folder(run);
+      row["folder"] = fs::path(run.folder).lexically_relative(out).generic_string();
     } else {
       row["error"] = run.error;
     }
     j["runs"].push_back(row);
   }
-  write_file_atomically(folder.file("study.json"), j.dump(2) + "\n");
-  const PlotOutcome plot = render_gnuplot(
-      folder.path(), "speed", plot_script(base.name + ": angle against lift speed", o), out);
+  return j;
+}
 
+void print_summary(const SpeedStudyOptions& o, const SpeedStudyResult& r) {
   std::printf(
       "\n  speed (m/s)  runs  mean (deg)  std over seeds  min     max     silhouettes (deg)\n");
   for (const auto& m : r.speeds)
@@ -204,11 +158,67 @@ void run_speed_study_command(const SpeedStudyArgs& a) {
         "trend: none, it needs three runs at two speeds or more in %.2f-%.2f m/s (null in "
         "study.json)\n",
         o.band_low, o.band_high);
+}
+
+void run_speed_study_command(const SpeedStudyArgs& a) {
+  const Scenario base = load_scenario(a.scenario, a.overrides);
+  SpeedStudyOptions o;
+  o.speeds = parse_speed_list(a.speeds, "--speeds");
+  o.seeds = a.seeds;
+  o.jobs = a.jobs;
+  check_jobs(a.jobs);
+  const std::string out =
+      output_folder_path(a.out.value_or(default_output_folder("speed-" + base.name)), "--out")
+          .string();
+  const SpeedStudyPlan plan = plan_speed_study(base, o, out);  // every case checked: exit 2
+  const StudyFolderClaim claim = claim_study_folder(
+      out, "sweep.json", speed_study_definition_json(a.scenario, a.overrides, base, o),
+      "speed study");
+  const std::size_t total = plan.jobs.size();
+  const std::size_t already =
+      static_cast<std::size_t>(std::count_if(plan.jobs.begin(), plan.jobs.end(), job_finished));
+  if (!a.quiet)
+    std::printf("repose speed-study %s: %zu speeds x %d seeds = %zu runs, output %s\n",
+                base.name.c_str(), o.speeds.size(), o.seeds, total, out.c_str());
+  if (already > 0)
+    std::printf("resuming: %zu of %zu runs already done in %s, %zu to run\n", already, total,
+                out.c_str(), total - already);
+  const SpeedStudyResult r =
+      run_speed_study(plan, o, [&](const SpeedRun& run, const SweepProgress& p) {
+        if (a.quiet) return;
+        const std::size_t finished = already + static_cast<std::size_t>(p.done);
+        if (run.ok)
+          std::printf("  [%zu/%zu] speed %.3f m/s seed %llu: %.2f +- %.2f deg, %.1f s\n", finished,
+                      total, run.speed, static_cast<unsigned long long>(run.seed), run.angle_mean,
+                      run.angle_std, run.wall_seconds);
+        else
+          std::printf("  [%zu/%zu] speed %.3f m/s seed %llu: failed: %s\n", finished, total,
+                      run.speed, static_cast<unsigned long long>(run.seed), run.error.c_str());
+        std::fflush(stdout);
+      });
+
+  if (std::none_of(r.runs.begin(), r.runs.end(), [](const SpeedRun& run) { return run.ok; })) {
+    release_study_folder(claim);  // nothing to resume from: the folder goes as it came
+    throw every_run_failed(r);
+  }
+
+  const fs::path dir(out);
+  write_file_atomically((dir / "speed.csv").string(), runs_csv(r));
+  write_file_atomically((dir / "speed-mean.csv").string(), means_csv(r));
+  write_file_atomically((dir / "study.json").string(), study_json(base, o, r, out).dump(2) + "\n");
+  // A picture of an earlier call's tables must not outlive a rerun whose gnuplot fails.
+  std::error_code ignored;
+  for (const char* old : {"speed.png", "speed.svg"}) fs::remove(dir / old, ignored);
+  const PlotOutcome plot =
+      render_gnuplot(dir, "speed", plot_script(base.name + ": angle against lift speed", o));
+
+  print_summary(o, r);
   int failed = 0;
   for (const auto& run : r.runs) failed += !run.ok;
-  if (failed) std::printf("warning: %d runs failed (see study.json)\n", failed);
+  if (failed)
+    std::printf("warning: %d runs failed (see study.json); the same command again retries them\n",
+                failed);
   if (!plot.rendered) std::printf("warning: no plot: %s\n", plot.message.c_str());
-  folder.commit();
   std::printf("wrote %s/speed.csv, speed-mean.csv, study.json%s\n", out.c_str(),
               plot.rendered ? ", speed.png, speed.svg" : "");
 }
@@ -228,9 +238,12 @@ void register_speed_study(CLI::App& app) {
       ->allow_extra_args(false);
   c->add_option("--jobs", a->jobs, "runs at a time, one thread each (0: one per core)")
       ->capture_default_str();
-  c->add_option("--out", a->out, "output folder (default runs/speed-<name>-<timestamp>)");
+  c->add_option("--out", a->out,
+                "output folder (default runs/speed-<name>-<timestamp>); a rerun resumes");
   c->add_flag("--quiet", a->quiet, "no line per finished run");
   c->footer(
+      "The runs go to DIR/cases/<case>/<seed>/ as they finish: the same command again (same "
+      "--out) resumes, running only what is missing; another study into DIR is refused.\n"
       "Exit code 0 when every run succeeded, or when only some failed (a warning names how "
       "many; study.json has their errors); 3 when all runs failed (nothing is written); 2 for "
       "bad input.\n");

@@ -1,18 +1,23 @@
-// Lifting-speed study: scenarios, parallel runs and the summary (see speed_study.hpp).
+// Lifting-speed study: its sweep jobs, the runs read back from their folders and the
+// summary (see speed_study.hpp).
 #include "study/speed_study.hpp"
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 #include <tuple>
 #include <utility>
 
 #include "dem/errors.hpp"
+#include "io/json_file.hpp"
+#include "io/scenario_toml.hpp"
 #include "numerics/line_fit.hpp"
 #include "numerics/mean_std.hpp"
 
 namespace repose {
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -69,19 +74,53 @@ std::vector<double> parse_speed_list(const std::string& text, const std::string&
   return speeds;
 }
 
-std::vector<Scenario> speed_study_scenarios(const Scenario& base, const SpeedStudyOptions& o) {
+SpeedStudyPlan plan_speed_study(const Scenario& base, const SpeedStudyOptions& o,
+                                const std::string& dir) {
   if (o.seeds < 1 || o.seeds > 1000)
     throw InputError("--seeds = " + std::to_string(o.seeds) +
                      " is out of range; allowed [1, 1000]");
-  std::vector<Scenario> out;
-  for (double v : o.speeds)
-    for (int k = 0; k < o.seeds; ++k) {
-      Scenario s = base;
-      s.protocol.lift_speed = v;
-      s.seed = base.seed + static_cast<std::uint64_t>(k);
-      out.push_back(std::move(s));
-    }
-  return out;
+  SpeedStudyPlan plan;
+  plan.cases = sweep_cases_of_values(base, "protocol.lift_speed", o.speeds, "--speeds");
+  plan.jobs = sweep_jobs(dir, plan.cases, o.seeds, base.seed);
+  return plan;
+}
+
+nlohmann::json speed_study_definition_json(const std::string& scenario_source,
+                                           const std::vector<std::string>& overrides,
+                                           const Scenario& base, const SpeedStudyOptions& o) {
+  nlohmann::json j;
+  j["command"] = "speed-study";  // never equal to a `repose sweep` definition
+  j["scenario"] = scenario_source;
+  j["set"] = overrides;
+  // A preset or file changed under the same name is another study.
+  j["resolved_scenario"] = scenario_to_json(base);
+  j["speeds"] = o.speeds;
+  j["seeds"] = o.seeds;
+  j["first_seed"] = base.seed;
+  return j;
+}
+
+SpeedRun speed_run_of_job(const SweepJob& job, double speed, const std::string& error) {
+  SpeedRun run;
+  run.speed = speed;
+  run.seed = job.seed;
+  run.folder = job.folder;
+  run.angle_mean = run.angle_std = NAN;
+  if (!job_finished(job)) {
+    run.error = error.empty() ? "not run" : error;
+    return run;
+  }
+  const nlohmann::json r = read_json((fs::path(job.folder) / "result.json").string());
+  run.ok = true;
+  run.angle_mean = json_number_at(r, {"angle", "mean"});
+  run.angle_std = json_number_at(r, {"angle", "std"});
+  run.image_angle_mean = json_number_at(r, {"image", "angle", "mean"});  // NaN without silhouettes
+  const double wall = json_number_at(r, {"wall_seconds"});
+  run.wall_seconds = std::isfinite(wall) ? wall : 0;
+  if (r.contains("warnings") && r["warnings"].is_array())
+    for (const auto& w : r["warnings"])
+      if (w.is_string()) run.warnings.push_back(w.get<std::string>());
+  return run;
 }
 
 SpeedStudyResult summarise_speed_runs(std::vector<SpeedRun> runs, const SpeedStudyOptions& o) {
@@ -134,34 +173,20 @@ SpeedStudyResult summarise_speed_runs(std::vector<SpeedRun> runs, const SpeedStu
   return r;
 }
 
-SpeedStudyResult run_speed_study(const Scenario& base, const SpeedStudyOptions& o,
-                                 const std::function<void(const SpeedRun&)>& on_run,
-                                 std::vector<RunOutcome>* outcomes) {
-  const std::vector<Scenario> scenarios = speed_study_scenarios(base, o);
-  auto to_run = [&](std::size_t k, const RunOutcome& out) {
-    SpeedRun run;
-    run.speed = scenarios[k].protocol.lift_speed;
-    run.seed = scenarios[k].seed;
-    run.ok = out.ok;
-    run.error = out.error;
-    if (out.ok) run.image_angle_mean = headline_silhouette_angle(out.result.silhouettes);
-    if (out.ok) {
-      run.angle_mean = out.result.measurement.angle_mean;
-      run.angle_std = out.result.measurement.angle_std;
-      run.wall_seconds = out.result.wall_seconds;
-      run.warnings = out.result.warnings;
-    } else {
-      run.angle_mean = run.angle_std = NAN;
-    }
-    return run;
-  };
-  std::vector<RunOutcome> done =
-      run_in_parallel(scenarios, o.jobs, [&](std::size_t k, const RunOutcome& out) {
-        if (on_run) on_run(to_run(k, out));
-      });
+SpeedStudyResult run_speed_study(
+    const SpeedStudyPlan& plan, const SpeedStudyOptions& o,
+    const std::function<void(const SpeedRun&, const SweepProgress&)>& on_run,
+    SweepRunSummary* summary) {
+  auto speed_of = [&](const SweepJob& job) { return plan.cases[job.case_index].values[0].second; };
+  const SweepRunSummary s = run_sweep(plan.cases, plan.jobs, o.jobs, [&](const SweepProgress& p) {
+    if (on_run) on_run(speed_run_of_job(*p.job, speed_of(*p.job), p.error), p);
+  });
+  // Every run from its folder, the ones of earlier calls too: a resumed study's tables are
+  // those of one uninterrupted study.
   std::vector<SpeedRun> runs;
-  for (std::size_t k = 0; k < done.size(); ++k) runs.push_back(to_run(k, done[k]));
-  if (outcomes) *outcomes = std::move(done);
+  for (std::size_t k = 0; k < plan.jobs.size(); ++k)
+    runs.push_back(speed_run_of_job(plan.jobs[k], speed_of(plan.jobs[k]), s.job_errors[k]));
+  if (summary) *summary = s;
   return summarise_speed_runs(std::move(runs), o);
 }
 

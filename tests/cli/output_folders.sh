@@ -56,7 +56,7 @@ set -e
 [ ! -e "$dir/failed" ] || fail "failed run left its folder"
 no_staging_left "$dir"
 
-# photo (StagedFolder, as compare and speed-study): a plain file NAME.partial survives.
+# photo (StagedFolder, as compare): a plain file NAME.partial survives.
 echo precious > "$dir/lab.partial"
 "$repose" photo "$photo" --mm-per-px 0.7 --out "$dir/lab//" > /dev/null
 [ "$(cat "$dir/lab.partial")" = precious ] || fail "photo deleted the file lab.partial"
@@ -69,7 +69,8 @@ cd "$dir/cwd"
 for out in . .. "" ./ "$dir/cwd/.."; do
   expect_refused "run --out '$out'" "--out" "$repose" run P-Steel "${tiny[@]}" --out "$out"
 done
-# The other commands share the check (StagedFolder): one path each, and an empty name once.
+# The other commands share the check (output_folder_path, which StagedFolder uses): one path
+# each, and an empty name once.
 expect_refused "photo --out ." "--out '.'" "$repose" photo "$photo" --mm-per-px 0.7 --out .
 expect_refused "speed-study --out .." "--out '..'" \
   "$repose" speed-study P-Steel --speeds 0.3 --seeds 1 --set sample.count=50 --quiet --out ..

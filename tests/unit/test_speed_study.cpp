@@ -1,8 +1,13 @@
-// The lifting-speed study's pieces: speed lists, the scenarios it makes, and its summary
-// (per-speed means over seeds and the spread over the 0.2-0.7 m/s band).
+// The lifting-speed study's pieces: speed lists, the sweep jobs it makes, its definition,
+// runs read back from their folders, and its summary (per-speed means over seeds and the
+// spread over the 0.2-0.7 m/s band).
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include "io/scenario_toml.hpp"
 #include "study/speed_study.hpp"
@@ -11,6 +16,7 @@
 namespace repose {
 namespace {
 
+namespace fs = std::filesystem;
 using testing::expect_input_error;
 
 TEST(SpeedStudy, SpeedListsFromRangesAndCommas) {
@@ -25,20 +31,87 @@ TEST(SpeedStudy, SpeedListsFromRangesAndCommas) {
     expect_input_error([&] { parse_speed_list(bad, "--speeds"); }, {"--speeds"});
 }
 
-TEST(SpeedStudy, ScenariosCoverSpeedsAndSeeds) {
+TEST(SpeedStudy, PlanHasACasePerSpeedAndAJobPerSeed) {
   const Scenario base = load_scenario("P-Steel", {"seed=10"});
   SpeedStudyOptions o;
-  o.speeds = {0.1, 0.4};
+  o.speeds = {0.4, 0.1};  // listed, not a range: the order given is kept
   o.seeds = 3;
-  const auto s = speed_study_scenarios(base, o);
-  ASSERT_EQ(s.size(), 6u);
-  EXPECT_EQ(s[0].protocol.lift_speed, 0.1);
-  EXPECT_EQ(s[0].seed, 10u);
-  EXPECT_EQ(s[2].seed, 12u);
-  EXPECT_EQ(s[3].protocol.lift_speed, 0.4);
-  EXPECT_EQ(s[3].seed, 10u);
+  const SpeedStudyPlan p = plan_speed_study(base, o, "out/study");
+  ASSERT_EQ(p.cases.size(), 2u);
+  EXPECT_EQ(p.cases[0].scenario.protocol.lift_speed, 0.4);
+  EXPECT_EQ(p.cases[1].scenario.protocol.lift_speed, 0.1);
+  ASSERT_EQ(p.jobs.size(), 6u);
+  EXPECT_EQ(p.jobs[0].seed, 10u);
+  EXPECT_EQ(p.jobs[2].seed, 12u);
+  EXPECT_EQ(p.jobs[3].case_index, 1u);
+  EXPECT_EQ(p.jobs[3].seed, 10u);
+  EXPECT_EQ(p.jobs[4].folder, "out/study/cases/c0001/11");
   o.seeds = 0;
-  expect_input_error([&] { speed_study_scenarios(base, o); }, {"--seeds", "[1, 1000]"});
+  expect_input_error([&] { plan_speed_study(base, o, "out"); }, {"--seeds", "[1, 1000]"});
+  o.seeds = 1;
+  o.speeds = {0.3, 0.3};
+  expect_input_error([&] { plan_speed_study(base, o, "out"); }, {"--speeds", "listed twice"});
+  o.speeds = {0.3, 11};  // parse_speed_list takes any positive speed; the scenario does not
+  expect_input_error([&] { plan_speed_study(base, o, "out"); },
+                     {"--speeds", "protocol.lift_speed", "out of range"});
+}
+
+TEST(SpeedStudy, DefinitionChangesWithWhatTheRunsAre) {
+  const Scenario base = load_scenario("P-Steel");
+  SpeedStudyOptions o;
+  o.speeds = {0.3, 0.6};
+  const nlohmann::json d = speed_study_definition_json("P-Steel", {}, base, o);
+  EXPECT_EQ(d["command"], "speed-study");
+  EXPECT_EQ(d["speeds"], nlohmann::json({0.3, 0.6}));
+  EXPECT_EQ(d, speed_study_definition_json("P-Steel", {}, base, o));
+  SpeedStudyOptions other = o;
+  other.jobs = 7;  // how many at a time changes no run
+  other.band_low = 0.1;
+  EXPECT_EQ(d, speed_study_definition_json("P-Steel", {}, base, other));
+  other.speeds = {0.6, 0.3};  // the same speeds in another order are other cases
+  EXPECT_NE(d, speed_study_definition_json("P-Steel", {}, base, other));
+  other = o;
+  other.seeds = 3;
+  EXPECT_NE(d, speed_study_definition_json("P-Steel", {}, base, other));
+  const Scenario changed = load_scenario("P-Steel", {"seed=5"});
+  EXPECT_NE(d, speed_study_definition_json("P-Steel", {}, changed, o));
+}
+
+// A run read back from the folder run_sweep wrote: the fields of result.json the study uses.
+TEST(SpeedStudy, RunsAreReadFromTheirFolders) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("repose_speed_run_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "done");
+  std::ofstream(dir / "done" / "result.json")
+      << R"({"angle": {"mean": 31.25, "std": 0.5}, "image": {"angle": {"mean": 30.5}},)"
+      << R"( "wall_seconds": 12.5, "warnings": ["slow", "tilted"]})";
+  const SpeedRun run = speed_run_of_job({0, 7, (dir / "done").string()}, 0.3, "");
+  EXPECT_TRUE(run.ok);
+  EXPECT_EQ(run.speed, 0.3);
+  EXPECT_EQ(run.seed, 7u);
+  EXPECT_EQ(run.angle_mean, 31.25);
+  EXPECT_EQ(run.angle_std, 0.5);
+  EXPECT_EQ(run.image_angle_mean, 30.5);
+  EXPECT_EQ(run.wall_seconds, 12.5);
+  EXPECT_EQ(run.warnings, (std::vector<std::string>{"slow", "tilted"}));
+  EXPECT_EQ(run.folder, (dir / "done").string());
+  // No silhouettes (the image holds an error) and an undefined angle: NaN, still a run.
+  fs::create_directories(dir / "no-image");
+  std::ofstream(dir / "no-image" / "result.json")
+      << R"({"angle": {"mean": null, "std": null}, "image": {"error": "no silhouettes"},)"
+      << R"( "wall_seconds": 1})";
+  const SpeedRun bare = speed_run_of_job({0, 8, (dir / "no-image").string()}, 0.3, "");
+  EXPECT_TRUE(bare.ok);
+  EXPECT_TRUE(std::isnan(bare.angle_mean));
+  EXPECT_TRUE(std::isnan(bare.image_angle_mean));
+  // No folder: a failed run with the error it had.
+  const SpeedRun failed =
+      speed_run_of_job({1, 9, (dir / "missing").string()}, 0.6, "the pile left the domain");
+  EXPECT_FALSE(failed.ok);
+  EXPECT_EQ(failed.error, "the pile left the domain");
+  EXPECT_TRUE(std::isnan(failed.angle_mean));
+  fs::remove_all(dir);
 }
 
 TEST(SpeedStudy, SummaryMeansOverSeedsAndSpreadInTheBand) {
