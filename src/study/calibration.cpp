@@ -1,0 +1,138 @@
+// The calibration's analysis (see calibration.hpp).
+#include "study/calibration.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace repose {
+namespace {
+
+double radians(double deg) {
+  return deg * std::numbers::pi / 180;
+}
+
+// The lab bell's band: heights a of bells of the lab's width, and widths c of bells of the
+// lab's height, whose inflection-slope angle is the lab's -+ the tolerance.
+struct BellBand {
+  double a_low, a_high, c_low, c_high;
+};
+
+BellBand bell_band(const BellCurve& lab, double tolerance) {
+  const double low = radians(std::max(lab.gaussian_angle_deg - tolerance, 0.1));
+  const double high = radians(std::min(lab.gaussian_angle_deg + tolerance, 89.9));
+  const double root_e = std::sqrt(std::exp(1.0));
+  return {lab.c * std::tan(low) * root_e, lab.c * std::tan(high) * root_e,
+          lab.a / (std::tan(high) * root_e), lab.a / (std::tan(low) * root_e)};
+}
+
+bool within(const GaussianProcessPrediction& p, double low, double high) {
+  return p.mean + 1.96 * p.sd >= low && p.mean - 1.96 * p.sd <= high;
+}
+
+void rank(std::vector<Candidate>& candidates, const CalibrationTarget& t) {
+  std::stable_sort(
+      candidates.begin(), candidates.end(), [&](const Candidate& x, const Candidate& y) {
+        if (x.rule_c.has_value() && x.rule_c != y.rule_c) return x.rule_c.value_or(false);
+        if (std::isfinite(x.bell_rms) && std::isfinite(y.bell_rms) && x.bell_rms != y.bell_rms)
+          return x.bell_rms < y.bell_rms;
+        if (x.probability != y.probability) return x.probability > y.probability;
+        return std::abs(x.angle.mean - t.angle) < std::abs(y.angle.mean - t.angle);
+      });
+}
+
+int first_passing(const std::vector<Candidate>& candidates) {
+  for (std::size_t k = 0; k < candidates.size(); ++k)
+    if (candidates[k].passes()) return static_cast<int>(k);
+  return -1;
+}
+
+}  // namespace
+
+CalibrationAnalysis analyse_calibration(const CalibrationData& data, const FrictionBox& box,
+                                        const CalibrationTarget& target,
+                                        const std::optional<BellCurve>& lab_bell) {
+  CalibrationAnalysis a;
+  a.box = box;
+  a.target = target;
+  a.lab_bell = lab_bell;
+  const ResponseSurface angle(data.angle, box, "the angle");
+  a.fit = {static_cast<int>(angle.points().size()), angle.observations(), angle.noise_dof(),
+           angle.seed_sd(), angle.fit().length_scales};
+  a.data = angle.points();
+  a.surface = evaluate_on_grid(angle, box, kSurfaceGrid);
+  a.iso = iso_curve(a.surface, target.angle);
+  a.iso_low = iso_curve(a.surface, target.angle - target.tolerance);
+  a.iso_high = iso_curve(a.surface, target.angle + target.tolerance);
+
+  std::optional<ResponseSurface> bell_a, bell_c;
+  std::optional<BellBand> band;
+  if (lab_bell) {
+    bell_a.emplace(data.bell_a, box, "the bell's height a");
+    bell_c.emplace(data.bell_c, box, "the bell's width c");
+    band = bell_band(*lab_bell, target.tolerance);
+  }
+  auto bell_consistent = [&](double s, double r, Candidate* c) {
+    if (!band) return true;
+    const GaussianProcessPrediction pa = bell_a->predict(s, r), pc = bell_c->predict(s, r);
+    if (c) {
+      c->bell_a = pa;
+      c->bell_c = pc;
+      BellCurve sim;
+      sim.a = pa.mean;
+      sim.c = pc.mean;
+      if (sim.a > 0 && sim.c > 0) c->bell_rms = compare_bells(sim, *lab_bell).rms_difference;
+    }
+    return within(pa, band->a_low, band->a_high) && within(pc, band->c_low, band->c_high);
+  };
+
+  for (std::size_t i = 0; i < a.surface.mu_s.size(); ++i)
+    for (std::size_t j = 0; j < a.surface.mu_r.size(); ++j) {
+      const double s = a.surface.mu_s[i], r = a.surface.mu_r[j];
+      if (consistent_with_target(a.surface(i, j), target) && bell_consistent(s, r, nullptr))
+        a.region.push_back({s, r});
+    }
+  for (int i = 0; i < kCandidateGrid; ++i)
+    for (int j = 0; j < kCandidateGrid; ++j) {
+      Candidate c;
+      c.mu_s = box.mu_s_low + (box.mu_s_high - box.mu_s_low) * i / (kCandidateGrid - 1);
+      c.mu_r = box.mu_r_low + (box.mu_r_high - box.mu_r_low) * j / (kCandidateGrid - 1);
+      c.angle = angle.predict(c.mu_s, c.mu_r);
+      if (!consistent_with_target(c.angle, target)) continue;
+      c.probability = probability_within(c.angle, target);
+      c.rule_a = c.mu_s > c.mu_r;
+      if (lab_bell) c.rule_c = bell_consistent(c.mu_s, c.mu_r, &c);
+      a.candidates.push_back(c);
+    }
+  rank(a.candidates, target);
+  a.chosen = first_passing(a.candidates);
+  return a;
+}
+
+bool apply_particle_steel_rule(CalibrationAnalysis& particle, CalibrationAnalysis& steel) {
+  auto exceeds = [](const Candidate& p, const Candidate& s) {
+    return p.mu_s > s.mu_s && p.mu_r > s.mu_r;
+  };
+  int best_p = -1, best_s = -1;
+  const int np = static_cast<int>(particle.candidates.size());
+  const int ns = static_cast<int>(steel.candidates.size());
+  for (int i = 0; i < np; ++i) {
+    if (!particle.candidates[i].passes()) continue;
+    for (int j = 0; j < ns; ++j)
+      if (steel.candidates[j].passes() && exceeds(particle.candidates[i], steel.candidates[j]) &&
+          (best_p < 0 || i + j < best_p + best_s))
+        best_p = i, best_s = j;
+  }
+  const bool found = best_p >= 0;
+  if (found) {
+    particle.chosen = best_p;
+    steel.chosen = best_s;
+  }
+  if (particle.chosen < 0 || steel.chosen < 0) return false;
+  const Candidate p = particle.candidates[particle.chosen], s = steel.candidates[steel.chosen];
+  for (Candidate& c : particle.candidates) c.rule_b = exceeds(c, s);
+  for (Candidate& c : steel.candidates) c.rule_b = exceeds(p, c);
+  return found;
+}
+
+}  // namespace repose

@@ -1,0 +1,69 @@
+// A calibration's analysis: the response surfaces fitted to a set of runs, the candidate
+// region at the target, the candidates on a grid with the study's rules, and the choice.
+// (a) mu_s > mu_r; (b) for one pile material the particle-particle pair's coefficients exceed
+// the particle-steel pair's (a check across two groups' calibrations); (c) with a lab contour,
+// the simulated bell (height a and width c from their own surfaces) within the lab bell's
+// band of +-tolerance degrees, and the RMS difference of the two bells as the ranking.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "measure/image/bell_compare.hpp"
+#include "study/candidate_region.hpp"
+#include "study/response_surface.hpp"
+
+namespace repose {
+
+// One replicate per entry of each; bell_a and bell_c (mm) may be empty without a lab contour.
+struct CalibrationData {
+  std::vector<Observation> angle, bell_a, bell_c;
+};
+
+struct Candidate {
+  double mu_s = 0, mu_r = 0;
+  GaussianProcessPrediction angle;
+  double probability = 0;      // that its angle lies within the tolerance of the target
+  bool rule_a = false;         // mu_s > mu_r
+  std::optional<bool> rule_b;  // unset until checked against the partner group
+  std::optional<bool> rule_c;  // unset without a lab contour
+  GaussianProcessPrediction bell_a, bell_c;  // mm, with a lab contour
+  double bell_rms = NAN;                     // mm, RMS difference to the lab bell
+  bool passes() const { return rule_a && rule_b.value_or(true) && rule_c.value_or(true); }
+};
+
+struct SurfaceSummary {
+  int points = 0, observations = 0, noise_dof = 0;
+  double seed_sd = 0;                 // degrees (pooled over the replicates)
+  std::vector<double> length_scales;  // in widths of the box: mu_s, mu_r
+};
+
+struct CalibrationAnalysis {
+  FrictionBox box;
+  CalibrationTarget target;
+  std::optional<BellCurve> lab_bell;
+  SurfaceGrid surface;  // the angle on kSurfaceGrid x kSurfaceGrid points
+  SurfaceSummary fit;
+  std::vector<PointMean> data;                        // the points the surface went through
+  std::vector<FrictionPoint> iso, iso_low, iso_high;  // mean at target, target -+ tolerance
+  std::vector<FrictionPoint> region;                  // surface grid points that are candidates
+  std::vector<Candidate> candidates;                  // on kCandidateGrid points, best first
+  int chosen = -1;                                    // the first that passes its rules; -1: none
+  const Candidate* choice() const { return chosen >= 0 ? &candidates[chosen] : nullptr; }
+};
+
+constexpr int kSurfaceGrid = 41, kCandidateGrid = 21;
+
+// Throws InputError when the data cannot carry a surface (fewer than 4 points).
+CalibrationAnalysis analyse_calibration(const CalibrationData& data, const FrictionBox& box,
+                                        const CalibrationTarget& target,
+                                        const std::optional<BellCurve>& lab_bell);
+
+// Rule (b) for a pile material: its particle-particle group and its particle-steel group.
+// Chooses in both the pair of passing candidates with the smallest sum of ranks whose
+// particle-particle mu_s and mu_r both exceed the particle-steel ones, and records rule (b)
+// on every candidate against the other group's choice. Returns false when no pair passes
+// (each group then keeps its own best, marked failed).
+bool apply_particle_steel_rule(CalibrationAnalysis& particle, CalibrationAnalysis& steel);
+
+}  // namespace repose

@@ -1,0 +1,45 @@
+// Which (mu_s, mu_r) reproduce a lab angle: the target with its own uncertainty and a
+// tolerance, the probability that a pair's angle lies within the tolerance, the region of
+// pairs consistent with the target at 95 %, and the iso-angle curve.
+#pragma once
+
+#include <cmath>
+#include <vector>
+
+#include "numerics/gaussian_process.hpp"
+#include "study/response_surface.hpp"
+
+namespace repose {
+
+struct CalibrationTarget {
+  double angle = 0;      // degrees, the lab's mean
+  double sd = 0;         // degrees, the standard deviation over the lab's repeats
+  int repeats = 10;      // how many repeats the mean is of
+  double tolerance = 1;  // degrees
+  // The standard uncertainty of the lab's mean, sd / sqrt(repeats).
+  double uncertainty() const;
+};
+
+// P(|f - T| <= tolerance) for the surface's f ~ N(mean, sd^2) and the lab's T ~ N(angle,
+// uncertainty^2).
+double probability_within(const GaussianProcessPrediction& p, const CalibrationTarget& t);
+
+// A pair is a candidate when the 95 % interval of f - T, (mean - angle) -+ 1.96 sqrt(sd^2 +
+// uncertainty^2), meets [-tolerance, tolerance]: it cannot be ruled out that the pair
+// reproduces the lab within the tolerance. The region widens as either uncertainty grows.
+bool consistent_with_target(const GaussianProcessPrediction& p, const CalibrationTarget& t);
+
+struct FrictionPoint {
+  double mu_s = 0, mu_r = 0;
+};
+
+// Two pairs equal but for rounding (a point of the candidates' grid and of the design's).
+inline bool same_pair(double mu_s_a, double mu_r_a, double mu_s_b, double mu_r_b) {
+  return std::abs(mu_s_a - mu_s_b) < 1e-9 && std::abs(mu_r_a - mu_r_b) < 1e-9;
+}
+
+// Where the surface's mean crosses `level`, interpolated linearly along every line of the
+// grid (both directions): the points of the iso-angle curve, in grid order.
+std::vector<FrictionPoint> iso_curve(const SurfaceGrid& grid, double level);
+
+}  // namespace repose

@@ -1,0 +1,150 @@
+// The candidate region and the choice on synthetic angle functions with known iso-curves, with
+// and without seed noise; the probability and consistency rules; the study's rules.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "study/calibration.hpp"
+#include "study/candidate_region.hpp"
+
+namespace repose {
+namespace {
+
+// A plane whose iso-angle lines are mu_r = (T - 10 - 30 mu_s) / 20, and a curved surface
+// (angle rising ever more slowly with mu_r, as the study's figure 6) solved for mu_r exactly.
+double plane(double s, double r) {
+  return 10 + 30 * s + 20 * r;
+}
+double curved(double s, double r) {
+  return 8 + 25 * std::sqrt(s) + 12 * std::log1p(6 * r);
+}
+double curved_iso(double s, double angle) {
+  return std::expm1((angle - 8 - 25 * std::sqrt(s)) / 12) / 6;
+}
+
+CalibrationData sample(double (*f)(double, double), double noise_sd, unsigned seed, int reps) {
+  std::mt19937 random(seed);
+  std::normal_distribution<double> noise(0, noise_sd);
+  CalibrationData d;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) {
+      const double s = 0.1 + 0.1 * i, r = 0.05 + 0.1 * j;
+      for (int k = 0; k < reps; ++k) d.angle.push_back({s, r, f(s, r) + noise(random)});
+    }
+  return d;
+}
+
+TEST(CandidateRegion, ProbabilityAndConsistencyFollowTheNormalLaw) {
+  CalibrationTarget t{20.0, 0.0, 10, 1.0};
+  EXPECT_DOUBLE_EQ(probability_within({20.0, 0.0}, t), 1.0);
+  EXPECT_DOUBLE_EQ(probability_within({21.5, 0.0}, t), 0.0);
+  EXPECT_NEAR(probability_within({20.0, 1.0}, t), 0.6827, 1e-4);
+  t.sd = std::sqrt(10.0);  // the lab's mean then carries sd 1 itself
+  EXPECT_NEAR(t.uncertainty(), 1.0, 1e-12);
+  EXPECT_NEAR(probability_within({20.0, 0.0}, t), 0.6827, 1e-4);
+  // Consistent while the 95 % interval of the difference meets the tolerance band: the
+  // lab's uncertainty widens the region.
+  EXPECT_TRUE(consistent_with_target({22.9, 0.0}, t));   // 2.9 <= 1 + 1.96
+  EXPECT_FALSE(consistent_with_target({23.0, 0.0}, t));  // 3.0 > 2.96
+  t.sd = 0;
+  EXPECT_FALSE(consistent_with_target({22.9, 0.0}, t));
+}
+
+TEST(CandidateRegion, IsoCurveOfAPlaneIsItsLine) {
+  const CalibrationAnalysis a =
+      analyse_calibration(sample(plane, 0, 1, 1), FrictionBox{}, {25.0, 0.5, 10, 1.0}, {});
+  ASSERT_GT(a.iso.size(), 10u);
+  for (const FrictionPoint& p : a.iso) EXPECT_NEAR(p.mu_r, (15 - 30 * p.mu_s) / 20, 0.005);
+}
+
+TEST(CandidateRegion, NoisyCurvedSurfaceKeepsTheTrueCurveInsideItsRegion) {
+  const double target = 24.0, tolerance = 1.0;
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    const CalibrationAnalysis a = analyse_calibration(sample(curved, 0.7, seed, 3), FrictionBox{},
+                                                      {target, 1.3, 10, tolerance}, {});
+    // The fitted iso-curve lies near the true one (in mu_r at the same mu_s).
+    double worst = 0;
+    for (const FrictionPoint& p : a.iso)
+      if (p.mu_s > 0.15 && p.mu_s < 0.55)
+        worst = std::max(worst, std::abs(p.mu_r - curved_iso(p.mu_s, target)));
+    EXPECT_LT(worst, 0.06) << "seed " << seed;
+    // Every grid point whose true angle is within the tolerance is in the region, and none
+    // whose true angle is 3 degrees off.
+    int true_inside = 0, true_found = 0, far_found = 0;
+    for (std::size_t i = 0; i < a.surface.mu_s.size(); ++i)
+      for (std::size_t j = 0; j < a.surface.mu_r.size(); ++j) {
+        const double s = a.surface.mu_s[i], r = a.surface.mu_r[j];
+        bool in = false;
+        for (const FrictionPoint& p : a.region) in = in || (p.mu_s == s && p.mu_r == r);
+        const double off = std::abs(curved(s, r) - target);
+        if (off <= tolerance) ++true_inside, true_found += in;
+        if (off >= 3.0) far_found += in;
+      }
+    EXPECT_EQ(true_found, true_inside) << "seed " << seed;
+    EXPECT_EQ(far_found, 0) << "seed " << seed;
+    // The choice passes rule (a) and its true angle is within the tolerance.
+    ASSERT_NE(a.choice(), nullptr);
+    EXPECT_TRUE(a.choice()->rule_a);
+    EXPECT_GT(a.choice()->mu_s, a.choice()->mu_r);
+    EXPECT_LT(std::abs(curved(a.choice()->mu_s, a.choice()->mu_r) - target), tolerance);
+    // Candidates come best first.
+    for (std::size_t k = 1; k < a.candidates.size(); ++k)
+      EXPECT_GE(a.candidates[k - 1].probability, a.candidates[k].probability);
+  }
+}
+
+TEST(CandidateRegion, TargetOutsideTheBoxLeavesNoRegion) {
+  const CalibrationAnalysis a =
+      analyse_calibration(sample(plane, 0, 1, 1), FrictionBox{}, {60.0, 0.5, 10, 1.0}, {});
+  EXPECT_TRUE(a.region.empty());
+  EXPECT_EQ(a.choice(), nullptr);
+}
+
+TEST(CalibrationRules, RuleAFailsWhereRollingExceedsSlidingFriction) {
+  // Target where only mu_r > mu_s pairs reach it: every candidate fails (a), none is chosen.
+  const CalibrationAnalysis a = analyse_calibration(sample(plane, 0, 1, 1), FrictionBox{},
+                                                    {10 + 30 * 0.1 + 20 * 0.55, 0.0, 10, 0.3}, {});
+  ASSERT_FALSE(a.candidates.empty());
+  for (const Candidate& c : a.candidates) EXPECT_EQ(c.rule_a, c.mu_s > c.mu_r);
+  int failing = 0;
+  for (const Candidate& c : a.candidates) {
+    if (c.rule_a) continue;
+    ++failing;
+    EXPECT_FALSE(c.passes());
+  }
+  EXPECT_GT(failing, 0);
+}
+
+TEST(CalibrationRules, ParticleSteelRulePicksPairsWithLargerParticleCoefficients) {
+  // Both iso-lines cross the box: the best candidates of each need not keep rule (b); the
+  // rule finds a pair that does.
+  auto steep = [](double s, double r) { return 14 + 30 * s + 20 * r; };
+  auto flat = [](double s, double r) { return 2 + 30 * s + 20 * r; };
+  CalibrationData dp, ds;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) {
+      const double s = 0.1 + 0.1 * i, r = 0.05 + 0.1 * j;
+      dp.angle.push_back({s, r, steep(s, r)});
+      ds.angle.push_back({s, r, flat(s, r)});
+    }
+  CalibrationAnalysis p = analyse_calibration(ds, FrictionBox{}, {21.0, 0.0, 10, 1.0}, {});
+  CalibrationAnalysis st = analyse_calibration(dp, FrictionBox{}, {27.0, 0.0, 10, 1.0}, {});
+  ASSERT_TRUE(p.choice() && st.choice());
+  EXPECT_TRUE(apply_particle_steel_rule(p, st));
+  EXPECT_GT(p.choice()->mu_s, st.choice()->mu_s);
+  EXPECT_GT(p.choice()->mu_r, st.choice()->mu_r);
+  EXPECT_TRUE(p.choice()->passes() && st.choice()->passes());
+  EXPECT_EQ(p.choice()->rule_b, true);
+  // A steel pile that needs more friction than the particle pile can have everywhere: failed.
+  CalibrationAnalysis p2 = analyse_calibration(ds, FrictionBox{}, {8.0, 0.0, 10, 1.0}, {});
+  CalibrationAnalysis st2 = analyse_calibration(dp, FrictionBox{}, {40.0, 0.0, 10, 1.0}, {});
+  ASSERT_TRUE(p2.choice() && st2.choice());
+  EXPECT_FALSE(apply_particle_steel_rule(p2, st2));
+  ASSERT_NE(p2.choice(), nullptr);  // each keeps its own best, marked failed
+  EXPECT_EQ(p2.choice()->rule_b, false);
+  EXPECT_FALSE(p2.choice()->passes());
+}
+
+}  // namespace
+}  // namespace repose
