@@ -1,0 +1,27 @@
+// A calibration as calibration.json holds it: the target, the box, the surface on its grid,
+// the points it went through, the iso-angle curves, the candidate region, the candidates with
+// their rules, the choice, its verification, the simulations used and the wall time. The
+// report is made from this file alone, so a finished calibration can be re-reported.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "study/calibration_runs.hpp"
+
+namespace repose {
+
+struct CalibrationRecord {
+  std::string group;          // the study's group, or the scenario's name
+  std::string scenario;       // as given (a preset name or a file)
+  std::string mode;           // "sweep" (from a sweep folder) or "adaptive"
+  std::string source;         // the sweep folder, or the calibration's own cases
+  std::string target_source;  // "study" (the lab's figures) or "user"
+  double wall_seconds = 0;
+};
+
+nlohmann::json calibration_to_json(const CalibrationOutcome& o, const Scenario& base,
+                                   const CalibrationRecord& record);
+
+}  // namespace repose

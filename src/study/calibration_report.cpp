@@ -1,0 +1,216 @@
+// The calibration's report (see calibration_report.hpp).
+#include "study/calibration_report.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+
+#include "dem/errors.hpp"
+#include "io/atomic_file.hpp"
+
+namespace repose {
+namespace {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const json& need(const json& j, const char* key, const std::string& file) {
+  if (!j.is_object() || !j.contains(key))
+    throw InputError(file + ": not a calibration (no '" + std::string(key) + "')");
+  return j[key];
+}
+
+std::string fixed(const json& v, int digits) {
+  if (!v.is_number()) return "–";
+  char s[64];
+  std::snprintf(s, sizeof s, "%.*f", digits, v.get<double>());
+  return s;
+}
+
+std::string rule(const json& v) {
+  return v.is_boolean() ? (v.get<bool>() ? "passed" : "failed") : "not checked";
+}
+
+std::string rules_text(const json& chosen) {
+  if (!chosen.is_object() || !chosen.contains("rules")) return "–";
+  const json& r = chosen["rules"];
+  return "a " + rule(r["a"]) + ", b " + rule(r["b"]) + ", c " + rule(r["c"]);
+}
+
+std::string pairs_file(const json& points) {
+  std::string s;
+  for (const auto& p : points) s += fixed(p[0], 6) + " " + fixed(p[1], 6) + "\n";
+  return s;
+}
+
+std::string verification_text(const json& v) {
+  if (!v.is_object()) return "none";
+  return fixed(v["mean"], 2) + "° [" + fixed(v["ci95"][0], 2) + ", " + fixed(v["ci95"][1], 2) +
+         "] (95 %, n = " + std::to_string(v.value("n", 0)) + ")";
+}
+
+}  // namespace
+
+std::string calibration_table_row(const json& g) {
+  const json& chosen = g["chosen"];
+  const json& v = g["verification"];
+  const bool verified = v.is_object();
+  return "| " + g.value("group", std::string("?")) + " | " + fixed(g["target"]["angle"], 2) +
+         " | " + (chosen.is_object() ? fixed(chosen["mu_s"], 3) : "–") + " | " +
+         (chosen.is_object() ? fixed(chosen["mu_r"], 3) : "–") + " | " +
+         (verified ? verification_text(v) : "–") + " | " +
+         (verified ? fixed(v["difference"], 2) : "–") + " | " +
+         (verified ? (v.value("within_tolerance", false) ? "yes" : "no") : "–") + " | " +
+         rules_text(chosen) + " | " + std::to_string(g.value("simulations", 0)) + " |\n";
+}
+
+std::vector<PlotOutcome> write_calibration_report(const std::string& dir, const json& c,
+                                                  const std::string& file,
+                                                  const std::string& shown_dir) {
+  const json& target = need(c, "target", file);
+  const json& surface = need(c, "surface", file);
+  const json& iso = need(c, "iso", file);
+  const json& region = need(c, "region", file);
+  const json& chosen = need(c, "chosen", file);
+  const json& data = need(c, "data", file);
+  const fs::path d(dir);
+  // The surface as gnuplot's grid (blocks of constant mu_s), then the curves and points.
+  std::string grid;
+  const json& mu_s = surface.at("mu_s");
+  const json& mu_r = surface.at("mu_r");
+  for (std::size_t i = 0; i < mu_s.size(); ++i) {
+    for (std::size_t k = 0; k < mu_r.size(); ++k)
+      grid += fixed(mu_s[i], 6) + " " + fixed(mu_r[k], 6) + " " + fixed(surface["mean"][i][k], 4) +
+              " " + fixed(surface["sd"][i][k], 4) + "\n";
+    grid += "\n";
+  }
+  write_file_atomically((d / "surface.dat").string(), grid);
+  std::string runs;
+  for (const auto& p : data)
+    runs += fixed(p["mu_s"], 6) + " " + fixed(p["mu_r"], 6) + " " +
+            std::to_string(p.value("n", 0)) + " " + fixed(p["mean"], 4) + "\n";
+  const double angle = target.at("angle").get<double>(), tol = target.at("tolerance").get<double>();
+  std::string plot = "plot 'surface.dat' using 1:2:3 with image notitle";
+  auto layer = [&](const std::string& name, const std::string& text, const std::string& style) {
+    write_file_atomically((d / name).string(), text);
+    if (!text.empty()) plot += ", \\\n     '" + name + "' using 1:2 " + style;
+  };
+  layer("region.dat", pairs_file(region),
+        "with points pt 7 ps 0.25 lc rgb '#ffffff' title 'candidate region (95 %)'");
+  layer("iso-low.dat", pairs_file(iso.at("low")),
+        "with points pt 7 ps 0.35 lc rgb '#555555' title " +
+            gnuplot_quote(fixed(json(angle - tol), 2) + "°"));
+  layer("iso-high.dat", pairs_file(iso.at("high")),
+        "with points pt 7 ps 0.35 lc rgb '#999999' title " +
+            gnuplot_quote(fixed(json(angle + tol), 2) + "°"));
+  layer("iso-target.dat", pairs_file(iso.at("target")),
+        "with points pt 7 ps 0.6 lc rgb '#000000' title " +
+            gnuplot_quote("target " + fixed(json(angle), 2) + "°"));
+  layer("runs.dat", runs, "with points pt 6 ps 1.3 lw 1.5 lc rgb '#000000' title 'runs'");
+  layer("chosen.dat",
+        chosen.is_object() ? fixed(chosen["mu_s"], 6) + " " + fixed(chosen["mu_r"], 6) + "\n" : "",
+        "with points pt 3 ps 3 lw 3 lc rgb '#ff00ff' title 'chosen'");
+  const std::string pair = c.value("varied_pair", std::string("pair"));
+  const std::string title =
+      c.value("group", std::string("")) + ": angle of repose over (" + "mu_s, mu_r) of " + pair;
+  std::vector<PlotOutcome> plots;
+  plots.push_back(render_gnuplot(
+      d, "surface",
+      "set encoding utf8\nset title " + gnuplot_quote(title) + " noenhanced\nset xlabel " +
+          gnuplot_quote(pair + ".mu_s") + " noenhanced\nset ylabel " +
+          gnuplot_quote(pair + ".mu_r") +
+          " noenhanced\nset cblabel 'angle of repose (deg)'\nset palette rgbformulae 33,13,10\n"
+          "set autoscale xfix\nset autoscale yfix\nset key outside right bottom noenhanced\n" +
+          plot + "\n",
+      shown_dir.empty() ? d : fs::path(shown_dir), 1000, 650));
+
+  // The page.
+  const json& v = c["verification"];
+  const json& id = c["identifiability"];
+  std::string md = "# Calibration: " + c.value("group", std::string("?")) + "\n\n";
+  md += "The varied pair is `" + pair + "`; the box is μs " + fixed(c["box"]["mu_s"][0], 3) + "–" +
+        fixed(c["box"]["mu_s"][1], 3) + ", μr " + fixed(c["box"]["mu_r"][0], 3) + "–" +
+        fixed(c["box"]["mu_r"][1], 3) + ".\n\n| | |\n|---|---|\n";
+  md += "| target | " + fixed(target["angle"], 2) + "° ± " + fixed(target["tolerance"], 2) +
+        "° (lab sd " + fixed(target["sd"], 2) + "° over " +
+        std::to_string(target.value("repeats", 0)) + " repeats: the mean is known to " +
+        fixed(target["uncertainty"], 2) + "°; " + target.value("source", std::string("")) + ") |\n";
+  md += "| surface | Gaussian process through " + std::to_string(surface.value("points", 0)) +
+        " points (" + std::to_string(surface.value("observations", 0)) +
+        " runs); seed-to-seed sd " + fixed(surface["seed_sd"], 2) + "° (" +
+        std::to_string(surface.value("noise_dof", 0)) + " degrees of freedom) |\n";
+  if (chosen.is_object())
+    md += "| chosen | μs " + fixed(chosen["mu_s"], 3) + ", μr " + fixed(chosen["mu_r"], 3) +
+          (chosen.contains("angle")
+               ? "; predicted " + fixed(chosen["angle"], 2) + " ± " + fixed(chosen["angle_sd"], 2) +
+                     "°, within the tolerance "
+                     "with probability " +
+                     fixed(chosen["probability"], 2)
+               : std::string()) +
+          " |\n| rules | " + rules_text(chosen) + " |\n";
+  else
+    md += "| chosen | none: no candidate passes the rules |\n";
+  md += "| verification | " + verification_text(v) +
+        (v.is_object()
+             ? "; difference " + fixed(v["difference"], 2) + "°; " +
+                   (v.value("within_tolerance", false) ? "its interval lies within the tolerance"
+                                                       : "its interval is not within the tolerance")
+             : std::string()) +
+        " |\n";
+  md += "| simulations | " + std::to_string(c.value("simulations", 0)) + " (" +
+        c.value("mode", std::string("")) + "), " + fixed(c["wall_seconds"], 0) + " s wall |\n\n";
+  md += "![surface](surface.png)\n\n## Identifiability\n\n";
+  if (id.is_object() && id["extent"].is_object())
+    md += "One angle cannot fix two coefficients: " + std::to_string(id.value("region_points", 0)) +
+          " of the " + std::to_string(id.value("grid_points", 0)) +
+          " grid points are consistent with the target at 95 % (μs " +
+          fixed(id["extent"]["mu_s"][0], 3) + "–" + fixed(id["extent"]["mu_s"][1], 3) + ", μr " +
+          fixed(id["extent"]["mu_r"][0], 3) + "–" + fixed(id["extent"]["mu_r"][1], 3) +
+          "). The chosen pair is one point of that band" +
+          (c.contains("lab_bell") ? ", the one whose bell is closest to the lab's contour."
+                                  : "; a lab contour (--lab) narrows it by the bell's height and "
+                                    "width.") +
+          "\n\n";
+  else
+    md +=
+        "No grid point is consistent with the target: the target lies outside the box's "
+        "angles or the surface is too uncertain there.\n\n";
+  md +=
+      "## Candidates (best first, at most 10)\n\n| μs | μr | angle (°) | sd (°) | P(within) | "
+      "rules |\n|---|---|---|---|---|---|\n";
+  int shown = 0;
+  for (const auto& k : c.value("candidates", json::array())) {
+    if (shown++ == 10) break;
+    md += "| " + fixed(k["mu_s"], 3) + " | " + fixed(k["mu_r"], 3) + " | " + fixed(k["angle"], 2) +
+          " | " + fixed(k["angle_sd"], 2) + " | " + fixed(k["probability"], 2) + " | " +
+          rules_text(k) + " |\n";
+  }
+  for (const auto& w : c.value("warnings", json::array()))
+    md += "\nWarning: " + w.get<std::string>() + "\n";
+  write_file_atomically((d / "report.md").string(), md);
+  return plots;
+}
+
+void write_calibration_table(const std::string& dir, const json& all, const std::string& file) {
+  const json& groups = need(all, "groups", file);
+  std::string md =
+      "# Calibration of the study's groups\n\nEach group's varied pair calibrated against its lab "
+      "angle (the mean of ten repeats); the simulated angle is the verification's mean over "
+      "fresh replicates with its 95 % interval.\n\n| group | lab (°) | μs | μr | simulated (°) | "
+      "difference (°) | within tolerance | rules | simulations |\n"
+      "|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& g : groups) md += calibration_table_row(g);
+  md +=
+      "\nRules: (a) μs > μr; (b) a particle-particle pair's coefficients exceed the same "
+      "material's particle-steel ones; (c) the bell within the lab contour's band (with a lab "
+      "contour only).\n\n";
+  for (const auto& g : groups) {
+    const std::string name = g.value("group", std::string("?"));
+    md += "## " + name + "\n\n![" + name + "](" + name + "/surface.png)\n\nSee [" + name +
+          "/report.md](" + name + "/report.md).\n\n";
+  }
+  md += "Simulations: " + std::to_string(all.value("simulations", 0)) + "; wall time " +
+        fixed(all["wall_seconds"], 0) + " s.\n";
+  write_file_atomically((fs::path(dir) / "report.md").string(), md);
+}
+
+}  // namespace repose

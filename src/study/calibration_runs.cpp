@@ -1,0 +1,254 @@
+// The runs of a calibration (see calibration_runs.hpp).
+#include "study/calibration_runs.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <thread>
+
+#include "dem/errors.hpp"
+#include "io/number_text.hpp"
+#include "pile/scenario_keys.hpp"
+#include "study/sweep_folder.hpp"
+
+namespace repose {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr std::uint64_t kDesignFirstSeed = 1;
+
+int parallel_runs(int jobs) {
+  return jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+// Runs the jobs not yet finished, one progress line per finished run.
+SweepRunSummary run_jobs(const std::vector<SweepCase>& cases, const std::vector<SweepJob>& jobs,
+                         int parallel, const CalibrationProgress& progress, const char* what) {
+  return run_sweep(cases, jobs, parallel, [&](const SweepProgress& p) {
+    if (!progress) return;
+    char line[256];
+    std::snprintf(line, sizeof line, "  %s %s seed %llu: %s  [done %d, left %d, failed %d]", what,
+                  cases[p.job->case_index].id.c_str(), static_cast<unsigned long long>(p.job->seed),
+                  p.error.empty() ? "ok" : "failed", p.done, p.left, p.failed);
+    progress(line + (p.error.empty() ? std::string() : ": " + p.error));
+  });
+}
+
+Verification verification_of(const std::vector<SweepJob>& jobs, double mu_s, double mu_r,
+                             const CalibrationTarget& target) {
+  Verification v;
+  v.mu_s = mu_s;
+  v.mu_r = mu_r;
+  std::vector<double> angles;
+  BellCurve bell;
+  int bells = 0;
+  for (const SweepJob& j : jobs) {
+    const SweepJobFigures f = read_sweep_job(j);
+    if (!f.finished || !std::isfinite(f.angle)) {
+      ++v.failed;
+      continue;
+    }
+    angles.push_back(f.angle);
+    v.seeds.push_back(j.seed);
+    if (std::isfinite(f.bell_a) && std::isfinite(f.bell_c)) {
+      bell.a += f.bell_a, bell.c += f.bell_c, bell.angle_deg += f.image_angle;
+      ++bells;
+    }
+  }
+  v.angle = angle_statistic(angles);
+  if (bells > 0) {
+    bell.a /= bells, bell.c /= bells, bell.angle_deg /= bells;
+    bell.gaussian_angle_deg = std::atan(bell.a / (bell.c * std::sqrt(std::exp(1.0)))) * 180 / M_PI;
+    bell.source = "verification";
+    v.bell = bell;
+  }
+  v.within_tolerance = v.angle.n >= 2 && v.angle.ci95_low >= target.angle - target.tolerance &&
+                       v.angle.ci95_high <= target.angle + target.tolerance;
+  return v;
+}
+
+}  // namespace
+
+SweepCase friction_case(const Scenario& base, double mu_s, double mu_r) {
+  const std::string prefix = varied_pair_prefix(base);
+  SweepCase c;
+  c.scenario = base;
+  c.values = {{prefix + ".mu_s", mu_s}, {prefix + ".mu_r", mu_r}};
+  char id[64];
+  std::snprintf(id, sizeof id, "s%.4f-r%.4f", mu_s, mu_r);
+  c.id = id;
+  for (const auto& [key, v] : c.values) set_scenario_number(c.scenario, key, v);
+  try {
+    check_scenario_keys(c.scenario);
+    validate_scenario(c.scenario);
+  } catch (const InputError& e) {
+    throw InputError("calibration case " + c.id + ": " + e.what());
+  }
+  return c;
+}
+
+CalibrationData calibration_data(const std::vector<SweepCase>& cases,
+                                 const std::vector<SweepJob>& jobs) {
+  CalibrationData d;
+  for (const SweepJob& j : jobs) {
+    const SweepJobFigures f = read_sweep_job(j);
+    if (!f.finished || !std::isfinite(f.angle)) continue;
+    const Scenario& s = cases[j.case_index].scenario;
+    const std::string prefix = varied_pair_prefix(s);
+    const double mu_s = scenario_number(s, prefix + ".mu_s");
+    const double mu_r = scenario_number(s, prefix + ".mu_r");
+    d.angle.push_back({mu_s, mu_r, f.angle});
+    if (std::isfinite(f.bell_a)) d.bell_a.push_back({mu_s, mu_r, f.bell_a});
+    if (std::isfinite(f.bell_c)) d.bell_c.push_back({mu_s, mu_r, f.bell_c});
+  }
+  return d;
+}
+
+Verification run_verification(const Scenario& base, double mu_s, double mu_r,
+                              const CalibrationSettings& settings, const std::string& dir,
+                              const CalibrationProgress& progress) {
+  const std::vector<SweepCase> cases = {friction_case(base, mu_s, mu_r)};
+  const std::vector<SweepJob> jobs =
+      sweep_jobs(dir, cases, settings.verification_replicates, settings.verification_first_seed);
+  // sweep_jobs puts them in dir/cases/<id>/<seed>: a verification keeps dir/<id>/<seed>.
+  std::vector<SweepJob> placed = jobs;
+  for (SweepJob& j : placed)
+    j.folder = (fs::path(dir) / cases[0].id / std::to_string(j.seed)).string();
+  run_jobs(cases, placed, settings.jobs, progress, "verification");
+  return verification_of(placed, mu_s, mu_r, settings.target);
+}
+
+CalibrationOutcome analyse_sweep_runs(const std::vector<SweepCase>& cases,
+                                      const std::vector<SweepJob>& jobs,
+                                      const CalibrationSettings& settings) {
+  CalibrationOutcome o;
+  const CalibrationData data = calibration_data(cases, jobs);
+  const int missing = static_cast<int>(jobs.size() - data.angle.size());
+  if (missing > 0)
+    o.warnings.push_back(std::to_string(missing) + " of " + std::to_string(jobs.size()) +
+                         " runs of the sweep have no result and are left out of the fit");
+  o.analysis = analyse_calibration(data, settings.box, settings.target, settings.lab_bell);
+  o.simulations = static_cast<int>(jobs.size());
+  return o;
+}
+
+int minimum_adaptive_budget(int verification_replicates) {
+  return 11 + verification_replicates;
+}
+
+CalibrationOutcome calibrate_adaptively(const Scenario& base, const CalibrationSettings& settings,
+                                        const std::string& dir,
+                                        const CalibrationProgress& progress) {
+  const FrictionBox& box = settings.box;
+  const int n = kSurfaceGrid;  // the lattice of the design is the surface's grid
+  auto mu_s_at = [&](int i) { return box.mu_s_low + (box.mu_s_high - box.mu_s_low) * i / (n - 1); };
+  auto mu_r_at = [&](int j) { return box.mu_r_low + (box.mu_r_high - box.mu_r_low) * j / (n - 1); };
+  std::vector<SweepCase> cases;
+  std::vector<int> case_lattice;          // i * n + j of each case
+  std::vector<std::uint64_t> next_seed;   // per case, the design's next seed
+  std::vector<std::uint64_t> next_check;  // per case, the verification's next seed
+  std::vector<SweepJob> jobs;
+  auto case_of = [&](int i, int j) {
+    const auto at = std::find(case_lattice.begin(), case_lattice.end(), i * n + j);
+    if (at != case_lattice.end()) return static_cast<std::size_t>(at - case_lattice.begin());
+    cases.push_back(friction_case(base, mu_s_at(i), mu_r_at(j)));
+    case_lattice.push_back(i * n + j);
+    next_seed.push_back(kDesignFirstSeed);
+    next_check.push_back(settings.verification_first_seed);
+    return cases.size() - 1;
+  };
+  auto add_job = [&](std::size_t c, std::uint64_t seed, std::vector<SweepJob>& batch) {
+    batch.push_back(
+        {c, seed, (fs::path(dir) / "cases" / cases[c].id / std::to_string(seed)).string()});
+    jobs.push_back(batch.back());
+  };
+  const int parallel = parallel_runs(settings.jobs);
+
+  // The first design: a 3 x 3 grid at 0.1, 0.5 and 0.9 of the box, the centre run three times.
+  std::vector<SweepJob> batch;
+  for (int i : {4, 20, 36})
+    for (int j : {4, 20, 36}) {
+      const std::size_t c = case_of(i, j);
+      for (int r = 0; r < (i == 20 && j == 20 ? 3 : 1); ++r) add_job(c, next_seed[c]++, batch);
+    }
+  run_jobs(cases, batch, settings.jobs, progress, "design");
+
+  CalibrationOutcome o;
+  std::vector<int> verified;  // lattice points already verified
+  while (true) {
+    const CalibrationData data = calibration_data(cases, jobs);
+    o.analysis = analyse_calibration(data, box, settings.target, settings.lab_bell);
+    const int left = settings.budget - static_cast<int>(jobs.size());
+    const Candidate* choice = o.analysis.choice();
+    if (choice) {
+      const int i = static_cast<int>(
+          std::lround((choice->mu_s - box.mu_s_low) / (box.mu_s_high - box.mu_s_low) * (n - 1)));
+      const int j = static_cast<int>(
+          std::lround((choice->mu_r - box.mu_r_low) / (box.mu_r_high - box.mu_r_low) * (n - 1)));
+      const bool new_point =
+          std::find(verified.begin(), verified.end(), i * n + j) == verified.end();
+      const bool sure = choice->angle.sd <= 0.25 * settings.target.tolerance;
+      const bool last_chance = left < settings.verification_replicates + parallel;
+      if (left >= settings.verification_replicates && new_point && (sure || last_chance)) {
+        const std::size_t c = case_of(i, j);
+        std::vector<SweepJob> check;
+        for (int r = 0; r < settings.verification_replicates; ++r)
+          add_job(c, next_check[c]++, check);
+        run_jobs(cases, check, settings.jobs, progress, "verification");
+        verified.push_back(i * n + j);
+        o.verification = verification_of(check, mu_s_at(i), mu_r_at(j), settings.target);
+        if (progress) {
+          char line[200];
+          std::snprintf(line, sizeof line,
+                        "  verified mu_s %.4f mu_r %.4f: %.2f +- %.2f deg (95 %%) against %.2f: %s",
+                        mu_s_at(i), mu_r_at(j), o.verification->angle.mean,
+                        o.verification->angle.ci95_high - o.verification->angle.mean,
+                        settings.target.angle,
+                        o.verification->within_tolerance ? "within the tolerance" : "not yet");
+          progress(line);
+        }
+        // Without room left for a design run and another verification the choice stays the
+        // verified pair: an unverified choice is not what this returns.
+        const bool room_for_another = left - 2 * settings.verification_replicates >= 1;
+        if (o.verification->within_tolerance || last_chance || !room_for_another) break;
+        continue;
+      }
+    }
+    // Room for design runs that still leaves a verification in the budget.
+    const int room = std::min(parallel, left - settings.verification_replicates);
+    if (room < 1) break;
+    // The next batch: where the band is least certain, 1.96 sd - |mean - target| largest,
+    // picks at least 4 lattice steps apart.
+    std::vector<std::pair<double, int>> score;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        const GaussianProcessPrediction& p = o.analysis.surface(i, j);
+        score.push_back({1.96 * p.sd - std::abs(p.mean - settings.target.angle), i * n + j});
+      }
+    std::sort(score.begin(), score.end(), [](const auto& a, const auto& b) {
+      return a.first != b.first ? a.first > b.first : a.second < b.second;
+    });
+    batch.clear();
+    std::vector<int> picked;
+    for (const auto& [value, point] : score) {
+      if (static_cast<int>(picked.size()) >= room) break;
+      bool near = false;
+      for (int q : picked)
+        near = near || (std::abs(q / n - point / n) < 4 && std::abs(q % n - point % n) < 4);
+      if (near) continue;
+      picked.push_back(point);
+      const std::size_t c = case_of(point / n, point % n);
+      add_job(c, next_seed[c]++, batch);
+    }
+    run_jobs(cases, batch, settings.jobs, progress, "design");
+  }
+  o.simulations = static_cast<int>(jobs.size());
+  if (!o.verification)
+    o.warnings.push_back("the budget was spent before any choice could be verified");
+  else if (!o.verification->within_tolerance)
+    o.warnings.push_back("the budget was spent before a verification came within the tolerance");
+  return o;
+}
+
+}  // namespace repose

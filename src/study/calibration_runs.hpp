@@ -1,0 +1,79 @@
+// The runs of a calibration: friction cases of a scenario (its varied pair's mu_s and mu_r
+// set), the data of their finished runs, the verification of a choice with fresh replicates,
+// and the adaptive design that picks each next case where it best narrows the band of pairs
+// near the target. Runs go through the sweep runner, so a killed calibration resumes where
+// it stopped and repeats no finished run.
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "study/calibration.hpp"
+#include "study/replicates.hpp"
+#include "study/sweep_runner.hpp"
+
+namespace repose {
+
+struct CalibrationSettings {
+  CalibrationTarget target;
+  FrictionBox box;
+  std::optional<BellCurve> lab_bell;
+  int verification_replicates = 10;
+  std::uint64_t verification_first_seed = 1001;
+  int jobs = 0;    // runs at a time (0: one per core)
+  int budget = 0;  // simulations the adaptive design may use, its verifications included
+};
+
+// The scenario with the varied pair's mu_s and mu_r set, checked; id "s0.3000-r0.1500".
+SweepCase friction_case(const Scenario& base, double mu_s, double mu_r);
+
+// One observation per finished job (mu_s, mu_r read from the case's scenario).
+CalibrationData calibration_data(const std::vector<SweepCase>& cases,
+                                 const std::vector<SweepJob>& jobs);
+
+struct Verification {
+  double mu_s = 0, mu_r = 0;
+  AngleStatistic angle;
+  std::vector<std::uint64_t> seeds;  // of the finished replicates, in the order of `values`
+  std::optional<BellCurve> bell;     // the mean bell over them (when they have silhouettes)
+  int failed = 0;
+  bool within_tolerance = false;  // the mean's 95 % interval inside target -+ tolerance
+};
+
+using CalibrationProgress = std::function<void(const std::string&)>;
+
+// Runs the fresh replicates of (mu_s, mu_r) into dir/<case-id>/<seed>/ (those finished are
+// kept) and measures them.
+Verification run_verification(const Scenario& base, double mu_s, double mu_r,
+                              const CalibrationSettings& settings, const std::string& dir,
+                              const CalibrationProgress& progress);
+
+struct CalibrationOutcome {
+  CalibrationAnalysis analysis;
+  std::optional<Verification> verification;
+  int simulations = 0;  // runs used (finished or failed), the verification's included
+  std::vector<std::string> warnings;
+};
+
+// From the runs of a sweep of the varied pair: the analysis and its choice, not yet verified
+// (a check across groups may still change the choice).
+CalibrationOutcome analyse_sweep_runs(const std::vector<SweepCase>& cases,
+                                      const std::vector<SweepJob>& jobs,
+                                      const CalibrationSettings& settings);
+
+// The smallest budget the adaptive design accepts: its first design and one verification.
+int minimum_adaptive_budget(int verification_replicates);
+
+// Without a sweep: a 3 x 3 design over the box (the centre three times, for the seed noise),
+// then batches of one case per job where 1.96 sd - |mean - target| is largest (a replicate
+// when that is a case already run), a verification once the choice's sd is below a quarter of
+// the tolerance, and again after any that misses; stops when a verification passes or the
+// budget is spent. Runs into dir/cases/<case-id>/<seed>/.
+CalibrationOutcome calibrate_adaptively(const Scenario& base, const CalibrationSettings& settings,
+                                        const std::string& dir,
+                                        const CalibrationProgress& progress);
+
+}  // namespace repose

@@ -1,0 +1,100 @@
+// Calibrating groups (see group_calibration.hpp).
+#include "study/group_calibration.hpp"
+
+#include <chrono>
+#include <filesystem>
+
+namespace repose {
+namespace fs = std::filesystem;
+
+const std::vector<RuleBPair>& rule_b_pairs() {
+  static const std::vector<RuleBPair> pairs = {
+      {"pellet", "P-P", "P-Steel"}, {"sinter", "S-S", "S-Steel"}, {"coke", "C-C", "C-Steel"}};
+  return pairs;
+}
+
+std::vector<GroupCalibration> calibrate_groups(const std::vector<GroupCalibrationRequest>& requests,
+                                               const CalibrationProgress& progress) {
+  std::vector<GroupCalibration> groups;
+  std::vector<double> seconds;
+  for (const GroupCalibrationRequest& r : requests) {
+    const auto start = std::chrono::steady_clock::now();
+    GroupCalibration g;
+    g.request = r;
+    if (progress)
+      progress(r.record.group + ": " +
+               (r.sweep ? "from the sweep " + r.sweep->dir : std::string("adaptive design")));
+    if (r.sweep) {
+      g.request.record.mode = "sweep";
+      g.request.record.source = r.sweep->dir;
+      g.outcome = analyse_sweep_runs(r.sweep->cases, r.sweep->jobs, r.settings);
+    } else {
+      g.request.record.mode = "adaptive";
+      g.request.record.source = (fs::path(r.dir) / "cases").string();
+      g.outcome = calibrate_adaptively(r.base, r.settings, r.dir, progress);
+    }
+    seconds.push_back(
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    groups.push_back(std::move(g));
+  }
+  auto find = [&](const char* name) -> GroupCalibration* {
+    for (GroupCalibration& g : groups)
+      if (g.request.record.group == name) return &g;
+    return nullptr;
+  };
+  for (const RuleBPair& pair : rule_b_pairs()) {
+    GroupCalibration* p = find(pair.particle);
+    GroupCalibration* s = find(pair.steel);
+    if (!p || !s) continue;
+    const bool passed = apply_particle_steel_rule(p->outcome.analysis, s->outcome.analysis);
+    p->rule_b = s->rule_b = passed;
+    p->rule_b_partner = pair.steel;
+    s->rule_b_partner = pair.particle;
+  }
+  for (std::size_t k = 0; k < groups.size(); ++k) {
+    GroupCalibration& g = groups[k];
+    const auto start = std::chrono::steady_clock::now();
+    const Candidate* c = g.outcome.analysis.choice();
+    const std::optional<Verification>& v = g.outcome.verification;
+    if (c && (!v || !same_pair(v->mu_s, v->mu_r, c->mu_s, c->mu_r))) {
+      const std::string dir =
+          (fs::path(g.request.dir) / (g.request.sweep ? "verification" : "cases")).string();
+      if (progress)
+        progress(g.request.record.group + ": verifying mu_s " + std::to_string(c->mu_s) +
+                 ", mu_r " + std::to_string(c->mu_r) + " with " +
+                 std::to_string(g.request.settings.verification_replicates) + " fresh replicates");
+      g.outcome.verification =
+          run_verification(g.request.base, c->mu_s, c->mu_r, g.request.settings, dir, progress);
+      g.outcome.simulations += g.request.settings.verification_replicates;
+    }
+    if (!c) g.outcome.warnings.push_back("no candidate passes the rules: nothing to verify");
+    seconds[k] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    g.request.record.wall_seconds = seconds[k];
+    g.json = calibration_to_json(g.outcome, g.request.base, g.request.record);
+    if (g.rule_b) g.json["rule_b"] = {{"partner", g.rule_b_partner}, {"passed", *g.rule_b}};
+  }
+  return groups;
+}
+
+nlohmann::json groups_json(const std::vector<GroupCalibration>& groups, double wall_seconds) {
+  nlohmann::json j;
+  j["groups"] = nlohmann::json::array();
+  int simulations = 0;
+  for (const GroupCalibration& g : groups) {
+    j["groups"].push_back(g.json);
+    simulations += g.outcome.simulations;
+  }
+  j["rule_b"] = nlohmann::json::array();
+  for (const RuleBPair& pair : rule_b_pairs())
+    for (const GroupCalibration& g : groups)
+      if (g.request.record.group == pair.particle && g.rule_b)
+        j["rule_b"].push_back({{"material", pair.material},
+                               {"particle", pair.particle},
+                               {"steel", pair.steel},
+                               {"passed", *g.rule_b}});
+  j["simulations"] = simulations;
+  j["wall_seconds"] = wall_seconds;
+  return j;
+}
+
+}  // namespace repose

@@ -1,0 +1,58 @@
+// A sweep read back from its folder (see sweep_folder.hpp).
+#include "study/sweep_folder.hpp"
+
+#include <filesystem>
+
+#include "dem/errors.hpp"
+#include "io/json_file.hpp"
+#include "io/scenario_toml.hpp"
+#include "measure/image/bell_compare.hpp"
+
+namespace repose {
+namespace fs = std::filesystem;
+
+SweepFolder load_sweep_folder(const std::string& dir, const std::string& flag) {
+  const fs::path file = fs::path(dir) / "sweep.json";
+  if (!fs::exists(file))
+    throw InputError(flag + " " + dir + ": no sweep.json (not a sweep folder)");
+  SweepFolder f;
+  f.dir = dir;
+  f.definition = read_json(file.string());
+  const nlohmann::json& d = f.definition;
+  try {
+    f.base = load_scenario(d.at("scenario").get<std::string>(),
+                           d.at("set").get<std::vector<std::string>>());
+    for (const auto& v : d.at("vary"))
+      f.axes.push_back({v.at("key").get<std::string>(), v.at("from").get<double>(),
+                        v.at("to").get<double>(), v.at("step").get<double>()});
+    f.cases = sweep_cases(f.base, f.axes);
+    f.jobs = sweep_jobs(dir, f.cases, d.at("replicates").get<int>(),
+                        d.at("first_seed").get<std::uint64_t>());
+  } catch (const nlohmann::json::exception&) {
+    throw InputError(file.string() +
+                     ": not a sweep definition (needs scenario, set, vary, "
+                     "replicates and first_seed)");
+  }
+  return f;
+}
+
+SweepJobFigures read_sweep_job(const SweepJob& job) {
+  SweepJobFigures f;
+  const fs::path file = fs::path(job.folder) / "result.json";
+  if (!fs::exists(file)) return f;
+  const nlohmann::json r = read_json(file.string());
+  f.finished = true;
+  if (r.contains("angle") && r["angle"].contains("mean") && r["angle"]["mean"].is_number())
+    f.angle = r["angle"]["mean"].get<double>();
+  try {
+    const BellCurve bell = bell_from_result_json(r, file.string());
+    f.image_angle = bell.angle_deg;
+    f.bell_a = bell.a;
+    f.bell_c = bell.c;
+  } catch (const InputError&) {
+    // A run without silhouettes has no bell: the figures stay NaN.
+  }
+  return f;
+}
+
+}  // namespace repose
