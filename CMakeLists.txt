@@ -98,6 +98,13 @@ if(BUILD_TESTING)
   add_test(NAME cli_sweep
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/sweep.sh $<TARGET_FILE:repose>)
   set_tests_properties(cli_sweep PROPERTIES LABELS cli)
+  add_test(NAME cli_sweep_resume
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/sweep_resume.sh $<TARGET_FILE:repose>)
+  set_tests_properties(cli_sweep_resume PROPERTIES LABELS cli)
+  add_test(NAME cli_calibrate
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/calibrate.sh $<TARGET_FILE:repose>
+            ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(cli_calibrate PROPERTIES LABELS cli)
   add_test(NAME cli_run_and_measure
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/run_and_measure.sh $<TARGET_FILE:repose>)
   # Output folders: never delete a user's NAME.partial; --out DIR/, ., .. and "" handled up front.

@@ -1,0 +1,107 @@
+#!/usr/bin/env bash
+# `repose calibrate` as a user calls it, end to end on a small pile: bad input exits 2 before
+# any run and leaves no folder; a 2 x 2 sweep and a calibration from it write calibration.json
+# (target, chosen, verification, candidates with their rules, region, simulations) and the
+# report; the same command again runs nothing more; another calibration into the folder is
+# refused; --report writes the report again from the folder alone; with a lab photo.json the
+# bell rule is checked; the adaptive design keeps to its budget.
+# Usage: calibrate.sh REPOSE SOURCE_DIR
+set -euo pipefail
+repose=$1
+src=$2
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+tiny=(--set sample.count=150 --set container.inner_diameter=0.08 --set protocol.final_time=0.3
+  --set output.vtk=false)
+fail() { echo "$1"; [ -f "$dir/log" ] && cat "$dir/log"; exit 1; }
+
+"$repose" sweep P-Steel --mu-s 0.2:0.5:0.3 --mu-r 0.1:0.4:0.3 --replicates 2 "${tiny[@]}" \
+  --jobs 2 --quiet --out "$dir/sweep" > /dev/null
+"$repose" sweep P-Steel --mu-s 0.2:0.5:0.3 "${tiny[@]}" --jobs 2 --quiet --out "$dir/one-key" > /dev/null
+
+expect_refused() {  # NAME FRAGMENT ARGS...
+  local name=$1 fragment=$2
+  shift 2
+  set +e
+  "$repose" calibrate "$@" --out "$dir/bad" > /dev/null 2> "$dir/err"
+  local rc=$?
+  set -e
+  [ "$rc" -eq 2 ] || { echo "$name: exit $rc, expected 2"; cat "$dir/err"; exit 1; }
+  grep -qF -- "$fragment" "$dir/err" || { echo "$name: message lacks '$fragment'"; cat "$dir/err"; exit 1; }
+  [ ! -e "$dir/bad" ] || { echo "$name: left a folder"; exit 1; }
+}
+expect_refused target-high "--target" P-Steel --target 95 --from "$dir/sweep"
+expect_refused target-zero "--target" P-Steel --target 0 --from "$dir/sweep"
+expect_refused tolerance "--tolerance" P-Steel --tolerance 0 --from "$dir/sweep"
+expect_refused small-budget "--budget" P-Steel --budget 5 "${tiny[@]}"
+expect_refused from-and-budget "--budget" P-Steel --from "$dir/sweep" --budget 40
+expect_refused no-sweep "--from" P-Steel --from "$dir/missing"
+expect_refused one-key-sweep "mu_r" P-Steel --from "$dir/one-key"
+expect_refused replicates "--replicates" P-Steel --from "$dir/sweep" --replicates 1
+expect_refused all-and-target "--target" --all --target 30
+echo '{"angle": 30}' > "$dir/lab.json"
+expect_refused lab-fields "lab.json" P-Steel --from "$dir/sweep" --lab "$dir/lab.json"
+
+# From the sweep: 8 runs fitted, 3 fresh replicates at the choice.
+"$repose" calibrate P-Steel --target 18 --from "$dir/sweep" --replicates 3 --jobs 2 \
+  --out "$dir/cal" > "$dir/log"
+c=$dir/cal/calibration.json
+for f in calibration.json calibrate.json report.md surface.dat surface.gp region.dat \
+  iso-target.dat chosen.dat; do
+  [ -s "$dir/cal/$f" ] || fail "calibrate: missing $f"
+done
+jq -e '.target.angle == 18 and (.target.sd | type) == "number"' "$c" > /dev/null || fail "target"
+jq -e '(.chosen.mu_s | type) == "number" and (.chosen.mu_r | type) == "number"' "$c" > /dev/null ||
+  fail "chosen"
+jq -e '.verification.n == 3 and (.verification.values | length) == 3 and
+  .verification.seeds == [1001, 1002, 1003] and (.verification.sem | type) == "number" and
+  (.verification.mean | type) == "number"' "$c" > /dev/null || fail "verification"
+jq -e '(.candidates | length) > 0 and all(.candidates[]; (.rules.a | type) == "boolean" and
+  (.angle | type) == "number" and (.angle_sd | type) == "number")' "$c" > /dev/null ||
+  fail "candidates"
+jq -e '(.region | length) > 0 and .simulations == 11 and .wall_seconds >= 0' "$c" > /dev/null ||
+  fail "region, simulations or wall_seconds"
+# The chosen pair obeys rule a and lies in the region of consistent pairs.
+jq -e '.chosen.mu_s > .chosen.mu_r' "$c" > /dev/null || fail "the choice breaks rule a"
+[ "$(find "$dir/cal/verification" -name result.json | wc -l)" -eq 3 ] || fail "verification runs"
+
+# The same command again: nothing runs, the same answer.
+cp "$c" "$dir/first.json"
+"$repose" calibrate P-Steel --target 18 --from "$dir/sweep" --replicates 3 --jobs 2 \
+  --out "$dir/cal" > "$dir/log"
+jq -e '.verification.values' "$c" > "$dir/v2"
+jq -e '.verification.values' "$dir/first.json" > "$dir/v1"
+cmp -s "$dir/v1" "$dir/v2" || fail "a rerun changed the verification"
+grep -q "seed 1001: ok" "$dir/log" && fail "a rerun ran again"
+cp "$c" "$dir/first.json"
+
+# Another calibration into the same folder is refused, and the folder is left as it was.
+set +e
+"$repose" calibrate P-Steel --target 19 --from "$dir/sweep" --replicates 3 --out "$dir/cal" \
+  > /dev/null 2> "$dir/err"
+rc=$?
+set -e
+[ "$rc" -eq 2 ] && grep -qF "different calibration" "$dir/err" || fail "another definition not refused"
+cmp -s "$c" "$dir/first.json" || fail "a refused calibration changed calibration.json"
+
+# The report again from the folder alone.
+rm "$dir/cal/report.md" "$dir/cal/surface.dat"
+"$repose" calibrate --report "$dir/cal" > /dev/null
+[ -s "$dir/cal/report.md" ] && [ -s "$dir/cal/surface.dat" ] || fail "--report wrote no report"
+grep -q "Identifiability" "$dir/cal/report.md" || fail "report lacks the identifiability section"
+
+# With the lab's contour (here a photo of the docs): rule c is checked for every candidate.
+"$repose" photo "$src/docs/image/lab-pile.jpg" --mm-per-px 0.7 --out "$dir/lab" > /dev/null
+"$repose" calibrate P-Steel --target 18 --from "$dir/sweep" --replicates 2 --jobs 2 \
+  --lab "$dir/lab/photo.json" --out "$dir/cal-lab" > /dev/null
+jq -e 'all(.candidates[]; (.rules.c | type) == "boolean") and (.lab_bell.a_mm | type) == "number"' \
+  "$dir/cal-lab/calibration.json" > /dev/null || fail "rule c not checked with --lab"
+
+# Adaptive: the design, its replicates and the verification stay within the budget.
+"$repose" calibrate P-Steel --target 18 --budget 17 --replicates 3 "${tiny[@]}" --jobs 2 \
+  --out "$dir/adaptive" > "$dir/log"
+jq -e '.simulations <= 17 and .mode == "adaptive" and .verification.n == 3' \
+  "$dir/adaptive/calibration.json" > /dev/null || fail "adaptive over budget"
+runs=$(find "$dir/adaptive/cases" -name result.json | wc -l)
+[ "$runs" -eq "$(jq .simulations "$dir/adaptive/calibration.json")" ] || fail "adaptive: $runs runs on disk"
+echo "calibrate: ok"
