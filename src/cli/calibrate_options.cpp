@@ -113,6 +113,8 @@ std::pair<double, double> parse_box_range(const std::string& flag, const std::st
 void add_calibrate_options(CLI::App* c, CalibrateArgs& a) {
   c->add_option("scenario", a.scenario, "a group (preset name) or a scenario .toml");
   c->add_flag("--all", a.all, "calibrate all seven groups of the study (lab angles built in)");
+  c->add_option("--groups", a.groups, "with --all: only these groups, e.g. P-P,P-Steel")
+      ->delimiter(',');
   c->add_option("--target", a.target,
                 "the lab angle in degrees, in (0, 90) (default: the group's)");
   c->add_option("--target-sd", a.target_sd,
@@ -174,10 +176,19 @@ CalibrationPlan plan_calibration(const CalibrateArgs& a) {
   std::tie(box.mu_s_low, box.mu_s_high) = parse_box_range("--mu-s", a.mu_s);
   std::tie(box.mu_r_low, box.mu_r_high) = parse_box_range("--mu-r", a.mu_r);
 
+  if (!a.groups.empty() && !a.all)
+    throw InputError("--groups: chooses among the groups of --all; give --all with it");
+  for (const std::string& g : a.groups)
+    if (!study::find_group(g))
+      throw InputError("--groups " + g +
+                       ": not a group of the study; allowed P-P, S-S, C-C, "
+                       "P-C, P-Steel, S-Steel, C-Steel");
   std::vector<std::string> names;
-  if (a.all)
-    for (const study::Group& g : study::groups()) names.push_back(g.name);
-  else
+  if (a.all) {
+    for (const study::Group& g : study::groups())
+      if (a.groups.empty() || std::find(a.groups.begin(), a.groups.end(), g.name) != a.groups.end())
+        names.push_back(g.name);
+  } else
     names.push_back(a.scenario);
 
   CalibrationPlan plan;

@@ -17,6 +17,7 @@ namespace repose::cli {
 struct CalibrateArgs {
   std::string scenario;  // a group (preset) or a scenario .toml
   bool all = false;
+  std::vector<std::string> groups;  // with --all: only these of the seven (default: all)
   std::string target, target_sd, target_repeats, tolerance = "1.0";
   std::string from, budget;
   std::string mu_s = "0.1:0.6", mu_r = "0.05:0.55";  // the adaptive design's box

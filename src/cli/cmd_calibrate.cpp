@@ -16,6 +16,7 @@
 #include "cli/calibrate_options.hpp"
 #include "cli/commands.hpp"
 #include "cli/staged_folder.hpp"
+#include "cli/study_commands.hpp"
 #include "dem/errors.hpp"
 #include "io/atomic_file.hpp"
 #include "io/json_file.hpp"
@@ -76,6 +77,8 @@ void report_command(const std::string& dir) {
   std::printf("wrote %s/report.md\n", dir.c_str());
 }
 
+}  // namespace
+
 void run_calibrate_command(const CalibrateArgs& a) {
   if (!a.report.empty()) return report_command(a.report);
   const auto start = std::chrono::steady_clock::now();
@@ -106,8 +109,6 @@ void run_calibrate_command(const CalibrateArgs& a) {
   std::printf("wrote %s/calibration.json and report.md (%.0f s)\n", plan.out.c_str(), wall);
   (void)claim;
 }
-
-}  // namespace
 
 void register_calibrate(CLI::App& app) {
   auto a = std::make_shared<CalibrateArgs>();

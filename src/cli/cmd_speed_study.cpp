@@ -16,6 +16,7 @@
 #include "cli/arg_parsing.hpp"
 #include "cli/commands.hpp"
 #include "cli/staged_folder.hpp"
+#include "cli/study_commands.hpp"
 #include "dem/errors.hpp"
 #include "io/atomic_file.hpp"
 #include "io/gnuplot_plot.hpp"
@@ -28,16 +29,6 @@
 namespace repose::cli {
 namespace {
 namespace fs = std::filesystem;
-
-struct SpeedStudyArgs {
-  std::string scenario;
-  std::vector<std::string> overrides;
-  std::string speeds = "0.1:0.7:0.1";
-  int seeds = 2;
-  int jobs = 0;
-  std::optional<std::string> out;  // unset: runs/speed-<name>-<timestamp>; "" is refused
-  bool quiet = false;
-};
 
 std::string number(double v) {
   if (!std::isfinite(v)) return "nan";
@@ -160,6 +151,8 @@ void print_summary(const SpeedStudyOptions& o, const SpeedStudyResult& r) {
         o.band_low, o.band_high);
 }
 
+}  // namespace
+
 void run_speed_study_command(const SpeedStudyArgs& a) {
   const Scenario base = load_scenario(a.scenario, a.overrides);
   SpeedStudyOptions o;
@@ -222,8 +215,6 @@ void run_speed_study_command(const SpeedStudyArgs& a) {
   std::printf("wrote %s/speed.csv, speed-mean.csv, study.json%s\n", out.c_str(),
               plot.rendered ? ", speed.png, speed.svg" : "");
 }
-
-}  // namespace
 
 void register_speed_study(CLI::App& app) {
   auto a = std::make_shared<SpeedStudyArgs>();

@@ -14,6 +14,7 @@
 #include "cli/arg_parsing.hpp"
 #include "cli/commands.hpp"
 #include "cli/staged_folder.hpp"
+#include "cli/study_commands.hpp"
 #include "dem/errors.hpp"
 #include "io/json_file.hpp"
 #include "io/scenario_toml.hpp"
@@ -25,18 +26,6 @@
 namespace repose::cli {
 namespace {
 namespace fs = std::filesystem;
-
-struct SweepArgs {
-  std::string scenario;
-  std::vector<std::string> vary, overrides;
-  std::string mu_s, mu_r;
-  int replicates = 1;
-  int jobs = 0;
-  std::string out;
-  std::string shard;    // "K/N", 1 <= K <= N
-  std::string collect;  // a sweep folder to build the tables of
-  bool quiet = false;
-};
 
 struct Shard {
   int index = 1, count = 1;  // this is shard `index` of `count`
@@ -122,6 +111,8 @@ void collect_command(const std::string& dir) {
   collect(dir, cases, axes, jobs, {}, base.name + ": angle of repose");
 }
 
+}  // namespace
+
 void run_sweep_command(const SweepArgs& a) {
   if (!a.collect.empty()) return collect_command(a.collect);
   if (a.scenario.empty()) throw InputError("sweep: a SCENARIO (or --collect DIR) is needed");
@@ -171,8 +162,6 @@ void run_sweep_command(const SweepArgs& a) {
                 s.failed);
   if (s.failed > 0 && s.failed == s.jobs) throw SimulationError("every job of the sweep failed");
 }
-
-}  // namespace
 
 void register_sweep(CLI::App& app) {
   auto a = std::make_shared<SweepArgs>();
