@@ -17,5 +17,6 @@ void register_study_data(CLI::App& app);
 void register_keys(CLI::App& app);
 void register_sweep(CLI::App& app);
 void register_calibrate(CLI::App& app);
+void register_study(CLI::App& app);
 
 }  // namespace repose::cli

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   repose::cli::register_keys(app);
   repose::cli::register_sweep(app);
   repose::cli::register_calibrate(app);
+  repose::cli::register_study(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -45,6 +45,14 @@ constexpr double kTimeStep = 1.5e-5;               // s
 constexpr double kLiftSpeed = 0.4;                 // m/s, along +z
 constexpr const char* kRollingModel = "edem_rvd";  // contact.rolling
 
+// The study's lifting-speed study: one group, its varied pair fixed, speeds in m/s.
+constexpr const char* kSpeedStudyGroup = "P-Steel";
+constexpr double kSpeedStudyMuS = 0.55, kSpeedStudyMuR = 0.6;
+constexpr const char* kSpeedStudySpeeds = "0.1:0.7:0.1";
+// Its friction sweep, per group: FROM:TO:STEP of the varied pair.
+constexpr const char* kSweepMuS = "0.1:0.6:0.1";
+constexpr const char* kSweepMuR = "0.05:0.55:0.1";
+
 const std::vector<StudyMaterial>& materials();  // pellet, sinter, coke, steel
 const std::vector<StudyPair>& pairs();          // the seven pairs of the study
 const std::vector<Group>& groups();             // P-P, S-S, C-C, P-C, P-Steel, S-Steel, C-Steel
