@@ -63,8 +63,8 @@ void run_photo(const PhotoCommandArgs& a) {
   std::printf(
       "angle of repose %.2f deg (line fit over %.1f-%.1f H; left %.2f, right %.2f), bell"
       " inflection %.2f deg\n",
-      val(ang["mean"]), options.flank.band_low, options.flank.band_high, val(ang["left"]), val(ang["right"]),
-      val(ang["gaussian"]["mean"]));
+      val(ang["mean"]), options.flank.band_low, options.flank.band_high, val(ang["left"]),
+      val(ang["right"]), val(ang["gaussian"]["mean"]));
   for (const auto& w : j["warnings"]) std::printf("warning: %s\n", w.get<std::string>().c_str());
   std::printf("wrote %s/photo.json, contour.csv and %zu overlay%s\n", out.c_str(), overlays.size(),
               overlays.size() == 1 ? "" : "s");
