@@ -56,7 +56,7 @@ CalibrationAnalysis analyse_calibration(const CalibrationData& data, const Frict
   a.box = box;
   a.target = target;
   a.lab_bell = lab_bell;
-  const ResponseSurface angle(data.angle, box, "the angle");
+  const ResponseSurface angle(data.angle, box, "the angle", kAngleNoisePrior);
   a.fit = {static_cast<int>(angle.points().size()), angle.observations(), angle.noise_dof(),
            angle.seed_sd(), angle.fit().length_scales};
   a.data = angle.points();

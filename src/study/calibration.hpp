@@ -54,6 +54,11 @@ struct CalibrationAnalysis {
 
 constexpr int kSurfaceGrid = 41, kCandidateGrid = 21;
 
+// The angle's seed scatter before any run: 0.8 degrees (one run scatters by 0.4-1.2 degrees
+// between seeds on the study's piles, docs/precision.md), worth four degrees of freedom, so
+// that a sweep's 72 outweigh it and the adaptive design's first two do not.
+constexpr NoisePrior kAngleNoisePrior{0.8, 4};
+
 // Throws InputError when the data cannot carry a surface (fewer than 4 points).
 CalibrationAnalysis analyse_calibration(const CalibrationData& data, const FrictionBox& box,
                                         const CalibrationTarget& target,

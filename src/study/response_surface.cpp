@@ -44,7 +44,8 @@ std::pair<double, int> pooled_variance(const std::vector<PointMean>& points,
 }  // namespace
 
 ResponseSurface::ResponseSurface(const std::vector<Observation>& observations,
-                                 const FrictionBox& box, const std::string& what) {
+                                 const FrictionBox& box, const std::string& what,
+                                 NoisePrior prior) {
   std::vector<std::vector<double>> values;
   points_ = point_means(observations, values);
   observations_ = static_cast<int>(observations.size());
@@ -55,8 +56,13 @@ ResponseSurface::ResponseSurface(const std::vector<Observation>& observations,
                      std::to_string(points_.size()) + " given");
   const auto [variance, dof] = pooled_variance(points_, values);
   noise_dof_ = dof >= 2 ? dof : 0;
-  process_.emplace(make(points_, variance, noise_dof_, box));
-  seed_sd_ = std::sqrt(noise_dof_ > 0 ? variance : process_->fit().noise_variance);
+  const int total_dof = noise_dof_ + std::max(prior.dof, 0);
+  const double pooled = total_dof > 0 ? (noise_dof_ * (noise_dof_ > 0 ? variance : 0.0) +
+                                         std::max(prior.dof, 0) * prior.sd * prior.sd) /
+                                            total_dof
+                                      : 0.0;
+  process_.emplace(make(points_, pooled, total_dof, box));
+  seed_sd_ = std::sqrt(total_dof > 0 ? pooled : process_->fit().noise_variance);
 }
 
 GaussianProcess ResponseSurface::make(const std::vector<PointMean>& points, double variance,

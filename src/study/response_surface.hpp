@@ -30,17 +30,27 @@ struct PointMean {
   double mean = 0;
 };
 
+// What is known of the seed-to-seed scatter before the runs: a standard deviation worth `dof`
+// degrees of freedom, pooled with the replicates' own. A few replicates alone can agree by
+// chance (three runs within 0.03 degrees have been seen where one run scatters by 0.8), and a
+// noise near zero makes the surface pass through every mean and claim to know it exactly.
+struct NoisePrior {
+  double sd = 0;
+  int dof = 0;  // 0: none, the replicates alone (or, without any, the process's estimate)
+};
+
 class ResponseSurface {
  public:
   // Throws InputError (naming `what`) for fewer than 4 distinct points.
   ResponseSurface(const std::vector<Observation>& observations, const FrictionBox& box,
-                  const std::string& what);
+                  const std::string& what, NoisePrior prior = {});
 
   GaussianProcessPrediction predict(double mu_s, double mu_r) const;
   const GaussianProcessFit& fit() const { return process_->fit(); }
   const std::vector<PointMean>& points() const { return points_; }
   // The seed-to-seed standard deviation of one run: pooled over points with replicates
-  // (`noise_dof` degrees of freedom), else the process's own estimate (noise_dof 0).
+  // (`noise_dof` degrees of freedom, the prior's not counted) and the prior, else the
+  // process's own estimate (noise_dof 0, no prior).
   double seed_sd() const { return seed_sd_; }
   int noise_dof() const { return noise_dof_; }
   int observations() const { return observations_; }

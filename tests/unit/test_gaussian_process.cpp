@@ -42,6 +42,27 @@ TEST(GaussianProcess, InterpolatesExactDataAndIsSureAtIt) {
   EXPECT_LT(worst_sd_at_data, 0.05);
 }
 
+TEST(ResponseSurface, NoisePriorKeepsAFewAgreeingReplicatesFromClaimingNoNoise) {
+  // The adaptive design's first nine points, the centre three times with values that agree
+  // to 0.02 degrees by chance.
+  std::vector<Observation> obs;
+  for (double s : {0.15, 0.35, 0.55})
+    for (double r : {0.1, 0.3, 0.5}) obs.push_back({s, r, smooth(s, r)});
+  obs.push_back({0.35, 0.3, smooth(0.35, 0.3) + 0.02});
+  obs.push_back({0.35, 0.3, smooth(0.35, 0.3) - 0.01});
+  const ResponseSurface alone(obs, FrictionBox{}, "test");
+  const ResponseSurface with_prior(obs, FrictionBox{}, "test", {0.8, 4});
+  EXPECT_LT(alone.seed_sd(), 0.05);
+  EXPECT_EQ(with_prior.noise_dof(), 2);  // the data's own
+  EXPECT_NEAR(with_prior.seed_sd(), 0.8 * std::sqrt(4.0 / 6), 0.02);
+  EXPECT_GT(with_prior.predict(0.55, 0.5).sd, 0.3);  // one run there: not known to 0.05
+  // A sweep's 72 degrees of freedom outweigh the prior's 4.
+  const ResponseSurface sweep(grid_data(3, 0.3, 7), FrictionBox{}, "test", {0.8, 4});
+  const ResponseSurface sweep_alone(grid_data(3, 0.3, 7), FrictionBox{}, "test");
+  EXPECT_NEAR(sweep.seed_sd(), sweep_alone.seed_sd(), 0.12);
+  EXPECT_LT(sweep.seed_sd(), 0.45);
+}
+
 TEST(GaussianProcess, AveragesReplicateNoiseAndItsBandCoversTheTruth) {
   // Three replicates of seed sd 0.7 at each of 36 points, as the study's grid.
   int inside = 0, total = 0;
