@@ -30,22 +30,6 @@ struct CompareArgs {
   std::optional<std::string> out;  // unset: RUN_DIR/compare; "" is refused
 };
 
-std::string plot_body(const BellComparison& c, const BellCurve& sim, const BellCurve& lab) {
-  char title[256];
-  std::snprintf(title, sizeof title,
-                "simulation %.2f deg, lab %.2f deg (difference %+.2f deg); RMS difference "
-                "%.2f mm",
-                sim.angle_deg, lab.angle_deg, c.angle_difference, c.rms_difference);
-  return std::string("set encoding utf8\nset datafile separator ','\n") + "set title " +
-         gnuplot_quote(title) +
-         " noenhanced\nset xlabel 'x - b (mm), each bell centred on its own b'\n"
-         "set ylabel 'h (mm) above its own base'\nset grid\nset key top right\n"
-         "plot 'compare.csv' skip 1 using 1:4:5 with filledcurves lc rgb '#cfe0f5' "
-         "title 'lab bell, slope ±1°', \\\n"
-         "  '' skip 1 using 1:3 with lines lw 2 lc rgb '#1f4e9c' title 'lab bell', \\\n"
-         "  '' skip 1 using 1:2 with lines lw 2 dt 2 lc rgb '#c0392b' title 'simulated bell'\n";
-}
-
 // A photo's flank lines by the run's own rule, so that the two line angles compare like with
 // like: a run measured by the flank rule lends its mean sphere diameter as the grains' size,
 // unless --particle-mm gave one.
@@ -99,7 +83,8 @@ void run_compare(const CompareArgs& a) {
     write_file_atomically(folder.file("photo.json"), photo.dump(2) + "\n");
   }
   write_file_atomically(folder.file("compare.csv"), comparison_csv(c));
-  const PlotOutcome plot = render_gnuplot(folder.path(), "compare", plot_body(c, sim, lab), out);
+  const PlotOutcome plot =
+      render_gnuplot(folder.path(), "compare", comparison_plot_script(c, sim, lab), out);
   j["plot"] = plot.rendered ? nlohmann::json("compare.png") : nlohmann::json(nullptr);
   if (!plot.rendered) j["warnings"] = {plot.message};
   write_file_atomically(folder.file("compare.json"), j.dump(2) + "\n");

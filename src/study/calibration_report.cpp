@@ -7,6 +7,7 @@
 
 #include "dem/errors.hpp"
 #include "io/atomic_file.hpp"
+#include "measure/image/bell_compare.hpp"
 
 namespace repose {
 namespace {
@@ -183,6 +184,34 @@ std::vector<PlotOutcome> write_calibration_report(const std::string& dir, const 
     md += "| " + fixed(k["mu_s"], 3) + " | " + fixed(k["mu_r"], 3) + " | " + fixed(k["angle"], 2) +
           " | " + fixed(k["angle_sd"], 2) + " | " + fixed(k["probability"], 2) + " | " +
           rules_text(k) + " |\n";
+  }
+  if (c.contains("lab_bell") && v.is_object() && v.contains("bell")) {
+    // The verified choice's mean bell against the lab's, as `repose compare` draws them.
+    BellCurve lab, sim;
+    lab.a = c["lab_bell"].value("a_mm", 0.0);
+    lab.c = c["lab_bell"].value("c_mm", 0.0);
+    lab.angle_deg = c["lab_bell"].value("angle", 0.0);
+    lab.gaussian_angle_deg = c["lab_bell"].value("bell_angle", 0.0);
+    sim.a = v["bell"].value("a_mm", 0.0);
+    sim.c = v["bell"].value("c_mm", 0.0);
+    sim.angle_deg = v["bell"].value("angle", 0.0);
+    sim.gaussian_angle_deg =
+        std::atan(sim.a / (sim.c * std::sqrt(std::exp(1.0)))) * 180 / 3.14159265358979323846;
+    if (lab.a > 0 && lab.c > 0 && sim.a > 0 && sim.c > 0) {
+      const BellComparison cmp = compare_bells(sim, lab);
+      write_file_atomically((d / "compare.csv").string(), comparison_csv(cmp));
+      plots.push_back(render_gnuplot(d, "compare", comparison_plot_script(cmp, sim, lab),
+                                     shown_dir.empty() ? d : fs::path(shown_dir)));
+      char line[256];
+      std::snprintf(line, sizeof line,
+                    "RMS difference %.2f mm, %.0f %% of the simulated bell inside the lab's "
+                    "±1° band.",
+                    cmp.rms_difference, 100 * cmp.inside_band_fraction);
+      md += "\n## Contour against the lab\n\nThe verification's mean bell (a " +
+            fixed(v["bell"]["a_mm"], 1) + " mm, c " + fixed(v["bell"]["c_mm"], 1) +
+            " mm) against the lab contour's (a " + fixed(c["lab_bell"]["a_mm"], 1) + " mm, c " +
+            fixed(c["lab_bell"]["c_mm"], 1) + " mm): " + line + "\n\n![contour](compare.png)\n";
+    }
   }
   for (const auto& w : c.value("warnings", json::array()))
     md += "\nWarning: " + w.get<std::string>() + "\n";

@@ -90,12 +90,23 @@ rm "$dir/cal/report.md" "$dir/cal/surface.dat"
 [ -s "$dir/cal/report.md" ] && [ -s "$dir/cal/surface.dat" ] || fail "--report wrote no report"
 grep -q "Identifiability" "$dir/cal/report.md" || fail "report lacks the identifiability section"
 
-# With the lab's contour (here a photo of the docs): rule c is checked for every candidate.
+# With a lab contour of the small pile's size (bell a 26 mm, c 39 mm): rule c is checked for
+# every candidate, and the verified choice's bell is drawn against the lab's.
+echo '{"gaussian": {"a": 26, "c": 39}, "angle": {"mean": 18, "gaussian": {"mean": 22.0}}}' \
+  > "$dir/small-lab.json"
+"$repose" calibrate P-Steel --target 18 --from "$dir/sweep" --replicates 2 --jobs 2 \
+  --lab "$dir/small-lab.json" --out "$dir/cal-lab" > /dev/null
+jq -e 'all(.candidates[]; (.rules.c | type) == "boolean") and .chosen.rules.c == true and
+  .lab_bell.a_mm == 26' "$dir/cal-lab/calibration.json" > /dev/null || fail "rule c with --lab"
+[ -s "$dir/cal-lab/compare.png" ] && [ -s "$dir/cal-lab/compare.csv" ] &&
+  grep -q "Contour against the lab" "$dir/cal-lab/report.md" || fail "no contour plot with --lab"
+# The docs' lab photo is of a pile three times the size: no candidate passes rule c.
 "$repose" photo "$src/docs/image/lab-pile.jpg" --mm-per-px 0.7 --out "$dir/lab" > /dev/null
 "$repose" calibrate P-Steel --target 18 --from "$dir/sweep" --replicates 2 --jobs 2 \
-  --lab "$dir/lab/photo.json" --out "$dir/cal-lab" > /dev/null
-jq -e 'all(.candidates[]; (.rules.c | type) == "boolean") and (.lab_bell.a_mm | type) == "number"' \
-  "$dir/cal-lab/calibration.json" > /dev/null || fail "rule c not checked with --lab"
+  --lab "$dir/lab/photo.json" --out "$dir/cal-big" > /dev/null || true
+jq -e '(.candidates | length) > 0 and all(.candidates[]; .rules.c == false) and
+  (.chosen | type) == "null"' "$dir/cal-big/calibration.json" > /dev/null ||
+  fail "a lab pile three times the size passed rule c"
 
 # Adaptive: the design, its replicates and the verification stay within the budget.
 "$repose" calibrate P-Steel --target 18 --budget 17 --replicates 3 "${tiny[@]}" --jobs 2 \

@@ -3,8 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "dem/errors.hpp"
+#include "io/gnuplot_plot.hpp"
 #include "io/number_text.hpp"
 
 namespace repose {
@@ -161,6 +163,25 @@ std::string comparison_csv(const BellComparison& c) {
     out += '\n';
   }
   return out;
+}
+
+std::string comparison_plot_script(const BellComparison& c, const BellCurve& sim,
+                                   const BellCurve& lab, const std::string& csv) {
+  char title[256];
+  std::snprintf(title, sizeof title,
+                "simulation %.2f deg, lab %.2f deg (difference %+.2f deg); RMS difference "
+                "%.2f mm",
+                sim.angle_deg, lab.angle_deg, c.angle_difference, c.rms_difference);
+  return std::string("set encoding utf8\nset datafile separator ','\n") + "set title " +
+         gnuplot_quote(title) +
+         " noenhanced\nset xlabel 'x - b (mm), each bell centred on its own b'\n"
+         "set ylabel 'h (mm) above its own base'\nset grid\nset key top right\n"
+         "plot " +
+         gnuplot_quote(csv) +
+         " skip 1 using 1:4:5 with filledcurves lc rgb '#cfe0f5' "
+         "title 'lab bell, slope ±1°', \\\n"
+         "  '' skip 1 using 1:3 with lines lw 2 lc rgb '#1f4e9c' title 'lab bell', \\\n"
+         "  '' skip 1 using 1:2 with lines lw 2 dt 2 lc rgb '#c0392b' title 'simulated bell'\n";
 }
 
 }  // namespace repose

@@ -42,4 +42,9 @@ nlohmann::json comparison_to_json(const BellComparison& c, const BellCurve& sim,
 // "x_mm,sim_mm,lab_mm,band_low_mm,band_high_mm"
 std::string comparison_csv(const BellComparison& c);
 
+// The gnuplot script of the comparison's plot: the lab bell with its +-1 degree band and the
+// simulated bell, from `csv` (comparison_csv's rows) in the plot's folder.
+std::string comparison_plot_script(const BellComparison& c, const BellCurve& sim,
+                                   const BellCurve& lab, const std::string& csv = "compare.csv");
+
 }  // namespace repose
