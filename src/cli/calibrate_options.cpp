@@ -141,8 +141,9 @@ void add_calibrate_options(CLI::App* c, CalibrateArgs& a) {
   c->add_option("--report", a.report, "write the report of a finished calibration folder again");
   c->add_flag("--quiet", a.quiet, "no progress lines");
   c->footer(
-      "Exit 0 when a choice was made and verified (a verification outside the tolerance is a "
-      "warning), 2 for bad input (nothing is created), 3 when the runs failed.\n");
+      "Exit 0 when the calibration finished (no candidate passing the rules, or a verification "
+      "outside the tolerance, is a warning), 2 for bad input (nothing is created), 3 when the "
+      "runs failed.\n");
 }
 
 CalibrationPlan plan_calibration(const CalibrateArgs& a) {

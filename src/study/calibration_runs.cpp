@@ -68,6 +68,14 @@ Verification verification_of(const std::vector<SweepJob>& jobs, double mu_s, dou
   return v;
 }
 
+int points_with_results(const CalibrationData& d) {
+  std::vector<std::pair<double, double>> points;
+  for (const Observation& o : d.angle)
+    if (std::find(points.begin(), points.end(), std::make_pair(o.mu_s, o.mu_r)) == points.end())
+      points.emplace_back(o.mu_s, o.mu_r);
+  return static_cast<int>(points.size());
+}
+
 }  // namespace
 
 SweepCase friction_case(const Scenario& base, double mu_s, double mu_r) {
@@ -116,7 +124,11 @@ Verification run_verification(const Scenario& base, double mu_s, double mu_r,
   for (SweepJob& j : placed)
     j.folder = (fs::path(dir) / cases[0].id / std::to_string(j.seed)).string();
   run_jobs(cases, placed, settings.jobs, progress, "verification");
-  return verification_of(placed, mu_s, mu_r, settings.target);
+  Verification v = verification_of(placed, mu_s, mu_r, settings.target);
+  if (v.angle.n == 0)
+    throw SimulationError("calibration: every run of the verification of " + cases[0].id +
+                          " failed (" + dir + "); the same command again retries them");
+  return v;
 }
 
 CalibrationOutcome analyse_sweep_runs(const std::vector<SweepCase>& cases,
@@ -173,6 +185,11 @@ CalibrationOutcome calibrate_adaptively(const Scenario& base, const CalibrationS
       for (int r = 0; r < (i == 20 && j == 20 ? 3 : 1); ++r) add_job(c, next_seed[c]++, batch);
     }
   run_jobs(cases, batch, settings.jobs, progress, "design");
+  if (points_with_results(calibration_data(cases, jobs)) < 4)
+    throw SimulationError(
+        "calibration: fewer than 4 of the first design's 9 points have a "
+        "result (" +
+        dir + "/cases); the same command again retries them");
 
   CalibrationOutcome o;
   std::vector<int> verified;  // lattice points already verified
@@ -244,10 +261,6 @@ CalibrationOutcome calibrate_adaptively(const Scenario& base, const CalibrationS
     run_jobs(cases, batch, settings.jobs, progress, "design");
   }
   o.simulations = static_cast<int>(jobs.size());
-  if (!o.verification)
-    o.warnings.push_back("the budget was spent before any choice could be verified");
-  else if (!o.verification->within_tolerance)
-    o.warnings.push_back("the budget was spent before a verification came within the tolerance");
   return o;
 }
 

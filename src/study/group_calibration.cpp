@@ -63,11 +63,23 @@ std::vector<GroupCalibration> calibrate_groups(const std::vector<GroupCalibratio
         progress(g.request.record.group + ": verifying mu_s " + std::to_string(c->mu_s) +
                  ", mu_r " + std::to_string(c->mu_r) + " with " +
                  std::to_string(g.request.settings.verification_replicates) + " fresh replicates");
+      if (!g.request.sweep)
+        g.outcome.warnings.push_back(
+            std::string(v ? "rule b moved the choice off the pair the adaptive design verified"
+                          : "the adaptive design ended without a verified choice") +
+            ": its verification adds " +
+            std::to_string(g.request.settings.verification_replicates) + " runs beyond the budget");
       g.outcome.verification =
           run_verification(g.request.base, c->mu_s, c->mu_r, g.request.settings, dir, progress);
       g.outcome.simulations += g.request.settings.verification_replicates;
     }
     if (!c) g.outcome.warnings.push_back("no candidate passes the rules: nothing to verify");
+    const std::optional<Verification>& final_check = g.outcome.verification;
+    if (c && final_check && !final_check->within_tolerance)
+      g.outcome.warnings.push_back(
+          g.request.sweep ? "the verification's 95 % interval is not within the tolerance"
+                          : "the budget was spent before a verification came within the "
+                            "tolerance");
     seconds[k] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     g.request.record.wall_seconds = seconds[k];
     g.json = calibration_to_json(g.outcome, g.request.base, g.request.record);
