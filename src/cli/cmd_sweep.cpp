@@ -16,10 +16,10 @@
 #include "cli/staged_folder.hpp"
 #include "cli/study_commands.hpp"
 #include "dem/errors.hpp"
-#include "io/json_file.hpp"
 #include "io/scenario_toml.hpp"
 #include "study/replicates.hpp"
 #include "study/study_folder.hpp"
+#include "study/sweep_folder.hpp"
 #include "study/sweep_plots.hpp"
 #include "study/sweep_runner.hpp"
 
@@ -92,23 +92,8 @@ void collect(const std::string& dir, const std::vector<SweepCase>& cases,
 
 // --collect DIR: the sweep rebuilt from its sweep.json.
 void collect_command(const std::string& dir) {
-  const fs::path file = fs::path(dir) / "sweep.json";
-  if (!fs::exists(file))
-    throw InputError("--collect " + dir + ": no sweep.json (not a sweep folder)");
-  const nlohmann::json d = read_json(file.string());
-  if (!d.is_object() || !d.contains("scenario") || !d.contains("vary") || !d.contains("set") ||
-      !d.contains("replicates") || !d.contains("first_seed"))
-    throw InputError(file.string() + ": not a sweep definition");
-  const Scenario base =
-      load_scenario(d["scenario"].get<std::string>(), d["set"].get<std::vector<std::string>>());
-  std::vector<SweepAxis> axes;
-  for (const auto& v : d["vary"])
-    axes.push_back({v["key"].get<std::string>(), v["from"].get<double>(), v["to"].get<double>(),
-                    v["step"].get<double>()});
-  const std::vector<SweepCase> cases = sweep_cases(base, axes);
-  const std::vector<SweepJob> jobs =
-      sweep_jobs(dir, cases, d["replicates"].get<int>(), d["first_seed"].get<std::uint64_t>());
-  collect(dir, cases, axes, jobs, {}, base.name + ": angle of repose");
+  const SweepFolder f = load_sweep_folder(dir, "--collect");
+  collect(dir, f.cases, f.axes, f.jobs, {}, f.base.name + ": angle of repose");
 }
 
 }  // namespace
