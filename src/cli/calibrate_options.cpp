@@ -84,7 +84,7 @@ FrictionBox box_of_sweep(const SweepFolder& f, const std::string& flag) {
   return {s->from, s->to, r->from, r->to};
 }
 
-void check_sweep_finished(const SweepFolder& f, const FrictionBox& box, const std::string& flag) {
+void check_sweep_finished(const SweepFolder& f, const std::string& flag) {
   const CalibrationData d = calibration_data(f.cases, f.jobs);
   std::vector<std::pair<double, double>> points;
   for (const Observation& o : d.angle) points.emplace_back(o.mu_s, o.mu_r);
@@ -95,7 +95,6 @@ void check_sweep_finished(const SweepFolder& f, const FrictionBox& box, const st
                      std::to_string(f.jobs.size()) +
                      " runs have finished (a surface needs 4 points); run the sweep (or collect "
                      "its shards) first");
-  (void)box;
 }
 
 }  // namespace
@@ -223,7 +222,7 @@ CalibrationPlan plan_calibration(const CalibrateArgs& a) {
             "overrides to the sweep");
       r.base = r.sweep->base;
       r.settings.box = box_of_sweep(*r.sweep, "--from");
-      check_sweep_finished(*r.sweep, r.settings.box, "--from");
+      check_sweep_finished(*r.sweep, "--from");
       const std::uint64_t after = r.sweep->definition.value("first_seed", std::uint64_t{1}) +
                                   r.sweep->definition.value("replicates", std::uint64_t{1});
       r.settings.verification_first_seed = std::max<std::uint64_t>(1001, after);
