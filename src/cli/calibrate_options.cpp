@@ -32,7 +32,10 @@ long whole_option(const std::string& flag, const std::string& text, long low, lo
   return static_cast<long>(v);
 }
 
-std::optional<BellCurve> lab_bell(const CalibrateArgs& a) {
+std::optional<BellCurve> lab_bell(CalibrateArgs a) {
+  if (!a.photos.empty() && !a.lab.empty())
+    throw InputError("--photo and --lab: give the lab pile once, as photos or as photo.json");
+  if (!a.photos.empty()) a.lab = a.photos;
   if (a.lab.empty()) return std::nullopt;
   if (a.all) throw InputError("--lab: a lab contour belongs to one group; not with --all");
   if (a.lab.size() == 1 && fs::path(a.lab.front()).extension() == ".json")
@@ -131,6 +134,7 @@ void add_calibrate_options(CLI::App* c, CalibrateArgs& a) {
   c->add_option("--mu-r", a.mu_r, "FROM:TO, the adaptive design's mu_r range")
       ->capture_default_str();
   c->add_option("--lab", a.lab, "the lab pile's photo.json, or its photos (scale options below)");
+  c->add_option("--photo", a.photos, "the lab pile's photos (as --lab IMG...)");
   add_photo_options(c, a.photo);
   c->add_option("--replicates", a.replicates, "fresh replicates of the verification, in [2, 1000]")
       ->capture_default_str();
@@ -252,7 +256,7 @@ CalibrationPlan plan_calibration(const CalibrateArgs& a) {
                      {"target_repeats", a.target_repeats},
                      {"tolerance", tolerance},
                      {"replicates", replicates},
-                     {"lab", a.lab}};
+                     {"lab", a.lab.empty() ? a.photos : a.lab}};
   return plan;
 }
 

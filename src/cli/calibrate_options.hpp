@@ -22,6 +22,7 @@ struct CalibrateArgs {
   std::string from, budget;
   std::string mu_s = "0.1:0.6", mu_r = "0.05:0.55";  // the adaptive design's box
   std::vector<std::string> lab;                      // photo.json, or photos
+  std::vector<std::string> photos;                   // --photo: photos only
   PhotoArgs photo;
   std::string replicates = "10";  // of the verification
   int jobs = 0;

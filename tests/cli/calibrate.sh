@@ -41,6 +41,8 @@ expect_refused replicates "--replicates" P-Steel --from "$dir/sweep" --replicate
 expect_refused all-and-target "--target" --all --target 30
 echo '{"angle": 30}' > "$dir/lab.json"
 expect_refused lab-fields "lab.json" P-Steel --from "$dir/sweep" --lab "$dir/lab.json"
+expect_refused photo-and-lab "--photo and --lab" P-Steel --from "$dir/sweep" --lab "$dir/lab.json" \
+  --photo "$src/docs/image/lab-pile.jpg" --mm-per-px 0.7
 
 # From the sweep: 8 runs fitted, 3 fresh replicates at the choice.
 "$repose" calibrate P-Steel --target 18 --from "$dir/sweep" --replicates 3 --jobs 2 \
