@@ -123,6 +123,19 @@ std::vector<PlotOutcome> write_calibration_report(const std::string& dir, const 
           "set autoscale xfix\nset autoscale yfix\nset key outside right bottom noenhanced\n" +
           plot + "\n",
       shown_dir.empty() ? d : fs::path(shown_dir), 1000, 650));
+  // Where the surface is sure and where not: its standard deviation, with the runs.
+  plots.push_back(render_gnuplot(
+      d, "surface-sd",
+      "set encoding utf8\nset title " +
+          gnuplot_quote(c.value("group", std::string("")) +
+                        ": standard deviation of the fitted surface (deg)") +
+          " noenhanced\nset xlabel " + gnuplot_quote(pair + ".mu_s") + " noenhanced\nset ylabel " +
+          gnuplot_quote(pair + ".mu_r") +
+          " noenhanced\nset cblabel 'sd (deg)'\nset palette rgbformulae 7,5,15\n"
+          "set autoscale xfix\nset autoscale yfix\nset key outside right bottom noenhanced\n"
+          "plot 'surface.dat' using 1:2:4 with image notitle, 'runs.dat' using 1:2 with points "
+          "pt 6 ps 1.3 lw 1.5 lc rgb '#000000' title 'runs'\n",
+      shown_dir.empty() ? d : fs::path(shown_dir), 1000, 650));
 
   // The page.
   const json& v = c["verification"];
@@ -159,7 +172,9 @@ std::vector<PlotOutcome> write_calibration_report(const std::string& dir, const 
         " |\n";
   md += "| simulations | " + std::to_string(c.value("simulations", 0)) + " (" +
         c.value("mode", std::string("")) + "), " + fixed(c["wall_seconds"], 0) + " s wall |\n\n";
-  md += "![surface](surface.png)\n\n## Identifiability\n\n";
+  md +=
+      "![surface](surface.png)\n\nThe surface's standard deviation, where the runs leave it "
+      "unsure: [surface-sd.png](surface-sd.png).\n\n## Identifiability\n\n";
   if (id.is_object() && id["extent"].is_object())
     md += "One angle cannot fix two coefficients: " + std::to_string(id.value("region_points", 0)) +
           " of the " + std::to_string(id.value("grid_points", 0)) +

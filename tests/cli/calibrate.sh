@@ -48,7 +48,7 @@ expect_refused photo-and-lab "--photo and --lab" P-Steel --from "$dir/sweep" --l
 "$repose" calibrate P-Steel --target 18 --from "$dir/sweep" --replicates 3 --jobs 2 \
   --out "$dir/cal" > "$dir/log"
 c=$dir/cal/calibration.json
-for f in calibration.json calibrate.json report.md surface.dat surface.gp region.dat \
+for f in calibration.json calibrate.json report.md surface.dat surface.gp surface-sd.gp region.dat \
   iso-target.dat chosen.dat; do
   [ -s "$dir/cal/$f" ] || fail "calibrate: missing $f"
 done
