@@ -8,6 +8,7 @@
 #include "dem/errors.hpp"
 #include "io/atomic_file.hpp"
 #include "measure/image/bell_compare.hpp"
+#include "measure/image/flank_angles.hpp"
 
 namespace repose {
 namespace {
@@ -210,8 +211,7 @@ std::vector<PlotOutcome> write_calibration_report(const std::string& dir, const 
     sim.a = v["bell"].value("a_mm", 0.0);
     sim.c = v["bell"].value("c_mm", 0.0);
     sim.angle_deg = v["bell"].value("angle", 0.0);
-    sim.gaussian_angle_deg =
-        std::atan(sim.a / (sim.c * std::sqrt(std::exp(1.0)))) * 180 / 3.14159265358979323846;
+    sim.gaussian_angle_deg = bell_inflection_angle_deg(sim.a, sim.c);
     if (lab.a > 0 && lab.c > 0 && sim.a > 0 && sim.c > 0) {
       const BellComparison cmp = compare_bells(sim, lab);
       write_file_atomically((d / "compare.csv").string(), comparison_csv(cmp));

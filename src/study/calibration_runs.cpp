@@ -9,6 +9,7 @@
 
 #include "dem/errors.hpp"
 #include "io/number_text.hpp"
+#include "measure/image/flank_angles.hpp"
 #include "pile/scenario_keys.hpp"
 #include "study/sweep_folder.hpp"
 
@@ -59,7 +60,7 @@ Verification verification_of(const std::vector<SweepJob>& jobs, double mu_s, dou
   v.angle = angle_statistic(angles);
   if (bells > 0) {
     bell.a /= bells, bell.c /= bells, bell.angle_deg /= bells;
-    bell.gaussian_angle_deg = std::atan(bell.a / (bell.c * std::sqrt(std::exp(1.0)))) * 180 / M_PI;
+    bell.gaussian_angle_deg = bell_inflection_angle_deg(bell.a, bell.c);
     bell.source = "verification";
     v.bell = bell;
   }

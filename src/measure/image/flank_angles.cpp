@@ -41,9 +41,13 @@ double mean_of_valid(double l, double r) {
 
 }  // namespace
 
+double bell_inflection_angle_deg(double a, double c) {
+  return std::atan(a / (c * std::sqrt(std::exp(1.0)))) * kDeg;
+}
+
 FlankAngles bell_angles(const BellFit& f) {
-  // h'(b +- c) = -+ a / (c sqrt(e)): the steepest point of the bell on either side.
-  const double t = std::atan(f.a / (f.c * std::sqrt(std::exp(1.0)))) * kDeg;
+  // The steepest point of the bell on either side.
+  const double t = bell_inflection_angle_deg(f.a, f.c);
   return {t, t, t};
 }
 

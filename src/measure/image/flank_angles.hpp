@@ -29,6 +29,10 @@ struct LineAngles {
   double apex_x = 0;  // mm, where it is (the flanks are split there)
 };
 
+// The slope angle (degrees) of the bell h = a exp(-x^2 / (2 c^2)) at its inflection points
+// x = +-c, where h' = -+ a / (c sqrt(e)).
+double bell_inflection_angle_deg(double a, double c);
+
 FlankAngles bell_angles(const BellFit& fit);
 
 // The flank lines left and right of the apex by the flank rule or the height band
