@@ -69,11 +69,12 @@ CalibrateArgs calibrate_args(const StudyArgs& a, const std::string& dir) {
 // sweep on disk).
 void check_study(const StudyArgs& a, const std::string& dir) {
   check_jobs(a.jobs);
-  for (const std::string& g : a.groups)
-    if (!study::find_group(g))
-      throw InputError("--groups " + g +
-                       ": not a group of the study; allowed P-P, S-S, C-C, P-C, P-Steel, "
-                       "S-Steel, C-Steel");
+  // First, as it also refuses a group the study does not have.
+  CalibrateArgs c = calibrate_args(a, dir);
+  c.from.clear();
+  c.budget = "100000";
+  c.overrides = a.overrides;
+  plan_calibration(c);
   for (const std::string& g : a.groups) {
     const Scenario base = load_scenario(g, a.overrides);
     const std::string pair = varied_pair_prefix(base);
@@ -88,11 +89,6 @@ void check_study(const StudyArgs& a, const std::string& dir) {
     plan_speed_study(load_scenario(study::kSpeedStudyGroup, speed_study_overrides(a)), o,
                      (fs::path(dir) / "speed-study").string());
   }
-  CalibrateArgs c = calibrate_args(a, dir);
-  c.from.clear();
-  c.budget = "100000";
-  c.overrides = a.overrides;
-  plan_calibration(c);
 }
 
 std::string command_line(const StudyArgs& a, const std::string& dir) {
