@@ -9,6 +9,7 @@
 
 #include "dem/contact/contact_state.hpp"
 #include "dem/particles.hpp"
+#include "dem/state_stream.hpp"
 
 namespace repose {
 
@@ -50,6 +51,9 @@ class NeighbourList {
   const std::uint8_t* touching() const { return touching_.data(); }
   int pair_count() const { return static_cast<int>(partner_.size()); }
   long builds() const { return builds_; }
+  // The list with its history and reference positions, for a checkpoint (world_state.cpp).
+  void save_state(StateWriter& out) const;
+  void load_state(StateReader& in);
   // Heap bytes held (list, history, reference positions, grid scratch).
   std::size_t memory_bytes() const;
 

@@ -13,6 +13,7 @@
 #include "dem/neighbours.hpp"
 #include "dem/particles.hpp"
 #include "dem/row_partition.hpp"
+#include "dem/state_stream.hpp"
 #include "dem/timestep.hpp"
 #include "dem/walls/wall.hpp"
 
@@ -114,6 +115,13 @@ class World {
   const StepStats& last_stats() const { return stats_; }
   const NeighbourList& neighbours() const { return neighbours_; }
   const WallCandidates& wall_candidates(int w) const { return wall_lists_[w]; }
+
+  // The state between two steps (particles, the walls' motion, both kinds of list with their
+  // contact history, clock and counters), for a checkpoint (world_state.cpp). load_state
+  // expects a world made the same way (materials, settings, the same walls in the same
+  // order) and continues bit for bit as the saved world would have, for any thread count.
+  void save_state(StateWriter& out) const;
+  void load_state(StateReader& in);
 
   // Heap bytes the engine holds for this world: particle arrays, lists with their history,
   // per-thread buffers (what memory per particle is made of; libraries not counted).
