@@ -5,6 +5,8 @@
 // rest); then the angle is measured in four directions, by the surface profile and by the
 // pile's silhouettes. Each phase ends on the rest
 // criterion (translational motion only) or its maximum time, reported as a warning.
+// A run can be checkpointed between batches of steps and resumed from the checkpoint to the
+// same last bit; a stop request (stop_request.hpp) ends it with Interrupted.
 #pragma once
 
 #include <functional>
@@ -44,7 +46,26 @@ struct RunOptions {
   std::function<void(const ProgressInfo&)> progress;
   // Called every scenario.output.vtk_interval simulated seconds (if > 0) and at the end.
   std::function<void(const World&, const std::string& phase)> frame;
+  // Checkpoints: checkpoint_due is asked after every batch of steps; when it says yes, and
+  // on a stop request, the run's whole state goes to write_checkpoint as bytes that
+  // resume_state takes back.
+  std::function<bool()> checkpoint_due;
+  std::function<void(const std::string& state)> write_checkpoint;
+  // A state from write_checkpoint of a run of the same scenario by the same build: the run
+  // continues from it and ends as the uninterrupted run would have, to the last bit, on any
+  // number of threads. A state of another base or sample (other counts or sizes) throws
+  // StateError; that the rest of the scenario is the same is the caller's to check.
+  const std::string* resume_state = nullptr;
 };
+
+// Where a checkpoint's state was taken, for messages. Throws StateError for bytes that are
+// not a state of this build's format.
+struct CheckpointPlace {
+  std::string phase;
+  double time = 0;  // s simulated
+  long steps = 0;
+};
+CheckpointPlace checkpoint_place(const std::string& state);
 
 struct PileResult {
   Scenario scenario;

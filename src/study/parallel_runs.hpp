@@ -20,6 +20,8 @@ struct RunOutcome {
 
 // Runs every scenario with up to `jobs` at a time (0: one per hardware thread). on_done is
 // called (serialised, from the worker that finished) with the task index and its outcome.
+// On a stop request (stop_request.hpp) the running runs stop, no new one starts, and it
+// throws Interrupted once the finished ones have been reported.
 std::vector<RunOutcome> run_in_parallel(
     const std::vector<Scenario>& scenarios, int jobs,
     const std::function<void(std::size_t, const RunOutcome&)>& on_done = {});
