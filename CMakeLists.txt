@@ -101,6 +101,10 @@ if(BUILD_TESTING)
   add_test(NAME cli_sweep_resume
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/sweep_resume.sh $<TARGET_FILE:repose>)
   set_tests_properties(cli_sweep_resume PROPERTIES LABELS cli)
+  # Checkpoints resume bit for bit; SIGINT/SIGTERM stop runs and sweeps cleanly (130/143).
+  add_test(NAME cli_checkpoint
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/checkpoint.sh $<TARGET_FILE:repose>)
+  set_tests_properties(cli_checkpoint PROPERTIES LABELS cli)
   add_test(NAME cli_calibrate
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/calibrate.sh $<TARGET_FILE:repose>
             ${CMAKE_CURRENT_SOURCE_DIR})

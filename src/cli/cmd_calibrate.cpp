@@ -16,6 +16,7 @@
 #include "cli/calibrate_options.hpp"
 #include "cli/commands.hpp"
 #include "cli/staged_folder.hpp"
+#include "cli/stop_signals.hpp"
 #include "cli/study_commands.hpp"
 #include "dem/errors.hpp"
 #include "io/atomic_file.hpp"
@@ -115,7 +116,7 @@ void register_calibrate(CLI::App& app) {
   CLI::App* c = app.add_subcommand(
       "calibrate", "Find the (mu_s, mu_r) of the varied pair that reproduce a lab angle");
   add_calibrate_options(c, *a);
-  c->callback([a]() { run_calibrate_command(*a); });
+  c->callback([a]() { run_resumable_by_rerun([&] { run_calibrate_command(*a); }); });
 }
 
 }  // namespace repose::cli

@@ -16,6 +16,7 @@
 #include "cli/arg_parsing.hpp"
 #include "cli/commands.hpp"
 #include "cli/staged_folder.hpp"
+#include "cli/stop_signals.hpp"
 #include "cli/study_commands.hpp"
 #include "dem/errors.hpp"
 #include "io/atomic_file.hpp"
@@ -238,7 +239,7 @@ void register_speed_study(CLI::App& app) {
       "Exit code 0 when every run succeeded, or when only some failed (a warning names how "
       "many; study.json has their errors); 3 when all runs failed (nothing is written); 2 for "
       "bad input.\n");
-  c->callback([a]() { run_speed_study_command(*a); });
+  c->callback([a]() { run_resumable_by_rerun([&] { run_speed_study_command(*a); }); });
 }
 
 }  // namespace repose::cli

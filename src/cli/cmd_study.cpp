@@ -14,6 +14,7 @@
 #include "cli/arg_parsing.hpp"
 #include "cli/commands.hpp"
 #include "cli/staged_folder.hpp"
+#include "cli/stop_signals.hpp"
 #include "cli/study_commands.hpp"
 #include "dem/errors.hpp"
 #include "io/json_file.hpp"
@@ -195,7 +196,7 @@ void register_study(CLI::App& app) {
       "calibration to DIR/calibration/ and the report to DIR/report.md. The same command again "
       "resumes; another study into DIR is refused. Exit 2 for bad input (nothing runs), 3 when "
       "every run of a part failed.\n");
-  c->callback([a]() { run_study_command(*a); });
+  c->callback([a]() { run_resumable_by_rerun([&] { run_study_command(*a); }); });
 }
 
 }  // namespace repose::cli

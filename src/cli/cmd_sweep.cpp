@@ -14,6 +14,7 @@
 #include "cli/arg_parsing.hpp"
 #include "cli/commands.hpp"
 #include "cli/staged_folder.hpp"
+#include "cli/stop_signals.hpp"
 #include "cli/study_commands.hpp"
 #include "dem/errors.hpp"
 #include "io/scenario_toml.hpp"
@@ -164,7 +165,7 @@ void register_sweep(CLI::App& app) {
                 "SLURM_ARRAY_TASK_COUNT when set)");
   c->add_option("--collect", a->collect, "build the tables and plots of this sweep folder");
   c->add_flag("--quiet", a->quiet, "no progress lines");
-  c->callback([a]() { run_sweep_command(*a); });
+  c->callback([a]() { run_resumable_by_rerun([&] { run_sweep_command(*a); }); });
 }
 
 }  // namespace repose::cli

@@ -1,5 +1,6 @@
 // The `repose` command line: parses the subcommand and turns library errors into clear
-// messages and non-zero exit codes (2 for bad input, 3 for a failed simulation).
+// messages and non-zero exit codes (2 for bad input, 3 for a failed simulation, 128 + the
+// signal for a command stopped by SIGINT or SIGTERM: 130, 143).
 #include <cstdio>
 #include <exception>
 
@@ -35,6 +36,9 @@ int main(int argc, char** argv) {
   } catch (const repose::SimulationError& e) {
     std::fprintf(stderr, "repose: simulation stopped: %s\n", e.what());
     return 3;
+  } catch (const repose::Interrupted& e) {
+    std::fprintf(stderr, "repose: %s\n", e.what());
+    return 128 + e.signal();
   } catch (const std::exception& e) {
     std::fprintf(stderr, "repose: error: %s\n", e.what());
     return 1;

@@ -17,6 +17,8 @@ struct RunArgs {
   int replicates = 1;
   std::optional<int> jobs;  // replicates at a time (unset: one per core)
   bool quiet = false;
+  std::optional<double> checkpoint_every;  // wall seconds between checkpoints
+  std::optional<std::string> resume;       // the --out of the run to continue
 };
 
 // `repose run … --replicates N` with N > 1 (cli/run_replicates.cpp).

@@ -1,16 +1,20 @@
 // An output folder written whole or not at all: files go into a fresh hidden sibling
 // `.NAME.partial-XXXXXX`, which commit() renames to NAME; if commit() is never reached (an
-// error), the staging folder is removed. Nothing the command did not create is ever removed:
-// the staging name is made unique by mkdtemp, which never reuses an existing entry.
+// error), the staging folder is removed, unless keep() says it holds a checkpoint to resume
+// from. Nothing the command did not create is ever removed: the staging name is made unique
+// by mkdtemp, which never reuses an existing entry, and a resumed run adopts the staging
+// folder its checkpoint is in.
 #pragma once
 
 #include <stdlib.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <ctime>
 #include <filesystem>
+#include <functional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -78,10 +82,14 @@ class StagedFolder {
     hidden.append(fs::path(out_).filename().string()).append(".partial-");
     staging_ = make_unique_folder(parent / hidden);
   }
+  // Continues in an existing staging folder of `out` (a resumed run's).
+  struct Adopt {};
+  StagedFolder(Adopt, const std::string& out, const std::string& staging)
+      : out_(out), staging_(staging) {}
   StagedFolder(const StagedFolder&) = delete;
   StagedFolder& operator=(const StagedFolder&) = delete;
   ~StagedFolder() {
-    if (committed_) return;
+    if (committed_ || kept_) return;
     std::error_code ignored;
     std::filesystem::remove_all(staging_, ignored);  // ours: made by make_unique_folder
     // Parent folders this command created, innermost first, only while still empty.
@@ -90,6 +98,8 @@ class StagedFolder {
   const std::string& path() const { return staging_; }
   const std::string& final_path() const { return out_; }
   std::string file(const std::string& name) const { return staging_ + "/" + name; }
+  // Leaves the staging folder in place if commit() is not reached (it holds a checkpoint).
+  void keep() { kept_ = true; }
   // rename(2) replaces an empty folder and fails on a non-empty one, so a folder that
   // someone filled meanwhile is never clobbered; the results are then kept where they are.
   void commit() {
@@ -131,7 +141,28 @@ class StagedFolder {
 
   std::string out_, staging_;
   std::vector<std::filesystem::path> created_parents_;
-  bool committed_ = false;
+  bool committed_ = false, kept_ = false;
 };
+
+// The staging folders `.NAME.partial-*` beside `out` that hold `file`, newest first.
+inline std::vector<std::string> staging_folders_with(const std::string& out,
+                                                     const std::string& file) {
+  namespace fs = std::filesystem;
+  const fs::path p = output_folder_path(out, "--resume");
+  const fs::path parent = p.parent_path().empty() ? fs::path(".") : p.parent_path();
+  const std::string prefix = "." + p.filename().string() + ".partial-";
+  std::vector<std::pair<fs::file_time_type, std::string>> found;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(parent, ec)) {
+    const std::string name = e.path().filename().string();
+    if (name.rfind(prefix, 0) != 0 || !e.is_directory()) continue;
+    const fs::path f = e.path() / file;
+    if (fs::is_regular_file(f)) found.emplace_back(fs::last_write_time(f), e.path().string());
+  }
+  std::sort(found.begin(), found.end(), std::greater<>());
+  std::vector<std::string> folders;
+  for (auto& [time, path] : found) folders.push_back(std::move(path));
+  return folders;
+}
 
 }  // namespace repose::cli

@@ -281,9 +281,8 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
   }
 }
 
-Scenario load_scenario(const std::string& what, const std::vector<std::string>& overrides) {
-  if (const std::string* text = find_preset(what))
-    return parse_scenario(*text, "preset " + what, overrides);
+ScenarioSource read_scenario_source(const std::string& what) {
+  if (const std::string* text = find_preset(what)) return {*text, "preset " + what};
   if (!std::filesystem::exists(what)) {
     std::string names;
     for (const auto& p : presets()) names += (names.empty() ? "" : ", ") + p.name;
@@ -297,7 +296,12 @@ Scenario load_scenario(const std::string& what, const std::vector<std::string>& 
   ss << in.rdbuf();
   if (!in && !in.eof()) throw InputError("cannot read '" + what + "'");
   refuse_empty(ss.str(), what);
-  return parse_scenario(ss.str(), what, overrides);
+  return {ss.str(), what};
+}
+
+Scenario load_scenario(const std::string& what, const std::vector<std::string>& overrides) {
+  const ScenarioSource src = read_scenario_source(what);
+  return parse_scenario(src.text, src.source, overrides);
 }
 
 nlohmann::json scenario_to_json(const Scenario& s) {

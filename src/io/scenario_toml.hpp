@@ -13,6 +13,13 @@
 
 namespace repose {
 
+// A scenario's TOML text and its name in messages ("preset P-Steel" or the file's path).
+struct ScenarioSource {
+  std::string text, source;
+};
+// The text of a preset or a .toml file, as load_scenario reads it. Throws InputError.
+ScenarioSource read_scenario_source(const std::string& what);
+
 // `what` is a preset name (see presets()) or a path to a .toml file; overrides are
 // "dotted.key=value" strings, applied in order. The value is read as TOML (numbers,
 // true/false, "quoted" or bare strings). Throws InputError.

@@ -1,0 +1,43 @@
+// The SIGINT/SIGTERM handlers (see stop_signals.hpp).
+#include "cli/stop_signals.hpp"
+
+#include <csignal>
+
+#include "dem/errors.hpp"
+#include "pile/stop_request.hpp"
+
+namespace repose::cli {
+namespace {
+
+void on_stop_signal(int signal) {
+  if (stop_requested() != 0) {  // the second: stop now, the default way
+    std::signal(signal, SIG_DFL);
+    std::raise(signal);
+    return;
+  }
+  request_stop(signal);
+}
+
+}  // namespace
+
+void catch_stop_signals() {
+  struct sigaction sa = {};
+  sa.sa_handler = on_stop_signal;
+  sigemptyset(&sa.sa_mask);
+  sa.sa_flags = SA_RESTART;  // a write in progress is not cut short by the first signal
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+void run_resumable_by_rerun(const std::function<void()>& command) {
+  catch_stop_signals();
+  try {
+    command();
+  } catch (const Interrupted& e) {
+    throw Interrupted(e.signal(), std::string(e.what()) +
+                                      "; the finished runs are kept (the stopped ones left no "
+                                      "files): the same command again continues with the rest");
+  }
+}
+
+}  // namespace repose::cli

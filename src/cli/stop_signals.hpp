@@ -1,0 +1,20 @@
+// Ctrl-C (SIGINT) and SIGTERM, which a cluster's scheduler sends before it kills a job, as a
+// request to stop cleanly: the commands that simulate catch them, every running simulation
+// stops after its current batch of steps (writing its checkpoint if it keeps one), and the
+// command says where it stopped and exits 128 + the signal (130, 143). A second signal
+// ends the program at once, as without the handler.
+#pragma once
+
+#include <functional>
+#include <string>
+
+namespace repose::cli {
+
+// Installs the handlers for the rest of the process.
+void catch_stop_signals();
+
+// Runs a command that fills its folder run by run (a sweep, a study) with the handlers
+// installed; a stop is reported with what was kept and how to go on.
+void run_resumable_by_rerun(const std::function<void()>& command);
+
+}  // namespace repose::cli
