@@ -1,5 +1,7 @@
-// Writes a whole file or nothing: the text goes to a temporary file beside the target,
-// which is then renamed over it, so a crash never leaves a half-written result.
+// Writes a whole file or nothing: the text goes to a temporary file beside the target, of a
+// random name created exclusively (never one another process made or linked beforehand),
+// which is then renamed over it, so a crash never leaves a half-written result. The file
+// gets mode 0666 less the umask, as any file the program creates.
 #pragma once
 
 #include <string>
