@@ -62,6 +62,22 @@ std::vector<double> draw_sample_diameters(const SampleSpec& s, double density,
   return d;
 }
 
+double insertion_column_height(double volume, const InsertionReach& reach, double rmax,
+                               double fraction) {
+  // Integrate the usable cross-section upwards; reach(z, 0) is the region's own radius at z.
+  const double dz = 0.25 * rmax, needed = volume / fraction;
+  double height = 0, held = 0, area = 0;
+  for (int k = 0; held < needed; ++k) {
+    const double a = std::max(0.0, reach(height + 0.5 * dz, 0.0));
+    area = M_PI * a * a;
+    held += area * dz;
+    height += dz;
+    if (k > 10000000) throw InputError("insertion region holds no particle");
+  }
+  height -= (held - needed) / area;  // the last slice only in part
+  return height + 2 * rmax;
+}
+
 std::vector<Vec3> insert_without_overlap(const std::vector<double>& radii, double radius,
                                          double z_bottom, double fraction, std::mt19937_64& rng) {
   if (!radii.empty() && radius <= *std::max_element(radii.begin(), radii.end())) {
@@ -81,19 +97,7 @@ std::vector<Vec3> insert_without_overlap(const std::vector<double>& radii,
   const double rmax = *std::max_element(radii.begin(), radii.end());
   double volume = 0;
   for (double r : radii) volume += 4.0 / 3.0 * M_PI * r * r * r;
-  // Height that holds the sample at `fraction`: integrate the usable cross-section upwards.
-  // reach(z, 0) is the region's own radius at z.
-  const double dz = 0.25 * rmax, needed = volume / fraction;
-  double height = 0, held = 0, area = 0;
-  for (int k = 0; held < needed; ++k) {
-    const double a = std::max(0.0, reach(height + 0.5 * dz, 0.0));
-    area = M_PI * a * a;
-    held += area * dz;
-    height += dz;
-    if (k > 10000000) throw InputError("insertion region holds no particle");
-  }
-  height -= (held - needed) / area;  // the last slice only in part
-  height += 2 * rmax;
+  double height = insertion_column_height(volume, reach, rmax, fraction);
 
   // Hash grid of cell 2 rmax: any overlapping pair lies in neighbouring cells.
   const double cell = 2.0 * rmax;

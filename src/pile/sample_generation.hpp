@@ -34,4 +34,13 @@ std::vector<Vec3> insert_without_overlap(const std::vector<double>& radii,
                                          const InsertionReach& reach, double max_radius,
                                          double z_bottom, double fraction, std::mt19937_64& rng);
 
+// The height above z_bottom of the column that holds this solid volume (m^3) at `fraction`
+// within reach, for spheres of radius at most rmax: where insert_without_overlap starts (it
+// grows the column by 10 % when crowded). Throws InputError when the region holds nothing.
+double insertion_column_height(double volume, const InsertionReach& reach, double rmax,
+                               double fraction);
+
+// The solid fraction the protocol inserts its sample at (insert_sample in protocol.cpp).
+constexpr double kInsertionFraction = 0.3;
+
 }  // namespace repose

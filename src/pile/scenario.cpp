@@ -11,6 +11,7 @@
 #include "dem/errors.hpp"
 #include "dem/timestep.hpp"
 #include "dem/world.hpp"
+#include "pile/container_fit.hpp"
 #include "pile/scenario_keys.hpp"
 
 namespace repose {
@@ -56,16 +57,6 @@ void validate_normal(const SampleSpec& a) {
   require(a.diameter_std <= widest, "sample.diameter_std", a.diameter_std,
           "(0, 10 x (diameter_max - diameter_min)] = (0, " + text(widest) +
               "] m; wider is practically uniform: use distribution = \"uniform\"");
-}
-
-// Mean volume of one sample particle (m^3), exact for fixed and uniform sizes, the mean's for
-// normal ones (close enough to size the sample).
-double mean_particle_volume(const SampleSpec& a) {
-  if (a.distribution == "fixed") return M_PI / 6 * a.diameter * a.diameter * a.diameter;
-  if (a.distribution == "normal") return M_PI / 6 * std::pow(a.diameter_mean, 3);
-  const double lo = a.diameter_min, hi = a.diameter_max;  // E[d^3] of a uniform d
-  if (hi == lo) return M_PI / 6 * lo * lo * lo;
-  return M_PI / 6 * (std::pow(hi, 4) - std::pow(lo, 4)) / (4 * (hi - lo));
 }
 
 // A sample given by mass must not need more particles than one given by count may have.
@@ -129,6 +120,42 @@ void validate_time_step(const Scenario& s) {
   }
 }
 
+// The step a run takes: the fixed one, or the automatic one World::prepare computes from the
+// smallest particle of each material present and the walls' materials.
+double expected_time_step(const Scenario& s) {
+  if (s.time_step > 0) return s.time_step;
+  MaterialTable table;
+  for (const auto& m : s.materials) table.add(m);
+  for (const auto& p : s.pairs) table.set_pair(p.a, p.b, p.coefficients);
+  TimeStepInputs in;
+  in.rayleigh_fraction = s.time_step_fraction;
+  auto body = [&](const std::string& material, double diameter) {
+    const int id = table.id(material);
+    const double r = 0.5 * diameter;
+    in.particles.push_back({id, r, table.material(id).density * 4.0 / 3.0 * M_PI * r * r * r});
+  };
+  const SampleSpec& a = s.sample;
+  body(a.material, a.distribution == "fixed" ? a.diameter : a.diameter_min);
+  if (s.base.kind == "particles") body(s.base.material, s.base.diameter);
+  const std::string& plate = s.base.kind == "steel" ? s.base.material : s.container.material;
+  in.wall_materials = {table.id(s.container.material), table.id(plate)};
+  return time_step_limits(table, in).recommended;
+}
+
+// Frames come at most once a step: an interval below the step writes one every step, a
+// mistyped unit (1e-9 for 1e-3) that would fill the disk.
+void validate_vtk_interval(const Scenario& s) {
+  const double interval = s.output.vtk_interval;
+  if (interval == 0 || !s.output.vtk) return;
+  const double step = expected_time_step(s);
+  if (interval >= step) return;
+  std::ostringstream msg;
+  msg << "key 'output.vtk_interval' = " << interval << " s is below the time step " << step
+      << " s (" << (s.time_step > 0 ? "'time_step'" : "time_step \"auto\"")
+      << "): a frame at every step; allowed 0 (the final frame only) or [" << step << ", inf) s";
+  throw InputError(msg.str());
+}
+
 }  // namespace
 
 double pile_footprint_radius(double sample_volume) {
@@ -156,6 +183,18 @@ int base_particle_count(const BaseSpec& b, double radius) {
     << (b.radius > 0 ? "'base.radius'" : "base.radius auto") << "); allowed at most "
     << kMaxParticles << ": use larger base particles, a thinner layer or a smaller base.radius";
   throw InputError(m.str());
+}
+
+double mean_particle_volume(const SampleSpec& a) {
+  if (a.distribution == "fixed") return M_PI / 6 * a.diameter * a.diameter * a.diameter;
+  if (a.distribution == "normal") return M_PI / 6 * std::pow(a.diameter_mean, 3);
+  const double lo = a.diameter_min, hi = a.diameter_max;  // E[d^3] of a uniform d
+  if (hi == lo) return M_PI / 6 * lo * lo * lo;
+  return M_PI / 6 * (std::pow(hi, 4) - std::pow(lo, 4)) / (4 * (hi - lo));
+}
+
+double sample_solid_volume(const SampleSpec& a, double density) {
+  return a.count > 0 ? a.count * mean_particle_volume(a) : a.mass / density;
 }
 
 const Material* Scenario::find_material(const std::string& n) const {
@@ -209,16 +248,16 @@ void validate_scenario(const Scenario& s) {
     require(c.inner_diameter >= 2.0 * dmax, "container.inner_diameter", c.inner_diameter,
             "[2 x the largest sample diameter, 10] m");
   }
+  validate_container_fit(s, dmax, sample_material->density);
 
   const BaseSpec& b = s.base;
   if (!s.find_material(b.material))
     throw InputError("key 'base.material' = \"" + b.material + "\" is not a defined material");
   if (b.kind == "particles") {
-    const double volume =
-        a.count > 0 ? a.count * mean_particle_volume(a) : a.mass / sample_material->density;
-    validate_particle_base(s, volume, dmax);
+    validate_particle_base(s, sample_solid_volume(a, sample_material->density), dmax);
   }
   validate_time_step(s);
+  validate_vtk_interval(s);
 
   if (!s.protocol.rest_detection && s.protocol.lift_distance == 0)
     throw InputError(

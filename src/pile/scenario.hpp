@@ -137,9 +137,18 @@ struct Scenario {
 constexpr int kMaxParticles = 2000000;
 constexpr double kMaxLabLength = 10.0;    // m
 constexpr double kMaxStdPerWidth = 10.0;  // diameter_std / (diameter_max - diameter_min)
+// Sample diameters (m): the reasons are at the key table (pile/scenario_keys.cpp).
+constexpr double kMinSampleDiameter = 1e-5;
+constexpr double kMaxSampleDiameter = 1.0;
 
 // Throws InputError naming the key (e.g. "sample.count") and the allowed range.
 void validate_scenario(const Scenario& s);
+
+// Mean volume of one sample particle (m^3), exact for fixed and uniform sizes, the mean's for
+// normal ones (close enough to size the sample); the sample's solid volume (m^3) from its
+// count, or from its mass and the density (kg/m^3).
+double mean_particle_volume(const SampleSpec& a);
+double sample_solid_volume(const SampleSpec& a, double density);
 
 // The radius a pile of this solid volume (m^3) spreads over, and the automatic radius of a
 // particle base for it (with the largest diameter, m).

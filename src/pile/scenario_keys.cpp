@@ -6,6 +6,7 @@
 
 #include "dem/contact/contact_law.hpp"
 #include "dem/errors.hpp"
+#include "measure/profile_angle.hpp"
 
 namespace repose {
 namespace {
@@ -49,6 +50,17 @@ constexpr ValueRange kAny{};
 // A scenario's solid is at most 1e13 Pa stiff (diamond has 1.2e12): a stiffer one only makes
 // the time step vanish. (The engine itself takes stiffer walls, as verification rigs use.)
 constexpr ValueRange kScenarioYoungsModulus = positive_range(1e13);
+// A scenario's solid is at most 25000 kg/m^3 dense: osmium, the densest element, has 22590.
+constexpr ValueRange kScenarioDensity = positive_range(25000);
+// Sample diameters from 10 um to 1 m: finer powders are cohesive, which the contact law
+// leaves out, and their Rayleigh time makes the step vanish (a 1 um pellet needs ~1e-8 s); a
+// particle of 1 m is beyond any lab test (and beyond a container the domain holds: the
+// cylinder is at least two diameters wide and the sample has to fit inside it).
+constexpr ValueRange kSampleDiameter{kMinSampleDiameter, true, kMaxSampleDiameter, true};
+// Profile bins from 0.25 to 5 diameters: a narrower bin often holds no surface particle of
+// the slab, so that its top is a buried particle and the flank comes out too flat or too
+// steep; a wider one leaves a pile of ordinary size too few bins for a line.
+constexpr ValueRange kBinWidth{kMinBinWidthD, true, kMaxBinWidthD, true};
 
 using S = Scenario;
 using C = ContactSpec;
@@ -148,7 +160,7 @@ std::vector<ScenarioKey> make_keys() {
       number("time_step_fraction", "", positive_range(1.0), &top<&S::time_step_fraction>,
              "the automatic step as a fraction of the Rayleigh time"),
 
-      per_material("materials.NAME.density", "kg/m^3", kDensityRange, &Material::density,
+      per_material("materials.NAME.density", "kg/m^3", kScenarioDensity, &Material::density,
                    "density of the solid"),
       per_material("materials.NAME.youngs_modulus", "Pa", kScenarioYoungsModulus,
                    &Material::youngs_modulus,
@@ -191,14 +203,14 @@ std::vector<ScenarioKey> make_keys() {
              &in<&S::sample, &A::distribution>,
              "particle sizes: fixed; uniform between min and max; normal, truncated to [min, "
              "max]"),
-      number("sample.diameter", "m", kPositive, &in<&S::sample, &A::diameter>,
+      number("sample.diameter", "m", kSampleDiameter, &in<&S::sample, &A::diameter>,
              "particle diameter of fixed sizes", "", fixed_sizes),
-      number("sample.diameter_min", "m", kPositive, &in<&S::sample, &A::diameter_min>,
+      number("sample.diameter_min", "m", kSampleDiameter, &in<&S::sample, &A::diameter_min>,
              "smallest diameter of uniform and normal sizes", "", spread_sizes),
-      number("sample.diameter_max", "m", kPositive, &in<&S::sample, &A::diameter_max>,
+      number("sample.diameter_max", "m", kSampleDiameter, &in<&S::sample, &A::diameter_max>,
              "largest diameter of uniform and normal sizes",
              "at least sample.diameter_min (above it for normal)", spread_sizes),
-      number("sample.diameter_mean", "m", kPositive, &in<&S::sample, &A::diameter_mean>,
+      number("sample.diameter_mean", "m", kSampleDiameter, &in<&S::sample, &A::diameter_mean>,
              "mean diameter of normal sizes", "in [diameter_min, diameter_max]", normal_sizes),
       number("sample.diameter_std", "m", kPositive, &in<&S::sample, &A::diameter_std>,
              "standard deviation of normal sizes",
@@ -277,7 +289,7 @@ std::vector<ScenarioKey> make_keys() {
       number("measure.slab_half_width", "diameters", kPositive,
              &in<&S::measure, &M::slab_half_width>,
              "particles this close to the vertical plane of a direction form its profile"),
-      number("measure.bin_width", "diameters", kPositive, &in<&S::measure, &M::bin_width>,
+      number("measure.bin_width", "diameters", kBinWidth, &in<&S::measure, &M::bin_width>,
              "radial bins of the surface profile"),
       choice("measure.flank", {"ruler", "band"}, &in<&S::measure, &M::flank>,
              "ruler: the straight part between toe and top (Theil-Sen); band: least squares "
@@ -300,7 +312,8 @@ std::vector<ScenarioKey> make_keys() {
       flag("output.vtk", &in<&S::output, &O::vtk>,
            "ParaView files particles.pvd and walls.pvd (with frames)"),
       number("output.vtk_interval", "s", kNonNegative, &in<&S::output, &O::vtk_interval>,
-             "simulated time between frames", "0: the final frame only"),
+             "simulated time between frames",
+             "0: the final frame only; else at least the time step (a frame per step at most)"),
   };
 }
 

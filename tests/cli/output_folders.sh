@@ -15,11 +15,10 @@ trap 'rm -rf "$dir"' EXIT
 tiny=(--set sample.count=50 --set protocol.settle_time=0.2 --set protocol.final_time=0.2
   --set protocol.lift_max_time=0.3 --set measure.flank=band --set output.vtk=false --threads 1
   --quiet)
-# 3000 pellets in a 2 cm tube: their insertion column rises above the domain's top (10 m),
-# so the run fails at its first step (exit 3). (The scenario checks do not refuse it yet;
-# when they do, another quick failure is needed here and in speed_study.sh.)
-failing=(--set sample.count=3000 --set container.inner_diameter=0.02
-  --set container.height=0.05 --set protocol.lift_distance=0.1)
+# A fixed step of 97 % of the pellets' Rayleigh time (allowed, with a warning) is too coarse
+# for their contacts: the run blows up within a few hundred steps (exit 3).
+failing=(--set time_step=2.5e-4 --set sample.count=100 --set container.inner_diameter=0.05
+  --set container.height=0.3 --set protocol.lift_distance=0.1)
 
 fail() { echo "$*"; exit 1; }
 # no_staging_left DIR: no hidden staging folder of ours is left in DIR.

@@ -63,10 +63,10 @@ cmp "$dir/single/profile.csv" "$dir/three/replicates/6/profile.csv" || { echo "p
 [ "$(jq -c '.angle, .image.angle' "$dir/serial/result.json")" = "$(jq -c '.angle, .image.angle' "$res")" ] ||
   { echo "--jobs 1 and --jobs 2 differ"; exit 1; }
 
-# Every replicate fails (3000 pellets in a 2 cm tube rise above the domain's top): exit 3,
-# nothing left.
-expect_exit 3 "all replicates failed" run P-Steel --replicates 2 --jobs 1 --set sample.count=3000 \
-  --set container.inner_diameter=0.02 --set container.height=0.05 \
+# Every replicate fails (a fixed step of 97 % of the Rayleigh time blows up within a few
+# hundred steps): exit 3, nothing left.
+expect_exit 3 "all replicates failed" run P-Steel --replicates 2 --jobs 1 --set time_step=2.5e-4 \
+  --set sample.count=100 --set container.inner_diameter=0.05 --set container.height=0.3 \
   --set protocol.lift_distance=0.1 --out "$dir/failed"
 grep -q "all 2 replicates failed" "$dir/err" || { cat "$dir/err"; exit 1; }
 [ ! -e "$dir/failed" ] || { echo "failed replicates left a folder"; exit 1; }

@@ -41,11 +41,11 @@ set -e
   { echo "a refused study touched the folder: $(ls -A "$dir/mine")"; exit 1; }
 rm -r "$dir/mine" "$dir/log" "$dir/err"
 
-# Every run fails (3000 pellets in a 2 cm tube rise above the domain's top, as in
-# output_folders.sh): exit 3, no folder, no empty picture.
+# Every run fails (a fixed step of 97 % of the Rayleigh time blows up within a few hundred
+# steps, as in output_folders.sh): exit 3, no folder, no empty picture.
 set +e
-"$repose" speed-study P-Steel --speeds 0.3 --seeds 1 --jobs 1 --set sample.count=3000 \
-  --set container.inner_diameter=0.02 --set container.height=0.05 \
+"$repose" speed-study P-Steel --speeds 0.3 --seeds 1 --jobs 1 --set time_step=2.5e-4 \
+  --set sample.count=100 --set container.inner_diameter=0.05 --set container.height=0.3 \
   --set protocol.lift_distance=0.1 --out "$dir/failed" > "$dir/log" 2> "$dir/err"
 rc=$?
 set -e
