@@ -19,6 +19,7 @@
 #include "measure/measurement_json.hpp"
 #include "measure/pile_selection.hpp"
 #include "measure/profile_angle.hpp"
+#include "pile/scenario_keys.hpp"
 
 namespace repose::cli {
 namespace {
@@ -42,9 +43,30 @@ std::string default_measure_folder(const std::string& file) {
   return (std::filesystem::path(file).parent_path() / "measure").string();
 }
 
+// The options as the user typed them, against the ranges of the scenario keys they stand
+// for, so that a message names the flag (the profile method's own checks name its fields).
+void check_flag(const char* flag, double value, const char* scenario_key) {
+  const ScenarioKey* k = find_scenario_key(scenario_key);
+  if (k->range.contains(value)) return;
+  throw InputError(std::string(flag) + " " + ValueRange::number_text(value) +
+                   " is out of range; allowed " + k->allowed() + " (as the scenario key '" +
+                   scenario_key + "')");
+}
+
+void check_measure_flags(const MeasureArgs& a, double band_low, double band_high) {
+  check_flag("--slab", a.slab, "measure.slab_half_width");
+  check_flag("--bin", a.bin, "measure.bin_width");
+  check_flag("--toe", a.toe, "measure.toe_height");
+  check_flag("--window", a.window, "measure.window_residual");
+  if (!(band_low >= 0 && band_low < band_high && band_high <= 1))
+    throw InputError("--band " + a.band + ": allowed LOW,HIGH with 0 <= LOW < HIGH <= 1");
+}
+
 void run_measure(const MeasureArgs& a) {
   const std::string out = a.out.value_or(default_measure_folder(a.file));
   checked_output_folder(out, "--out");  // refuse at once, before reading the file
+  const auto band = parse_flag_pair("--band", a.band, "LOW,HIGH fractions of H");
+  check_measure_flags(a, band.first, band.second);
   const ParticleTable table = read_particle_table(a.file);
   long frozen = 0;
   for (int f : table.frozen) frozen += f != 0;
@@ -58,7 +80,7 @@ void run_measure(const MeasureArgs& a) {
     throw InputError("--flank '" + a.flank + "': expected ruler or band");
   o.toe_height = a.toe;
   o.window_residual = a.window;
-  std::tie(o.band_low, o.band_high) = parse_flag_pair("--band", a.band, "LOW,HIGH fractions of H");
+  std::tie(o.band_low, o.band_high) = band;
   const char* base_origin = "given";
   if (a.base_z == "auto") {
     o.base_z = auto_base_z(table);

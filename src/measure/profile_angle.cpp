@@ -44,8 +44,9 @@ void check_options(const ProfileOptions& o) {
   if (!std::isfinite(o.base_z)) refuse("base_z must be finite");
   if (!(o.slab_half_width > 0) || !std::isfinite(o.slab_half_width))
     refuse(fmt("slab_half_width = %g must be in (0, inf) (units of d)", o.slab_half_width));
-  if (!(o.bin_width > 0) || !std::isfinite(o.bin_width))
-    refuse(fmt("bin_width = %g must be in (0, inf) (units of d)", o.bin_width));
+  if (!(o.bin_width >= kMinBinWidthD && o.bin_width <= kMaxBinWidthD))
+    refuse(fmt("bin_width = %g must be in [%g, %g] (units of d)", o.bin_width, kMinBinWidthD,
+               kMaxBinWidthD));
   if (!(o.toe_height >= 0) || !std::isfinite(o.toe_height))
     refuse(fmt("toe_height = %g must be in [0, inf) (units of d)", o.toe_height));
   if (!(o.top_margin >= 0) || !std::isfinite(o.top_margin))

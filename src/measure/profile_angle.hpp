@@ -12,6 +12,12 @@
 
 namespace repose {
 
+// The allowed bin widths, in mean diameters: a narrower bin often holds no surface particle
+// of its slab (its top is then a buried particle, and the flank comes out wrong); a wider
+// one leaves an ordinary pile too few bins for its flank line.
+constexpr double kMinBinWidthD = 0.25;
+constexpr double kMaxBinWidthD = 5.0;
+
 struct ProfileOptions {
   double axis_x = 0.0, axis_y = 0.0;  // m, the vertical pile axis
   double base_z = 0.0;                // m, top of the base: heights are measured from it
