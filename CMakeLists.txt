@@ -136,6 +136,19 @@ if(BUILD_TESTING)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/docs-tables.sh --check)
   set_tests_properties(docs_tables_current PROPERTIES LABELS cli
     ENVIRONMENT "REPOSE=$<TARGET_FILE:repose>")
+  # Set-ups that cannot run (a sample that does not fit, a funnel above the domain, a frame
+  # per step) and measure's flags: refused with the source, the key and the range, exit 2.
+  add_test(NAME cli_bad_input
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/bad_input.sh $<TARGET_FILE:repose>)
+  set_tests_properties(cli_bad_input PROPERTIES LABELS cli)
+  # docs/errors.md must be what tests/errors/catalogue.txt says, and every entry of it must
+  # end as catalogued (exit code and message) when provoked.
+  add_test(NAME errors_catalogue_current
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/errors-catalogue.sh --check)
+  add_test(NAME errors_catalogue
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/errors-catalogue.sh --run)
+  set_tests_properties(errors_catalogue_current errors_catalogue PROPERTIES LABELS cli
+    ENVIRONMENT "REPOSE=$<TARGET_FILE:repose>")
   add_test(NAME cli_presets COMMAND repose presets)
   set_tests_properties(cli_presets PROPERTIES PASS_REGULAR_EXPRESSION "P-Steel")
   add_test(NAME cli_demo_bad_rolling COMMAND repose demo --rolling spinning)
