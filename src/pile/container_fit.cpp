@@ -12,10 +12,6 @@
 namespace repose {
 namespace {
 
-// The domain's top, z = 10 m (world_settings_for in protocol.cpp): a particle above it stops
-// the run.
-constexpr double kDomainTop = kMaxLabLength;
-
 // The top of a particle base as built: one diameter, or the layer's thickness.
 double base_top_estimate(const BaseSpec& b) {
   if (b.kind != "particles") return 0.0;

@@ -7,6 +7,9 @@
 
 namespace repose {
 
+// The simulation domain's top (m above the plate): a particle above it stops the run.
+constexpr double kDomainTop = kMaxLabLength;
+
 // The densest random packing of equal spheres: no poured sample is denser in its container.
 constexpr double kDensestRandomPacking = 0.64;
 

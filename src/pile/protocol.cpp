@@ -12,6 +12,7 @@
 
 #include "dem/errors.hpp"
 #include "pile/container.hpp"
+#include "pile/container_fit.hpp"
 #include "pile/particle_base.hpp"
 #include "pile/phase_runner.hpp"
 #include "pile/sample_generation.hpp"
@@ -58,7 +59,7 @@ WorldSettings world_settings_for(const Scenario& s, int threads, double reach) {
   ws.sort_interval = 10;  // keeps partners near in memory as the pile mixes (measured)
   ws.contact = contact_options(s.contact);
   ws.domain_min = {-reach, -reach, -0.5};
-  ws.domain_max = {reach, reach, 10.0};
+  ws.domain_max = {reach, reach, kDomainTop};
   return ws;
 }
 
@@ -71,7 +72,7 @@ int insert_sample(const Scenario& s, const DrawnSample& d, World& w, double lowe
   for (std::size_t k = 0; k < radii.size(); ++k) radii[k] = 0.5 * d.diameters[k];
   const auto centres =
       insert_without_overlap(radii, container_insertion_reach(box, 0.01 * d.max_diameter),
-                             0.5 * box.widest_diameter(), lower_edge, 0.3, rng);
+                             0.5 * box.widest_diameter(), lower_edge, kInsertionFraction, rng);
   const int mat = w.materials().id(s.sample.material);
   const double density = w.materials().material(mat).density;
   const int first = w.particles().size();

@@ -52,7 +52,9 @@ TEST_F(AtomicFile, WritesTheWholeTextAndLeavesNoTemporary) {
 TEST_F(AtomicFile, ModeIsReadWriteLessTheUmask) {
   for (const mode_t mask : {mode_t{022}, mode_t{077}, mode_t{002}}) {
     const mode_t old = ::umask(mask);
-    const fs::path target = dir / ("f" + std::to_string(mask));
+    std::string name = "f";  // appended: GCC 12 misreads "f" + text (-Wrestrict)
+    name += std::to_string(mask);
+    const fs::path target = dir / name;
     write_file_atomically(target.string(), "x");
     ::umask(old);
     struct stat st {};
