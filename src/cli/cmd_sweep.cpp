@@ -4,6 +4,7 @@
 // missing; another definition into the same folder is refused), then sweep.csv,
 // sweep-mean.csv and the plots. A shard (or a SLURM array task) runs every N-th job and
 // leaves the tables to `repose sweep --collect DIR`, which builds them once all are in.
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -17,6 +18,7 @@
 #include "cli/stop_signals.hpp"
 #include "cli/study_commands.hpp"
 #include "dem/errors.hpp"
+#include "dem/value_range.hpp"
 #include "io/scenario_toml.hpp"
 #include "study/replicates.hpp"
 #include "study/study_folder.hpp"
@@ -103,6 +105,9 @@ void run_sweep_command(const SweepArgs& a) {
   if (!a.collect.empty()) return collect_command(a.collect);
   if (a.scenario.empty()) throw InputError("sweep: a SCENARIO (or --collect DIR) is needed");
   check_jobs(a.jobs);
+  if (!(a.checkpoint_every >= 0) || !std::isfinite(a.checkpoint_every))
+    throw InputError("--checkpoint-every " + ValueRange::number_text(a.checkpoint_every) +
+                     ": out of range; allowed [0, inf) wall seconds (0: no checkpoints)");
   const Shard shard = shard_of(a.shard);
   const Scenario base = load_scenario(a.scenario, a.overrides);
   std::vector<SweepAxis> axes;
@@ -128,14 +133,19 @@ void run_sweep_command(const SweepArgs& a) {
   if (!a.quiet)
     std::printf("repose sweep %s: %zu cases x %d replicates into %s\n", base.name.c_str(),
                 cases.size(), a.replicates, dir.c_str());
-  const SweepRunSummary s = run_sweep(cases, jobs, a.jobs, [&](const SweepProgress& p) {
-    if (a.quiet) return;
-    std::printf("  %s seed %llu: %s  [done %d, running %d, left %d, failed %d, ETA %.0f s]\n",
-                cases[p.job->case_index].id.c_str(), static_cast<unsigned long long>(p.job->seed),
-                p.error.empty() ? "ok" : ("failed: " + p.error).c_str(), p.done, p.running, p.left,
-                p.failed, p.eta_seconds);
-    std::fflush(stdout);
-  });
+  const SweepRunSummary s = run_sweep(
+      cases, jobs, a.jobs,
+      [&](const SweepProgress& p) {
+        if (a.quiet) return;
+        std::printf("  %s seed %llu: %s  [done %d, running %d, left %d, failed %d, ETA %.0f s]\n",
+                    cases[p.job->case_index].id.c_str(),
+                    static_cast<unsigned long long>(p.job->seed),
+                    p.error.empty() ? (p.resumed ? "ok (continued from its checkpoint)" : "ok")
+                                    : ("failed: " + p.error).c_str(),
+                    p.done, p.running, p.left, p.failed, p.eta_seconds);
+        std::fflush(stdout);
+      },
+      a.checkpoint_every);
   std::printf("sweep: %d jobs, %d already done, %d run, %d failed\n", s.jobs, s.skipped, s.ran,
               s.failed);
   if (shard.count == 1)
@@ -165,7 +175,11 @@ void register_sweep(CLI::App& app) {
                 "SLURM_ARRAY_TASK_COUNT when set)");
   c->add_option("--collect", a->collect, "build the tables and plots of this sweep folder");
   c->add_flag("--quiet", a->quiet, "no progress lines");
-  c->callback([a]() { run_resumable_by_rerun([&] { run_sweep_command(*a); }); });
+  c->add_option("--checkpoint-every", a->checkpoint_every,
+                "SECONDS: each running job keeps a checkpoint beside its folder, written every "
+                "SECONDS of wall time and on a stop; a rerun continues it mid-way");
+  c->callback(
+      [a]() { run_resumable_by_rerun([&] { run_sweep_command(*a); }, a->checkpoint_every > 0); });
 }
 
 }  // namespace repose::cli

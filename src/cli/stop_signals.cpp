@@ -29,14 +29,16 @@ void catch_stop_signals() {
   sigaction(SIGTERM, &sa, nullptr);
 }
 
-void run_resumable_by_rerun(const std::function<void()>& command) {
+void run_resumable_by_rerun(const std::function<void()>& command, bool runs_keep_checkpoints) {
   catch_stop_signals();
   try {
     command();
   } catch (const Interrupted& e) {
-    throw Interrupted(e.signal(), std::string(e.what()) +
-                                      "; the finished runs are kept (the stopped ones left no "
-                                      "files): the same command again continues with the rest");
+    throw Interrupted(e.signal(), std::string(e.what()) + "; the finished runs are kept (" +
+                                      (runs_keep_checkpoints
+                                           ? "the stopped ones keep a checkpoint, <seed>.checkpoint"
+                                           : "the stopped ones left no files") +
+                                      "): the same command again continues with the rest");
   }
 }
 

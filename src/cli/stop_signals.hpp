@@ -14,7 +14,9 @@ namespace repose::cli {
 void catch_stop_signals();
 
 // Runs a command that fills its folder run by run (a sweep, a study) with the handlers
-// installed; a stop is reported with what was kept and how to go on.
-void run_resumable_by_rerun(const std::function<void()>& command);
+// installed; a stop is reported with what was kept and how to go on (with
+// runs_keep_checkpoints, the stopped runs keep theirs and continue from them).
+void run_resumable_by_rerun(const std::function<void()>& command,
+                            bool runs_keep_checkpoints = false);
 
 }  // namespace repose::cli

@@ -20,6 +20,7 @@ struct SweepArgs {
   std::string shard;    // "K/N", 1 <= K <= N
   std::string collect;  // a sweep folder to build the tables of
   bool quiet = false;
+  double checkpoint_every = 0;  // wall seconds between a running job's checkpoints; 0: none
 };
 
 struct SpeedStudyArgs {

@@ -3,18 +3,69 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <exception>
+#include <filesystem>
 #include <mutex>
 #include <thread>
 
 #include "dem/errors.hpp"
+#include "io/checkpoint_file.hpp"
+#include "io/scenario_toml.hpp"
 #include "pile/stop_request.hpp"
 
 namespace repose {
+namespace {
+
+// The state in `path` if it is a checkpoint of this build and scenario, else "".
+std::string usable_state(const std::string& path, const std::string& scenario_json) {
+  if (!std::filesystem::exists(path)) return "";
+  try {
+    CheckpointFile c = read_checkpoint_file(path);
+    if (c.build == build_id() && c.scenario_json == scenario_json) return std::move(c.state);
+  } catch (const InputError&) {  // damaged: the run starts afresh and overwrites it
+  }
+  return "";
+}
+
+// One run on one thread that keeps its state in `path` (see RunCheckpointPaths); `resumed`
+// says whether it continued from it.
+PileResult run_with_checkpoints(const Scenario& s, const std::string& path, double interval,
+                                bool& resumed) {
+  using Clock = std::chrono::steady_clock;
+  CheckpointFile file;
+  file.build = build_id();
+  file.scenario_json = scenario_to_json(s).dump();
+  file.interval_seconds = interval;
+  const std::string resume = usable_state(path, file.scenario_json);
+  auto last = Clock::now();
+  RunOptions o;
+  o.checkpoint_due = [&] {
+    return std::chrono::duration<double>(Clock::now() - last).count() >= interval;
+  };
+  o.write_checkpoint = [&](const std::string& state) {
+    file.state = state;
+    write_checkpoint_file(path, file);
+    last = Clock::now();
+  };
+  if (resume.empty()) return simulate_pile(s, o);
+  o.resume_state = &resume;
+  try {
+    resumed = true;
+    return simulate_pile(s, o);
+  } catch (const StateError&) {  // not this run's after all: from the start
+    resumed = false;
+    o.resume_state = nullptr;
+    return simulate_pile(s, o);
+  }
+}
+
+}  // namespace
 
 std::vector<RunOutcome> run_in_parallel(
     const std::vector<Scenario>& scenarios, int jobs,
-    const std::function<void(std::size_t, const RunOutcome&)>& on_done) {
+    const std::function<void(std::size_t, const RunOutcome&)>& on_done,
+    const RunCheckpointPaths* checkpoints) {
   for (const Scenario& s : scenarios) validate_scenario(s);  // bad input fails before any run
   std::vector<RunOutcome> out(scenarios.size());
   if (jobs <= 0) jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -26,9 +77,9 @@ std::vector<RunOutcome> run_in_parallel(
     for (std::size_t k = next++; k < scenarios.size() && !stop_requested(); k = next++) {
       RunOutcome& o = out[k];
       try {
-        RunOptions ro;
-        ro.threads = 1;
-        o.result = simulate_pile(scenarios[k], ro);
+        o.result = checkpoints ? run_with_checkpoints(scenarios[k], checkpoints->paths[k],
+                                                      checkpoints->interval_seconds, o.resumed)
+                               : simulate_pile(scenarios[k], RunOptions{});  // one thread
         o.ok = true;
       } catch (const Interrupted&) {
         return;  // not an outcome: the run is neither done nor failed
@@ -40,6 +91,7 @@ std::vector<RunOutcome> run_in_parallel(
         std::lock_guard<std::mutex> lock(report);
         on_done(k, o);
       }
+      if (checkpoints) std::filesystem::remove(checkpoints->paths[k]);
     }
   };
   std::vector<std::thread> pool;

@@ -15,7 +15,16 @@ namespace repose {
 struct RunOutcome {
   PileResult result;
   bool ok = false;
-  std::string error;  // what stopped the run when !ok (a blow-up; input is checked up front)
+  std::string error;     // what stopped the run when !ok (a blow-up; input is checked up front)
+  bool resumed = false;  // continued from its checkpoint (RunCheckpointPaths)
+};
+
+// Checkpoints of the runs: run k keeps its state in paths[k] every interval_seconds of wall
+// time and on a stop, continues from it when the file is there (and of this build and
+// scenario; else it starts afresh), and removes it once its outcome is reported.
+struct RunCheckpointPaths {
+  std::vector<std::string> paths;
+  double interval_seconds = 0;
 };
 
 // Runs every scenario with up to `jobs` at a time (0: one per hardware thread). on_done is
@@ -24,6 +33,7 @@ struct RunOutcome {
 // throws Interrupted once the finished ones have been reported.
 std::vector<RunOutcome> run_in_parallel(
     const std::vector<Scenario>& scenarios, int jobs,
-    const std::function<void(std::size_t, const RunOutcome&)>& on_done = {});
+    const std::function<void(std::size_t, const RunOutcome&)>& on_done = {},
+    const RunCheckpointPaths* checkpoints = nullptr);
 
 }  // namespace repose

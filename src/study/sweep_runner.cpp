@@ -74,8 +74,13 @@ std::vector<SweepJob> sweep_jobs(const std::string& dir, const std::vector<Sweep
   return jobs;
 }
 
+std::string job_checkpoint_path(const SweepJob& j) {
+  return j.folder + ".checkpoint";
+}
+
 SweepRunSummary run_sweep(const std::vector<SweepCase>& cases, const std::vector<SweepJob>& jobs,
-                          int parallel, const std::function<void(const SweepProgress&)>& progress) {
+                          int parallel, const std::function<void(const SweepProgress&)>& progress,
+                          double checkpoint_seconds) {
   SweepRunSummary summary;
   summary.jobs = static_cast<int>(jobs.size());
   summary.job_errors.assign(jobs.size(), "");
@@ -125,9 +130,13 @@ SweepRunSummary run_sweep(const std::vector<SweepCase>& cases, const std::vector
     p.eta_seconds = p.done > 0 ? elapsed / p.done * p.left : 0;
     p.job = &job;
     p.error = error;
+    p.resumed = o.resumed;
     if (progress) progress(p);
   };
-  run_in_parallel(scenarios, parallel, on_done);
+  RunCheckpointPaths checkpoints;
+  checkpoints.interval_seconds = checkpoint_seconds;
+  for (std::size_t k : todo) checkpoints.paths.push_back(job_checkpoint_path(jobs[k]));
+  run_in_parallel(scenarios, parallel, on_done, checkpoint_seconds > 0 ? &checkpoints : nullptr);
   summary.ran = static_cast<int>(todo.size());
   summary.failed = p.failed;
   return summary;

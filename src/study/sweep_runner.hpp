@@ -25,6 +25,7 @@ struct SweepProgress {
   double eta_seconds = 0;                           // from the mean wall time so far
   const SweepJob* job = nullptr;                    // the one that just finished
   std::string error;                                // its error when it failed
+  bool resumed = false;                             // it continued from its checkpoint
 };
 
 struct SweepRunSummary {
@@ -40,9 +41,16 @@ std::vector<SweepJob> sweep_jobs(const std::string& dir, const std::vector<Sweep
 bool job_finished(const SweepJob& j);
 
 // Runs the jobs not yet finished, `jobs` at a time (0: one per core). A failed job leaves no
-// folder (it runs again on the next resume); its error is in the summary.
+// folder (it runs again on the next resume); its error is in the summary. With
+// checkpoint_seconds > 0 each running job keeps a checkpoint beside its folder
+// (DIR/cases/<case-id>/<seed>.checkpoint, see RunCheckpointPaths), so that a job stopped or
+// killed mid-way continues from it on the next resume.
 SweepRunSummary run_sweep(const std::vector<SweepCase>& cases, const std::vector<SweepJob>& jobs,
-                          int parallel, const std::function<void(const SweepProgress&)>& progress);
+                          int parallel, const std::function<void(const SweepProgress&)>& progress,
+                          double checkpoint_seconds = 0);
+
+// Where a job keeps its checkpoint while it runs.
+std::string job_checkpoint_path(const SweepJob& j);
 
 // sweep.csv (one row per job: the varied keys, seed, status, the headline angle, the four
 // directions, the silhouettes' angle, the bell's a and c in mm, pile height and base radius

@@ -7,8 +7,9 @@
 #   leaves no folder, hidden or not;
 # - --resume is refused (exit 2, nothing changed) for a complete run, a run without a
 #   checkpoint, another scenario, a damaged checkpoint and a checkpoint of another build;
-# - a sweep stopped with SIGTERM exits 143, keeps its finished runs, leaves no staging
-#   folder, and the same command completes it.
+# - a sweep with checkpoints stopped with SIGTERM exits 143, keeps its finished runs and the
+#   stopped runs' checkpoints, leaves no staging folder, and the same command completes it
+#   with the tables of an uninterrupted sweep.
 # Usage: checkpoint.sh REPOSE
 set -euo pipefail
 repose=$1
@@ -111,10 +112,12 @@ set -e
 grep -q "stopped by SIGINT .*; nothing is kept" int.log || { cat int.log; fail "SIGINT: message"; }
 [ -z "$(find . -maxdepth 1 -name '*nock*')" ] || fail "SIGINT left a folder"
 
-# A sweep stopped with SIGTERM after its first finished run.
-sweep=(P-Steel --mu-s 0.3:0.6:0.1 --set sample.count=150 --set container.inner_diameter=0.08
-  --set protocol.final_time=0.3 --set output.vtk=false --jobs 2 --quiet)
-"$repose" sweep "${sweep[@]}" --out sw > sw.log 2>&1 &
+# A sweep with checkpoints stopped with SIGTERM after its first finished run: the running
+# runs keep their checkpoints, and the rerun continues them and ends as an uninterrupted sweep.
+sweep=(P-Steel --mu-s 0.3:0.6:0.1 --set sample.count=300 --set container.inner_diameter=0.08
+  --set protocol.final_time=0.3 --set output.vtk=false --jobs 2)
+"$repose" sweep "${sweep[@]}" --quiet --out sw-whole > /dev/null
+"$repose" sweep "${sweep[@]}" --quiet --out sw --checkpoint-every 0.2 > sw.log 2>&1 &
 pid=$!
 wait_for 'sw/cases/*/*/result.json'
 kill -TERM "$pid"
@@ -123,12 +126,16 @@ wait "$pid"
 rc=$?
 set -e
 [ "$rc" -eq 143 ] || { cat sw.log; fail "sweep SIGTERM: exit $rc, not 143"; }
-grep -q "stopped by SIGTERM after .* runs; the finished runs are kept" sw.log ||
+grep -q "stopped by SIGTERM after .* runs; the finished runs are kept (the stopped ones keep a checkpoint" sw.log ||
   { cat sw.log; fail "sweep SIGTERM: message"; }
 [ -z "$(find sw -name '*.partial*')" ] || fail "the stopped sweep left a staging folder"
 kept=$(find sw/cases -name result.json | wc -l)
 [ "$kept" -ge 1 ] && [ "$kept" -lt 4 ] || fail "stopped after $kept of 4 runs"
-"$repose" sweep "${sweep[@]}" --out sw > sw2.log
+[ "$(find sw/cases -name '*.checkpoint' | wc -l)" -ge 1 ] || fail "no stopped run kept a checkpoint"
+"$repose" sweep "${sweep[@]}" --out sw --checkpoint-every 0.2 > sw2.log
 grep -q "4 jobs, $kept already done, $((4 - kept)) run, 0 failed" sw2.log ||
   { cat sw2.log; fail "the rerun did not run exactly the rest"; }
+grep -q "ok (continued from its checkpoint)" sw2.log || { cat sw2.log; fail "no run continued"; }
+[ -z "$(find sw -name '*.checkpoint')" ] || fail "checkpoints stay after the sweep is complete"
+cmp sw/sweep-mean.csv sw-whole/sweep-mean.csv || fail "the resumed sweep's table differs"
 echo "checkpoints and stops: ok"
