@@ -11,11 +11,13 @@
 #   STEPS=…    timed steps per run (default 4e6 / SIZE, at least 100)
 #   ROUNDS=…   rounds (default 6); the binaries' order flips every other round
 #   OUT=…      directory for the runs' JSON and runs.tsv (default runs/alternate-<timestamp>)
+#   ARGS=…     more options for every run, e.g. ARGS="--strays 0 10" (a bed alone and with a
+#              stray pellet 10 m above it: two cases per run)
 #
-# Each run is `repose bench --beds BEDS --sizes SIZE --threads THREADS --steps STEPS` (200
-# untimed steps, then the timed ones, from the saved state). Prints each run, then per binary
-# the minimum and median ns per particle-step. Every binary is copied into OUT first, so a
-# rebuild during the rounds cannot change it.
+# Each run is `repose bench --beds BEDS --sizes SIZE --threads THREADS --steps STEPS ARGS`
+# (200 untimed steps, then the timed ones, from the saved state). Prints each case of each
+# run, then per binary and case the minimum and median ns per particle-step. Every binary is
+# copied into OUT first, so a rebuild during the rounds cannot change it.
 set -euo pipefail
 
 ROOT=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -45,23 +47,29 @@ for ((b = 1; b <= $#; ++b)); do
 done
 [[ -f $BEDS/bed-$SIZE.csv ]] || settle_beds "$OUT/repose-1" "$BEDS" "$OUT" "$SIZE"
 
-printf 'round\tbinary\tpath\tns_per_particle_step\n' >"$OUT/runs.tsv"
+printf 'round\tbinary\tpath\tcase\tns_per_particle_step\n' >"$OUT/runs.tsv"
 for ((r = 1; r <= ROUNDS; ++r)); do
   order=$(seq 1 $#)
   ((r % 2 == 0)) && order=$(seq $# -1 1)
   for b in $order; do
     wait_idle
     json="$OUT/round$r-binary$b.json"
+    # shellcheck disable=SC2086  # ARGS is a list of options
     "$OUT/repose-$b" bench --beds "$BEDS" --sizes "$SIZE" --threads "$THREADS" --steps "$STEPS" \
-      --settle-time "$BED_SETTLE_TIME" --out "$json" >/dev/null
-    ns=$(jq '.runs[0].ns_per_particle_step' "$json")
-    printf '%s\t%s\t%s\t%.1f\n' "$r" "$b" "${names[b - 1]#*:}" "$ns" | tee -a "$OUT/runs.tsv"
+      --settle-time "$BED_SETTLE_TIME" ${ARGS:-} --out "$json" >/dev/null
+    jq -r '.runs[] | "stray \(.stray_m // 0) m\t\(.ns_per_particle_step)"' "$json" |
+      while IFS=$'\t' read -r case ns; do
+        printf '%s\t%s\t%s\t%s\t%.1f\n' "$r" "$b" "${names[b - 1]#*:}" "$case" "$ns"
+      done | tee -a "$OUT/runs.tsv"
   done
 done
 
 echo "# bed $SIZE, $THREADS thread(s), $STEPS steps, $ROUNDS rounds: min / median ns per particle-step"
 for ((b = 1; b <= $#; ++b)); do
   awk -F'\t' -v b="$b" -v p="${names[b - 1]#*:}" "$AWK_MEDIAN"'
-    NR > 1 && $2 == b { list = list " " $4; if (n++ == 0 || $4 + 0 < min) min = $4 + 0 }
-    END { printf "%s\t%.1f / %.1f\n", p, min, median(list) }' "$OUT/runs.tsv"
+    NR > 1 && $2 == b {
+      if (!($4 in n)) order[++cases] = $4
+      list[$4] = list[$4] " " $5; if (n[$4]++ == 0 || $5 + 0 < min[$4]) min[$4] = $5 + 0
+    }
+    END { for (c = 1; c <= cases; ++c) printf "%s\t%s\t%.1f / %.1f\n", p, order[c], min[order[c]], median(list[order[c]]) }' "$OUT/runs.tsv"
 done

@@ -32,7 +32,11 @@ std::vector<BenchRun> run_bed_benchmark(const BenchOptions& o) {
     throw InputError("bench: key 'repeats' = " + std::to_string(o.repeats) +
                      " is out of range; allowed [1, 100]");
   std::vector<BenchRun> runs;
+  for (double d : o.strays)
+    if (!(d >= 0.0 && d <= 1e4))
+      throw InputError("bench: key 'strays' has " + std::to_string(d) + "; allowed [0, 10000] m");
   const int max_threads = *std::max_element(o.threads.begin(), o.threads.end());
+  const double max_stray = *std::max_element(o.strays.begin(), o.strays.end());
   for (int n : o.sizes) {
     SettledBedOptions so;
     so.count = n;
@@ -40,6 +44,7 @@ std::vector<BenchRun> run_bed_benchmark(const BenchOptions& o) {
     so.threads = max_threads;
     so.shuffle_rows = o.shuffle_rows;
     so.sort_interval = o.sort_interval;
+    so.stray_room = max_stray;
     World settled = make_settled_bed(so);
     const std::string path = bed_path(o, n);
     const bool load = !path.empty() && std::filesystem::exists(path);
@@ -83,20 +88,28 @@ std::vector<BenchRun> run_bed_benchmark(const BenchOptions& o) {
     }
     std::fflush(stdout);
     const std::size_t first = runs.size();
-    std::vector<long> contacts(o.threads.size());  // pair and wall contacts of each run
-    for (int t : o.threads) {
-      BenchRun r;
-      r.particles = n;
-      r.threads = t;
-      r.steps = o.steps;
-      runs.push_back(r);
-    }
+    // One case per stray and thread count, strays outermost.
+    std::vector<long> contacts;  // pair and wall contacts of each case's run
+    for (double d : o.strays)
+      for (int t : o.threads) {
+        BenchRun r;
+        r.particles = n;
+        r.threads = t;
+        r.stray = d;
+        r.steps = o.steps;
+        runs.push_back(r);
+        contacts.push_back(0);
+      }
+    const std::size_t cases = runs.size() - first;
     for (int rep = 0; rep < o.repeats; ++rep) {
-      for (std::size_t q = 0; q < o.threads.size(); ++q) {
-        // Every other repeat runs the thread counts in reverse order.
-        const std::size_t c = rep % 2 ? o.threads.size() - 1 - q : q;
+      for (std::size_t q = 0; q < cases; ++q) {
+        // Every other repeat runs the cases in reverse order.
+        const std::size_t c = rep % 2 ? cases - 1 - q : q;
         BenchRun& r = runs[first + c];
         World w = settled;
+        if (r.stray > 0.0) add_stray_pellet(w, r.stray);
+        // Not timed: every case starts from a fresh list, the stray pellet's rows included.
+        w.prepare();
         w.set_threads(r.threads);
         const long builds0 = w.neighbours().builds();
         const long contacts0 = w.contact_evaluations();
@@ -110,7 +123,7 @@ std::vector<BenchRun> run_bed_benchmark(const BenchOptions& o) {
         r.engine_bytes_per_particle = static_cast<double>(w.memory_bytes()) / n;
       }
     }
-    for (std::size_t c = 0; c < o.threads.size(); ++c) {
+    for (std::size_t c = 0; c < cases; ++c) {
       BenchRun& r = runs[first + c];
       const double wall = median(r.wall_seconds_runs);
       r.wall_seconds = wall;
@@ -120,11 +133,14 @@ std::vector<BenchRun> run_bed_benchmark(const BenchOptions& o) {
       r.settle_wall_seconds = settle_s;
       r.bed_loaded = load;
       if (o.verbose) {
+        char stray[48] = "";
+        if (r.stray > 0.0) std::snprintf(stray, sizeof stray, ", stray pellet %g m above", r.stray);
         std::printf(
-            "  %6d particles, %d thread(s): %.3e particle-steps/s, %.1f ns/particle-step, "
+            "  %6d particles, %d thread(s)%s: %.3e particle-steps/s, %.1f ns/particle-step, "
             "%.1f ns/contact, %.2f contacts/particle, %ld rebuilds, %.0f B/particle",
-            n, r.threads, r.particle_steps_per_second, r.ns_per_particle_step, r.ns_per_contact,
-            r.contacts_per_particle, r.neighbour_builds, r.engine_bytes_per_particle);
+            n, r.threads, stray, r.particle_steps_per_second, r.ns_per_particle_step,
+            r.ns_per_contact, r.contacts_per_particle, r.neighbour_builds,
+            r.engine_bytes_per_particle);
         if (o.repeats > 1) {
           const auto [lo, hi] =
               std::minmax_element(r.wall_seconds_runs.begin(), r.wall_seconds_runs.end());
@@ -166,6 +182,7 @@ nlohmann::json bench_to_json(const BenchOptions& o, const std::vector<BenchRun>&
   j["rows"] = o.shuffle_rows ? "random" : "lattice";
   j["sort_interval"] = o.sort_interval;
   j["repeats"] = o.repeats;
+  j["strays_m"] = o.strays;
   j["beds_dir"] = o.beds_dir;
   // Peak memory of the whole benchmark (the largest bed dominates), and per particle of it.
   const int largest = *std::max_element(o.sizes.begin(), o.sizes.end());
@@ -174,6 +191,7 @@ nlohmann::json bench_to_json(const BenchOptions& o, const std::vector<BenchRun>&
   for (const auto& r : runs) {
     j["runs"].push_back({{"particles", r.particles},
                          {"threads", r.threads},
+                         {"stray_m", r.stray},
                          {"steps", r.steps},
                          {"wall_seconds", r.wall_seconds},
                          {"wall_seconds_runs", r.wall_seconds_runs},

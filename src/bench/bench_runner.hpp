@@ -1,5 +1,6 @@
 // Throughput benchmark of the engine on a dense settled bed: particle-steps per second and
-// nanoseconds per contact, for given sizes and thread counts. Not a test: timing only.
+// nanoseconds per contact, for given sizes, thread counts and stray pellets. Not a test:
+// timing only.
 #pragma once
 
 #include <string>
@@ -17,6 +18,9 @@ struct BenchOptions {
   double time_step = 1.5e-5;  // s
   bool shuffle_rows = true;   // rows in random order, as random insertion leaves them
   int sort_interval = 10;     // spatial re-sort every this many list builds (0: never)
+  // Each bed is timed with a stray pellet this far above it (m; 0: the bed alone) for each
+  // value, alternated with the thread counts: a far grain must not slow the bed down.
+  std::vector<double> strays{0.0};
   // Timed runs per size and thread count, alternating the thread counts (their order flips
   // every other repeat): the machine's speed drifts, and a median of runs taken in the same
   // minutes is steadier than one run.
@@ -30,7 +34,8 @@ struct BenchOptions {
 };
 
 struct BenchRun {
-  int particles = 0, threads = 0;
+  int particles = 0, threads = 0;  // particles of the bed, without the stray
+  double stray = 0;                // m above the bed (0: none)
   long steps = 0;
   double wall_seconds = 0;                // median of wall_seconds_runs
   std::vector<double> wall_seconds_runs;  // one per repeat, in the order they ran

@@ -33,6 +33,10 @@ void register_bench(CLI::App& app) {
                 "spatial re-sort of the particle rows every N list builds (0: never)")
       ->check(CLI::Range(0, 1000000))
       ->capture_default_str();
+  c->add_option("--strays", o->strays,
+                "time each bed also with one glued pellet this far above it (m; 0: the bed alone)")
+      ->check(finite_in(0.0, 1e4))
+      ->capture_default_str();
   c->add_flag("!--lattice-order", o->shuffle_rows,
               "keep the rows in lattice order (default: random, as random insertion leaves them)");
   c->add_option("--beds", o->beds_dir,

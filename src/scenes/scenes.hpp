@@ -32,6 +32,8 @@ struct SettledBedOptions {
   bool shuffle_rows = true;
   int sort_interval = 10;  // WorldSettings::sort_interval (0: never re-sort)
   std::uint64_t seed = 1;
+  // Room in the domain for a stray pellet this far above the bed (add_stray_pellet), m.
+  double stray_room = 0.0;
 };
 
 // Pellets on a jittered cubic lattice (spacing 1.2 d) with random velocities in a square
@@ -40,5 +42,8 @@ struct SettledBedOptions {
 World make_settled_bed(const SettledBedOptions& o);
 // The inner width of that bed's square box (m).
 double settled_bed_width(int count);
+// Appends one glued pellet `distance` m above the highest particle, over the bed's centre:
+// a grain far from the rest, held in place so that it adds no list builds of its own.
+void add_stray_pellet(World& world, double distance);
 
 }  // namespace repose

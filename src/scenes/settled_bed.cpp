@@ -35,7 +35,7 @@ World make_settled_bed(const SettledBedOptions& o) {
   s.threads = o.threads;
   s.sort_interval = o.sort_interval;
   s.domain_min = {-width, -width, -0.1};
-  s.domain_max = {2 * width, 2 * width, 4 * width + 1.0};
+  s.domain_max = {2 * width, 2 * width, 4 * width + 1.0 + o.stray_room};
   World world(study::table(), s);
   const int pellet = world.materials().id("pellet");
   const int steel = world.materials().id("steel");
@@ -64,6 +64,17 @@ World make_settled_bed(const SettledBedOptions& o) {
     permute_particles(world.particles(), order);
   }
   return world;
+}
+
+void add_stray_pellet(World& world, double distance) {
+  Particles& p = world.particles();
+  Vec3 lo = p.position.at(0), hi = lo;
+  for (const Vec3& x : p.position) {
+    lo = {std::min(lo.x, x.x), std::min(lo.y, x.y), std::min(lo.z, x.z)};
+    hi = {std::max(hi.x, x.x), std::max(hi.y, x.y), std::max(hi.z, x.z)};
+  }
+  p.add({0.5 * (lo.x + hi.x), 0.5 * (lo.y + hi.y), hi.z + distance}, 0.5 * kDiameter, 2284.0,
+        world.materials().id("pellet"), true);
 }
 
 }  // namespace repose
