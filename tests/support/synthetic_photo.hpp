@@ -1,7 +1,8 @@
 // Synthetic side-view photos of piles with known shape, for the image-pipeline tests and the
 // docs example: a triangle or a Gaussian bell of a given flank angle standing on a base plate
 // of a third grey level, drawn 4x oversampled (exact area anti-aliasing), optionally textured
-// with grains, then tilted, blurred, given grain noise from a seeded RNG and JPEG-compressed.
+// with grains, then tilted, blurred, given grain noise from a seeded RNG, optionally rotated
+// in an "editor" that fills the uncovered corners with a flat grey, and JPEG-compressed.
 #pragma once
 
 #include <cmath>
@@ -29,7 +30,11 @@ struct SyntheticPile {
   double blur_sigma = 1.2;  // px
   double noise_sigma = 6;   // grey levels
   int jpeg_quality = 80;    // 0: no compression
-  bool grains = false;      // texture the pile with grey discs of grain_px diameter
+  // A rotation after the shot, as an editor levels a photo: the corners it uncovers are
+  // filled with fill_grey (no blur, no noise there; JPEG still applies).
+  double edit_rotation_deg = 0;
+  double fill_grey = 255;
+  bool grains = false;  // texture the pile with grey discs of grain_px diameter
   double grain_px = 20;
   std::uint64_t seed = 1;
 
@@ -99,6 +104,12 @@ inline RasterImage synthetic_photo(const SyntheticPile& s) {
     img.convertTo(f, CV_32FC1);
     f += noise;
     f.convertTo(img, CV_8UC1);  // saturates to [0, 255]
+  }
+  if (s.edit_rotation_deg != 0) {
+    const cv::Mat rot = cv::getRotationMatrix2D(cv::Point2f(0.5f * s.width, 0.5f * s.height),
+                                                s.edit_rotation_deg, 1.0);
+    cv::warpAffine(img, img, rot, img.size(), cv::INTER_LINEAR, cv::BORDER_CONSTANT,
+                   cv::Scalar(s.fill_grey));
   }
   if (s.jpeg_quality > 0) {
     std::vector<uchar> buf;

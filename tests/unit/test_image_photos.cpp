@@ -1,14 +1,18 @@
 // The image pipeline on synthetic photos of known piles: triangles and bells, dark on light
 // and light on dark, on a plate of a third grey level, with grain noise, blur, a tilted
 // horizon of up to 1 degree and JPEG compression. The line fit recovers a triangle's angle,
-// the bell fit a bell's angle, height a and width c.
+// the bell fit a bell's angle, height a and width c. A photo levelled in an editor (rotated
+// 1-2 degrees, its corners filled white, black or grey) measures as the photo itself, and a
+// pile cut by such a picture's edge is still refused.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
+#include "dem/errors.hpp"
 #include "measure/image/pile_image.hpp"
+#include "support/expect_error.hpp"
 #include "support/synthetic_photo.hpp"
 
 namespace repose {
@@ -31,9 +35,9 @@ constexpr Look kLooks[] = {{"dark on light", 50, 215, 135},
                            {"light on dark, lighter plate", 160, 40, 235}};
 
 // The picture's defects vary with the case's seed: noise 5-10 grey levels, blur 0.8-1.6 px,
-// JPEG quality 70-85.
-PileImageMeasurement measure(SyntheticPile s) {
-  s.width = static_cast<int>(2 * s.half_width_px() + 160);  // the whole pile in view
+// JPEG quality 70-85. `margin` px of background on either side of the pile.
+PileImageMeasurement measure(SyntheticPile s, double margin = 80) {
+  s.width = static_cast<int>(2 * s.half_width_px() + 2 * margin);
   s.noise_sigma = 5.0 + static_cast<double>(s.seed % 6);
   s.blur_sigma = 0.8 + 0.2 * static_cast<double>(s.seed % 5);
   s.jpeg_quality = 70 + 5 * static_cast<int>(s.seed % 4);
@@ -109,6 +113,62 @@ TEST(ImagePhotos, BellFitGivesItsAngleHeightAndWidth) {
       }
   std::printf("bells: worst inflection-angle error %.3f deg, a %.2f %%, c %.2f %%\n",
               angle_err.value, 100 * a_err.value, 100 * c_err.value);
+}
+
+// A camera tilted by t and the photo rotated back by -t in an editor: four corners filled
+// flat. Each look, fill and rotation gives the angle the same photo gives untouched (same
+// seed, so the same grains of noise), within the 0.5 degrees the measurement is held to.
+TEST(ImagePhotos, EditorLevelledPhotoWithFilledCornersMeasuresAsThePhoto) {
+  std::uint64_t seed = 301;
+  Worst diff;
+  for (const Look& look : kLooks)
+    for (double fill : {255.0, 0.0, 90.0})
+      for (double tilt : {1.0, -1.5, 2.0}) {
+        SyntheticPile s;
+        s.angle_deg = 32;
+        s.height_px = 130;
+        s.pile_grey = look.pile;
+        s.background_grey = look.background;
+        s.plate_grey = look.plate;
+        s.seed = ++seed;
+        const PileImageMeasurement plain = measure(s);
+        s.tilt_deg = tilt;
+        s.edit_rotation_deg = -tilt;
+        s.fill_grey = fill;
+        SCOPED_TRACE(std::string(look.name) + ", fill " + std::to_string(fill) + ", rotated " +
+                     std::to_string(tilt));
+        const PileImageMeasurement m = measure(s);
+        EXPECT_EQ(m.filled_corners, 4);
+        EXPECT_EQ(m.base_origin, "plate edge");
+        EXPECT_EQ(plain.filled_corners, 0);
+        EXPECT_NEAR(m.tilt_deg, 0.0, 0.1);
+        EXPECT_NEAR(m.line.left.angle_deg, plain.line.left.angle_deg, 0.5);
+        EXPECT_NEAR(m.line.right.angle_deg, plain.line.right.angle_deg, 0.5);
+        EXPECT_NEAR(m.line.left.angle_deg, s.angle_deg, 0.5);
+        EXPECT_NEAR(m.line.right.angle_deg, s.angle_deg, 0.5);
+        EXPECT_NEAR(m.pile_height_mm, plain.pile_height_mm, 1.0);
+        diff(m.line.left.angle_deg - plain.line.left.angle_deg);
+        diff(m.line.right.angle_deg - plain.line.right.angle_deg);
+      }
+  std::printf("levelled in an editor: worst line-fit angle change %.3f deg\n", diff.value);
+}
+
+// The same levelled photos with the pile's toe cut off by the picture's side: refused, both
+// when the pile reaches the edge itself and when it reaches a filled corner.
+TEST(ImagePhotos, LevelledPhotoOfAPileCutByTheEdgeIsRefused) {
+  std::uint64_t seed = 401;
+  for (double fill : {255.0, 0.0})
+    for (double margin : {-30.0, 2.0}) {
+      SyntheticPile s;
+      s.angle_deg = 32;
+      s.height_px = 130;
+      s.tilt_deg = 1.5;
+      s.edit_rotation_deg = -1.5;
+      s.fill_grey = fill;
+      s.seed = ++seed;
+      SCOPED_TRACE("fill " + std::to_string(fill) + ", margin " + std::to_string(margin));
+      testing::expect_input_error([&] { measure(s, margin); }, {"touches the picture's"});
+    }
 }
 
 }  // namespace

@@ -19,23 +19,29 @@ struct EdgePoint {
 };
 
 // Edge points of the bottom band of one strip of columns [j0, j1), or none when the strip
-// does not show two clearly different grey levels with the lower one at the bottom.
-std::vector<EdgePoint> strip_edges(const cv::Mat& smooth, int j0, int j1) {
+// does not show two clearly different grey levels with the lower one at the bottom. Only the
+// pixels inside the picture count: a column runs from its highest to its lowest one.
+std::vector<EdgePoint> strip_edges(const cv::Mat& smooth, int j0, int j1,
+                                   const FilledCorners& corners) {
   std::array<double, 256> hist{};
   for (int i = 0; i < smooth.rows; ++i)
-    for (int j = j0; j < j1; ++j) hist[smooth.at<uchar>(i, j)] += 1;
+    for (int j = j0; j < j1; ++j)
+      if (!corners.is_outside(i, j)) hist[smooth.at<uchar>(i, j)] += 1;
   const OtsuSplit split = otsu_split(hist);
   // Pure noise split in two has class means about 1.6 sigma apart; a plate is far more.
   if (split.mean_high - split.mean_low < 25.0) return {};
   const double t = split.threshold;
   std::vector<EdgePoint> points;
   for (int j = j0; j < j1; ++j) {
+    int top = 0, last = smooth.rows - 1;
+    while (top < last && corners.is_outside(top, j)) ++top;
+    while (last > top && corners.is_outside(last, j)) --last;
     auto high = [&](int i) { return smooth.at<uchar>(i, j) > t; };
-    const bool bottom = high(smooth.rows - 1);
-    if (high(0) == bottom) continue;
-    int r = smooth.rows - 1;
-    while (r > 0 && high(r - 1) == bottom) --r;
-    if (smooth.rows - r < 2) continue;  // a one-row band is noise, not a plate
+    const bool bottom = high(last);
+    if (high(top) == bottom) continue;
+    int r = last;
+    while (r > top && high(r - 1) == bottom) --r;
+    if (last + 1 - r < 2) continue;  // a one-row band is noise, not a plate
     const double g0 = smooth.at<uchar>(r - 1, j), g1 = smooth.at<uchar>(r, j);
     const double frac = g1 != g0 ? std::clamp((t - g0) / (g1 - g0), 0.0, 1.0) : 0.5;
     points.push_back({j + 0.5, r - 0.5 + frac});
@@ -64,13 +70,13 @@ std::optional<BaseLine> fit_base_line(const std::vector<EdgePoint>& p) {
 
 }  // namespace
 
-std::optional<BaseLine> find_plate_line(const cv::Mat& gray) {
+std::optional<BaseLine> find_plate_line(const cv::Mat& gray, const FilledCorners& corners) {
   if (gray.cols < 40 || gray.rows < 10) return std::nullopt;
   cv::Mat smooth;
   cv::medianBlur(gray, smooth, 5);  // grain noise must not cut the plate band short
   const int strip = std::max(4, gray.cols / 25);
-  std::vector<EdgePoint> left = strip_edges(smooth, 0, strip);
-  const std::vector<EdgePoint> right = strip_edges(smooth, gray.cols - strip, gray.cols);
+  std::vector<EdgePoint> left = strip_edges(smooth, 0, strip, corners);
+  const std::vector<EdgePoint> right = strip_edges(smooth, gray.cols - strip, gray.cols, corners);
   if (left.empty() || right.empty()) return std::nullopt;
   left.insert(left.end(), right.begin(), right.end());
   const std::optional<BaseLine> first = fit_base_line(left);

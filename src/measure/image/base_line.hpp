@@ -7,6 +7,8 @@
 
 #include <opencv2/core.hpp>
 
+#include "measure/image/filled_corners.hpp"
+
 namespace repose {
 
 // y = row0 + slope * x in continuous image coordinates (pixel centres at i + 0.5, y down).
@@ -22,8 +24,9 @@ struct BaseLine {
 // background and the plate are in view: each strip is split by its own Otsu threshold, the
 // edge found per column to a fraction of a pixel, and one line fitted through both strips
 // (outliers beyond 3 px dropped once). Empty when the strips show no plate (no clear second
-// grey level at the bottom of both strips) or the points do not lie on a line.
-std::optional<BaseLine> find_plate_line(const cv::Mat& gray);
+// grey level at the bottom of both strips) or the points do not lie on a line. Filled corners
+// are left out: a column's bottom is its lowest pixel inside the picture.
+std::optional<BaseLine> find_plate_line(const cv::Mat& gray, const FilledCorners& corners = {});
 
 // Coordinates along the base line (s) and perpendicular above it (h), in pixels.
 struct LevelFrame {

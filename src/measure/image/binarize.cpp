@@ -19,23 +19,26 @@ bool above_base(const BaseLine* base, int i, int j) {
   return base == nullptr || i + 0.5 < base->y_at(j + 0.5) - 0.5;
 }
 
-double median_of_top_rows(const cv::Mat& gray) {
+double median_of_top_rows(const cv::Mat& gray, const FilledCorners& corners) {
   const int rows = std::max(2, gray.rows / 30);
   std::vector<uchar> v;
   for (int i = 0; i < std::min(rows, gray.rows); ++i)
-    for (int j = 0; j < gray.cols; ++j) v.push_back(gray.at<uchar>(i, j));
+    for (int j = 0; j < gray.cols; ++j)
+      if (!corners.is_outside(i, j)) v.push_back(gray.at<uchar>(i, j));
+  if (v.empty()) return 255.0;  // cannot happen: a corner is shorter than the whole edge
   std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
   return v[v.size() / 2];
 }
 
 }  // namespace
 
-Binarized binarize(const cv::Mat& gray, const BaseLine* base, const BinarizeOptions& o) {
+Binarized binarize(const cv::Mat& gray, const BaseLine* base, const BinarizeOptions& o,
+                   const FilledCorners& corners) {
   // The histogram leaves out the plate and the 3 px above its (blurred) edge.
   std::array<double, 256> hist{};
   for (int i = 0; i < gray.rows; ++i)
     for (int j = 0; j < gray.cols; ++j)
-      if (above_base(base, i + 3, j)) hist[gray.at<uchar>(i, j)] += 1;
+      if (above_base(base, i + 3, j) && !corners.is_outside(i, j)) hist[gray.at<uchar>(i, j)] += 1;
   OtsuSplit split;
   if (o.threshold >= 0) {
     split = split_at(hist, o.threshold);
@@ -53,7 +56,7 @@ Binarized binarize(const cv::Mat& gray, const BaseLine* base, const BinarizeOpti
   Binarized b;
   b.threshold = split.threshold;
   if (o.polarity == PilePolarity::automatic)
-    b.pile_dark = median_of_top_rows(gray) >= b.threshold;
+    b.pile_dark = median_of_top_rows(gray, corners) >= b.threshold;
   else
     b.pile_dark = o.polarity == PilePolarity::dark;
   b.background_grey = b.pile_dark ? split.mean_high : split.mean_low;
@@ -61,19 +64,20 @@ Binarized binarize(const cv::Mat& gray, const BaseLine* base, const BinarizeOpti
 
   cv::threshold(gray, b.mask, b.threshold, 255,
                 b.pile_dark ? cv::THRESH_BINARY_INV : cv::THRESH_BINARY);
-  if (base)
+  auto outside = [&](int i, int j) { return !above_base(base, i, j) || corners.is_outside(i, j); };
+  if (base || corners.count > 0)
     for (int i = 0; i < b.mask.rows; ++i)
       for (int j = 0; j < b.mask.cols; ++j)
-        if (!above_base(base, i, j)) b.mask.at<uchar>(i, j) = 0;
+        if (outside(i, j)) b.mask.at<uchar>(i, j) = 0;
   // Opening removes specks of grain noise, closing fills pinholes in the pile; 3 px keeps
   // the outline where it is.
   const cv::Mat k = cv::getStructuringElement(cv::MORPH_ELLIPSE, {3, 3});
   cv::morphologyEx(b.mask, b.mask, cv::MORPH_OPEN, k);
   cv::morphologyEx(b.mask, b.mask, cv::MORPH_CLOSE, k);
-  if (base)  // closing must not grow the pile into the plate
+  if (base || corners.count > 0)  // closing must not grow the pile into the plate or a corner
     for (int i = 0; i < b.mask.rows; ++i)
       for (int j = 0; j < b.mask.cols; ++j)
-        if (!above_base(base, i, j)) b.mask.at<uchar>(i, j) = 0;
+        if (outside(i, j)) b.mask.at<uchar>(i, j) = 0;
   return b;
 }
 

@@ -7,6 +7,7 @@
 #include <opencv2/core.hpp>
 
 #include "measure/image/base_line.hpp"
+#include "measure/image/filled_corners.hpp"
 
 namespace repose {
 
@@ -25,8 +26,10 @@ struct Binarized {
 };
 
 // When `base` is given only the part of the picture above it (the plate left out) sets the
-// automatic threshold.
-Binarized binarize(const cv::Mat& gray, const BaseLine* base, const BinarizeOptions& options);
+// automatic threshold. Filled corners take no part in the threshold or the polarity and are
+// never pile.
+Binarized binarize(const cv::Mat& gray, const BaseLine* base, const BinarizeOptions& options,
+                   const FilledCorners& corners = {});
 
 // The largest 8-connected blob of `mask` whose lowest pixel is within 4 px of the base line
 // (pixels below the line are not pile); with no base line, the largest blob of all. Returns

@@ -57,6 +57,7 @@ nlohmann::json view_to_json(const PileImageMeasurement& m, const std::string& fi
       {"base_row", m.base_row},
       {"base_origin", m.base_origin},
       {"tilt_deg", m.tilt_deg},
+      {"filled_corners", m.filled_corners},
       {"threshold", m.threshold},
       {"pile", m.pile_dark ? "dark" : "light"},
       {"pile_height_mm", m.pile_height_mm},

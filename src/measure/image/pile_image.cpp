@@ -34,6 +34,18 @@ void check_options(const PileImageOptions& o, const std::string& label, const cv
                      std::to_string(gray.rows) + " px is too small (at least 16 x 16)");
 }
 
+// -1 or 1 when a pixel of the blob lies next to a filled corner on the picture's left or
+// right half, else 0.
+int filled_corner_touched(const cv::Mat& blob, const FilledCorners& corners) {
+  if (corners.count == 0) return 0;
+  cv::Mat near;
+  cv::dilate(blob, near, cv::getStructuringElement(cv::MORPH_RECT, {3, 3}));
+  const cv::Mat met = near & corners.outside;
+  if (cv::countNonZero(met) == 0) return 0;
+  const cv::Rect where = cv::boundingRect(met);
+  return where.x + 0.5 * where.width < 0.5 * blob.cols ? -1 : 1;
+}
+
 }  // namespace
 
 PileImageMeasurement measure_pile_image(const RasterImage& image, const PileImageOptions& o,
@@ -46,13 +58,16 @@ PileImageMeasurement measure_pile_image(const RasterImage& image, const PileImag
   m.mm_per_px = o.mm_per_px;
   m.flank = o.flank;
 
+  // 0. Corners an editor filled when it levelled the photo are outside the picture.
+  const FilledCorners corners = find_filled_corners(gray);
+  m.filled_corners = corners.count;
   // 1. The base line: given, or the plate's edge. Without either, the blob's bottom (below).
   bool have_base = false;
   if (o.base_row >= 0) {
     m.base.row0 = o.base_row;
     m.base_origin = "given";
     have_base = true;
-  } else if (auto plate = find_plate_line(gray)) {
+  } else if (auto plate = find_plate_line(gray, corners)) {
     m.base = *plate;
     m.base_origin = "plate edge";
     have_base = true;
@@ -61,7 +76,7 @@ PileImageMeasurement measure_pile_image(const RasterImage& image, const PileImag
   BinarizeOptions bo;
   bo.threshold = o.threshold;
   bo.polarity = o.polarity;
-  const Binarized bin = binarize(gray, have_base ? &m.base : nullptr, bo);
+  const Binarized bin = binarize(gray, have_base ? &m.base : nullptr, bo, corners);
   m.threshold = bin.threshold;
   m.pile_dark = bin.pile_dark;
   const cv::Mat blob = pile_blob(bin.mask, have_base ? &m.base : nullptr);
@@ -82,6 +97,11 @@ PileImageMeasurement measure_pile_image(const RasterImage& image, const PileImag
     throw InputError(label + ": the pile touches the picture's " +
                      std::string(box.x == 0 ? "left" : "right") +
                      " edge; its whole outline must be in view");
+  if (const int side = filled_corner_touched(blob, corners))
+    throw InputError(label + ": the pile touches the picture's filled corner on the " +
+                     std::string(side < 0 ? "left" : "right") +
+                     " (its edge before the picture was rotated); its whole outline must be "
+                     "in view");
   if (box.height < 5 || box.width < 10)
     throw InputError(label + ": no pile found (the largest blob on the base is only " +
                      std::to_string(box.width) + " x " + std::to_string(box.height) + " px)");
@@ -102,6 +122,9 @@ PileImageMeasurement measure_pile_image(const RasterImage& image, const PileImag
   if (!m.line.left.valid || !m.line.right.valid)
     m.warnings.push_back(label + ": too few outline points for a flank line on the " +
                          std::string(!m.line.left.valid ? "left" : "right") + " flank");
+  if (m.filled_corners > 0)
+    m.warnings.push_back(label + ": " + std::to_string(m.filled_corners) +
+                         " corner(s) filled with a flat colour (a rotated picture) were left out");
   if (std::abs(m.tilt_deg) > 3.0)
     m.warnings.push_back(label + ": the base line is tilted by " + std::to_string(m.tilt_deg) +
                          " deg; the picture was levelled by it");

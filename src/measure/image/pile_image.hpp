@@ -1,6 +1,6 @@
-// The whole image measurement of one side view: grey -> base line -> binarize -> blob ->
-// upper outline in mm -> Gaussian bell fit -> flank angles. The same call serves a lab
-// photo and a rendered silhouette. Plain data in, plain data out.
+// The whole image measurement of one side view: grey -> filled corners -> base line ->
+// binarize -> blob -> upper outline in mm -> Gaussian bell fit -> flank angles. The same call
+// serves a lab photo and a rendered silhouette. Plain data in, plain data out.
 #pragma once
 
 #include <string>
@@ -35,6 +35,7 @@ struct PileImageMeasurement {
   std::string base_origin;  // "plate edge", "given" or "blob bottom"
   double base_row = 0;      // the base line's row at the image's centre column
   double tilt_deg = 0;      // the base line's slope, as an angle (positive: right side lower)
+  int filled_corners = 0;   // corners filled flat by an editor, left out (filled_corners.hpp)
   double threshold = 0;
   bool pile_dark = true;
   std::vector<ContourPoint> contour;
@@ -49,7 +50,7 @@ struct PileImageMeasurement {
 
 // Throws InputError (with `label`, e.g. the file name, in the message) for a bad scale or
 // threshold, a picture too small, no pile standing on the base line, or a pile touching the
-// picture's left or right edge.
+// picture's left or right edge (or a filled corner).
 PileImageMeasurement measure_pile_image(const RasterImage& image, const PileImageOptions& options,
                                         const std::string& label = "image");
 
