@@ -1,4 +1,7 @@
-// Cell-grid construction of the Verlet neighbour list, with history carried across builds.
+// Hashed cell-grid construction of the Verlet neighbour list, with history carried across
+// builds. Cells are one interaction range wide and only occupied cells exist: they are hashed
+// into a table of about two slots per particle, so the grid's cost and memory follow the
+// particle count, not the volume the particles span (a grain thrown far away changes nothing).
 #include "dem/neighbours.hpp"
 
 #include <algorithm>
@@ -7,6 +10,22 @@
 #include "dem/thread_id.hpp"
 
 namespace repose {
+
+namespace {
+// Cell coordinates are clamped to 21 bits per axis so that three fit one 64-bit key. The
+// clamp keeps cells within one range one cell apart, so beyond 2^21 cells (about 30 km of
+// pellets) far cells merge and only test more candidates.
+constexpr std::uint64_t kMaxCoord = (std::uint64_t{1} << 21) - 1;
+
+std::uint64_t cell_key(std::uint64_t x, std::uint64_t y, std::uint64_t z) {
+  return x | (y << 21) | (z << 42);
+}
+
+// Fibonacci hashing: the key's product's top bits spread neighbouring cells over the table.
+int slot_of(std::uint64_t key, int shift) {
+  return static_cast<int>((key * 0x9E3779B97F4A7C15ull) >> shift);
+}
+}  // namespace
 
 double NeighbourList::max_displacement2(const Particles& p) const {
   const int n = p.size();
@@ -32,46 +51,49 @@ void NeighbourList::build(const Particles& p, int threads) {
     return;
   }
 
-  // Grid over the particles' bounding box; cells at least one interaction range wide.
-  Vec3 lo = p.position[0], hi = p.position[0];
+  // Cells one interaction range wide (the largest Ri + Rj + skin), from the lowest corner of
+  // the particles. The tiny widening keeps a pair within range in neighbouring cells whatever
+  // the rounding of the cell coordinates.
+  Vec3 lo = p.position[0];
   double rmax = 0.0;
   for (int i = 0; i < n; ++i) {
     const Vec3& x = p.position[i];
     lo = {std::min(lo.x, x.x), std::min(lo.y, x.y), std::min(lo.z, x.z)};
-    hi = {std::max(hi.x, x.x), std::max(hi.y, x.y), std::max(hi.z, x.z)};
     rmax = std::max(rmax, p.radius[i]);
   }
-  double cell = 2.0 * rmax + skin_;
-  // A sparse cloud (particles far apart) must not allocate a huge grid: cap cells at ~4n.
-  const Vec3 ext = hi - lo;
-  auto cells_for = [&](double c) {
-    return (std::floor(ext.x / c) + 1) * (std::floor(ext.y / c) + 1) * (std::floor(ext.z / c) + 1);
+  const double inv_cell = 1.0 / ((2.0 * rmax + skin_) * (1.0 + 1e-9));
+  auto coord = [&](double v, double l) {
+    const double c = std::floor((v - l) * inv_cell);  // >= 0; NaN fails the test
+    return c < static_cast<double>(kMaxCoord) ? static_cast<std::uint64_t>(c) : kMaxCoord;
   };
-  while (cells_for(cell) > 4.0 * n + 64) cell *= 1.5;
-  const int nx = static_cast<int>(ext.x / cell) + 1;
-  const int ny = static_cast<int>(ext.y / cell) + 1;
-  const int nz = static_cast<int>(ext.z / cell) + 1;
-  const double inv_cell = 1.0 / cell;
-  const long ncell = static_cast<long>(nx) * ny * nz;
+  // A power-of-two table of at least two slots per particle.
+  int bits = 1;
+  while ((1L << bits) < 2L * n) ++bits;
+  const int slots = 1 << bits, shift = 64 - bits;
 
-  // Counting sort of particles into cells.
+  // Counting sort of the particles into slots; each item keeps its cell's key, so that a
+  // slot shared by two cells (a hash collision) yields each particle for its own cell only.
   particle_cell_.resize(n);
-  cell_start_.assign(ncell + 1, 0);
-  auto coord = [&](double v, double l, int m) {
-    return std::min(m - 1, static_cast<int>((v - l) * inv_cell));
-  };
+  cell_key_.resize(n);
+  cell_start_.assign(slots + 1, 0);
   for (int i = 0; i < n; ++i) {
     const Vec3& x = p.position[i];
-    const long c = (static_cast<long>(coord(x.z, lo.z, nz)) * ny + coord(x.y, lo.y, ny)) * nx +
-                   coord(x.x, lo.x, nx);
-    particle_cell_[i] = static_cast<int>(c);
-    ++cell_start_[c + 1];
+    const std::uint64_t key = cell_key(coord(x.x, lo.x), coord(x.y, lo.y), coord(x.z, lo.z));
+    cell_key_[i] = key;
+    const int s = slot_of(key, shift);
+    particle_cell_[i] = s;
+    ++cell_start_[s + 1];
   }
-  for (long c = 0; c < ncell; ++c) cell_start_[c + 1] += cell_start_[c];
+  for (int s = 0; s < slots; ++s) cell_start_[s + 1] += cell_start_[s];
   cell_items_.resize(n);
+  item_key_.resize(n);
   {
     std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
-    for (int i = 0; i < n; ++i) cell_items_[fill[particle_cell_[i]]++] = i;
+    for (int i = 0; i < n; ++i) {
+      const int k = fill[particle_cell_[i]]++;
+      cell_items_[k] = i;
+      item_key_[k] = cell_key_[i];
+    }
   }
 
   // Each thread lists the rows of a contiguous block of particles; blocks are then
@@ -103,20 +125,16 @@ void NeighbourList::build(const Particles& p, int threads) {
     counts.assign(block_begin[t + 1] - block_begin[t], 0);
     for (int i = block_begin[t]; i < block_begin[t + 1]; ++i) {
       const Vec3& xi = p.position[i];
-      const int ci = particle_cell_[i];
-      const int cx = ci % nx, cy = (ci / nx) % ny, cz = ci / (nx * ny);
+      const std::uint64_t ki = cell_key_[i];
+      const std::uint64_t cx = ki & kMaxCoord, cy = (ki >> 21) & kMaxCoord, cz = ki >> 42;
       const std::size_t row_start = out.size();
-      for (int dz = -1; dz <= 1; ++dz) {
-        const int z = cz + dz;
-        if (z < 0 || z >= nz) continue;
-        for (int dy = -1; dy <= 1; ++dy) {
-          const int y = cy + dy;
-          if (y < 0 || y >= ny) continue;
-          for (int dx = -1; dx <= 1; ++dx) {
-            const int x = cx + dx;
-            if (x < 0 || x >= nx) continue;
-            const long c = (static_cast<long>(z) * ny + y) * nx + x;
-            for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+      for (std::uint64_t z = cz == 0 ? 0 : cz - 1; z <= std::min(cz + 1, kMaxCoord); ++z)
+        for (std::uint64_t y = cy == 0 ? 0 : cy - 1; y <= std::min(cy + 1, kMaxCoord); ++y)
+          for (std::uint64_t x = cx == 0 ? 0 : cx - 1; x <= std::min(cx + 1, kMaxCoord); ++x) {
+            const std::uint64_t key = cell_key(x, y, z);
+            const int s = slot_of(key, shift);
+            for (int k = cell_start_[s]; k < cell_start_[s + 1]; ++k) {
+              if (item_key_[k] != key) continue;  // another cell in the same slot
               const int j = cell_items_[k];
               if (j <= i) continue;
               if (p.frozen[i] && p.frozen[j]) continue;  // glued base: never interacts
@@ -124,8 +142,6 @@ void NeighbourList::build(const Particles& p, int threads) {
               if (norm2(p.position[j] - xi) < range * range) out.push_back(j);
             }
           }
-        }
-      }
       std::sort(out.begin() + row_start, out.end());
       counts[i - block_begin[t]] = static_cast<int>(out.size() - row_start);
     }
@@ -201,7 +217,8 @@ void NeighbourList::renumber(const std::vector<int>& new_index) {
 std::size_t NeighbourList::memory_bytes() const {
   auto bytes = [](const auto& v) { return v.capacity() * sizeof(v[0]); };
   return bytes(offset_) + bytes(partner_) + bytes(history_) + bytes(touching_) + bytes(reference_) +
-         bytes(cell_start_) + bytes(cell_items_) + bytes(particle_cell_);
+         bytes(cell_start_) + bytes(cell_items_) + bytes(particle_cell_) + bytes(cell_key_) +
+         bytes(item_key_);
 }
 
 }  // namespace repose

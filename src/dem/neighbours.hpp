@@ -1,7 +1,8 @@
-// Particle-particle neighbour list: uniform cell grid plus a Verlet skin. The list holds
+// Particle-particle neighbour list: hashed cell grid plus a Verlet skin. The list holds
 // every pair (i < j) closer than Ri + Rj + skin, as compressed rows by i, with the contact
 // history stored contiguously beside it and carried over when the list is rebuilt.
 // Rebuild only when some particle has moved more than half the skin since the last build.
+// The grid's cost and memory follow the particle count, whatever volume the particles span.
 #pragma once
 
 #include <cstdint>
@@ -60,8 +61,10 @@ class NeighbourList {
   std::vector<std::uint8_t> touching_;
   std::vector<Vec3> reference_;  // positions at the last build
   long builds_ = 0;
-  // Cell grid scratch, kept to avoid reallocations.
+  // Cell grid scratch, kept to avoid reallocations: slots of the hash table (~2 per
+  // particle) with their items, and each particle's and item's cell key.
   std::vector<int> cell_start_, cell_items_, particle_cell_;
+  std::vector<std::uint64_t> cell_key_, item_key_;
 };
 
 }  // namespace repose

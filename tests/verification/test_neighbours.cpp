@@ -1,6 +1,8 @@
 // Neighbour search against brute force (issue test 6): the Verlet list and the wall
 // candidate lists hold every pair within reach, on random polydisperse configurations with
-// frozen particles and walls, and no contact is missed while particles move within the skin.
+// frozen particles and walls, also with particles far from the rest; the list's rows are
+// brute force's to the last entry, and no contact is missed while particles move within the
+// skin.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -63,6 +65,58 @@ TEST(Neighbours, VerletListEqualsBruteForce) {
       EXPECT_EQ(listed, brute) << "seed " << seed << ", threads " << threads;
       testing::record("6 neighbour list = brute force", "pairs, seed " + std::to_string(seed),
                       static_cast<double>(brute.size()), static_cast<double>(listed.size()));
+    }
+}
+
+// The list as compressed rows, the way brute force orders it: rows by i, partners ascending.
+struct Rows {
+  std::vector<int> offset{0}, partner;
+};
+
+Rows brute_rows(const Particles& p, double skin) {
+  Rows r;
+  for (int i = 0; i < p.size(); ++i) {
+    for (int j = i + 1; j < p.size(); ++j) {
+      if (p.frozen[i] && p.frozen[j]) continue;
+      const double reach = p.radius[i] + p.radius[j] + skin;
+      if (norm2(p.position[j] - p.position[i]) < reach * reach) r.partner.push_back(j);
+    }
+    r.offset.push_back(static_cast<int>(r.partner.size()));
+  }
+  return r;
+}
+
+Rows listed_rows(const World& w) {
+  const NeighbourList& nl = w.neighbours();
+  const int n = w.particles().size();
+  Rows r;
+  r.offset.assign(nl.offsets(), nl.offsets() + n + 1);
+  r.partner.assign(nl.partners(), nl.partners() + nl.pair_count());
+  return r;
+}
+
+TEST(Neighbours, ListRowsAreBruteForcesAlsoWithParticlesFarAway) {
+  for (std::uint64_t seed : {4, 5})
+    for (int threads : {1, 2}) {
+      World w = random_world(seed, 1500, threads);
+      const int pellet = w.materials().id("pellet");
+      // Grains thrown far off on every side (one pair of them touching), which stretch the
+      // particles' bounding box a thousandfold.
+      for (const Vec3& x :
+           {Vec3{10.05, 0.05, 0.03}, Vec3{-700.0, 0.02, 0.5}, Vec3{0.05, 0.05, 950.0},
+            Vec3{500.0, -500.0, 500.0}, Vec3{500.007, -500.0, 500.0}})
+        w.particles().add(x, 0.004, study::pellet().density, pellet);
+      w.prepare();
+      const Rows listed = listed_rows(w);
+      const Rows brute = brute_rows(w.particles(), w.neighbours().skin());
+      EXPECT_EQ(listed.offset, brute.offset) << "seed " << seed << ", threads " << threads;
+      EXPECT_EQ(listed.partner, brute.partner) << "seed " << seed << ", threads " << threads;
+      const int far_pair_row = w.particles().size() - 2;
+      EXPECT_EQ(brute.offset[far_pair_row + 1] - brute.offset[far_pair_row], 1);
+      testing::record(
+          "6 neighbour rows = brute force, far grains",
+          "pairs, seed " + std::to_string(seed) + ", threads " + std::to_string(threads),
+          static_cast<double>(brute.partner.size()), static_cast<double>(listed.partner.size()));
     }
 }
 
