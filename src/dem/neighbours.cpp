@@ -1,7 +1,7 @@
 // Hashed cell-grid construction of the Verlet neighbour list, with history carried across
 // builds. Cells are one interaction range wide and only occupied cells exist: they are hashed
-// into a table of about two slots per particle, so the grid's cost and memory follow the
-// particle count, not the volume the particles span (a grain thrown far away changes nothing).
+// into a table of 2-4 slots per particle, so the grid's cost and memory follow the particle
+// count, not the volume the particles span (a grain thrown far away changes nothing).
 #include "dem/neighbours.hpp"
 
 #include <algorithm>
@@ -21,9 +21,15 @@ std::uint64_t cell_key(std::uint64_t x, std::uint64_t y, std::uint64_t z) {
   return x | (y << 21) | (z << 42);
 }
 
-// Fibonacci hashing: the key's product's top bits spread neighbouring cells over the table.
-int slot_of(std::uint64_t key, int shift) {
-  return static_cast<int>((key * 0x9E3779B97F4A7C15ull) >> shift);
+// Cells four along x form a brick whose cells take four neighbouring slots, so that the
+// three cells a particle scans along x mostly lie in one run of slots, and so of items.
+// Bricks are spread over the table by Fibonacci hashing (the product's top bits).
+constexpr int kBrickBits = 2;
+int slot_of(std::uint64_t key, int brick_shift) {
+  const std::uint64_t x = key & kMaxCoord;
+  const std::uint64_t brick = (key & ~kMaxCoord) | (x >> kBrickBits);
+  return static_cast<int>(((brick * 0x9E3779B97F4A7C15ull) >> brick_shift) << kBrickBits |
+                          (x & ((1u << kBrickBits) - 1)));
 }
 }  // namespace
 
@@ -67,9 +73,9 @@ void NeighbourList::build(const Particles& p, int threads) {
     return c < static_cast<double>(kMaxCoord) ? static_cast<std::uint64_t>(c) : kMaxCoord;
   };
   // A power-of-two table of at least two slots per particle.
-  int bits = 1;
+  int bits = kBrickBits + 1;
   while ((1L << bits) < 2L * n) ++bits;
-  const int slots = 1 << bits, shift = 64 - bits;
+  const int slots = 1 << bits, shift = 64 - (bits - kBrickBits);
 
   // Counting sort of the particles into slots; each item keeps its cell's key, so that a
   // slot shared by two cells (a hash collision) yields each particle for its own cell only.
@@ -128,20 +134,31 @@ void NeighbourList::build(const Particles& p, int threads) {
       const std::uint64_t ki = cell_key_[i];
       const std::uint64_t cx = ki & kMaxCoord, cy = (ki >> 21) & kMaxCoord, cz = ki >> 42;
       const std::size_t row_start = out.size();
+      const std::uint64_t x_lo = cx == 0 ? 0 : cx - 1, x_hi = std::min(cx + 1, kMaxCoord);
+      // The items of slots [s, s + cells) whose key is one of this row's cells (the others
+      // are cells of other bricks in the same slots).
+      std::uint64_t row_key = 0;
+      auto scan = [&](int s, int cells) {
+        for (int k = cell_start_[s]; k < cell_start_[s + cells]; ++k) {
+          if (item_key_[k] - row_key > x_hi - x_lo) continue;
+          const int j = cell_items_[k];
+          if (j <= i) continue;
+          if (p.frozen[i] && p.frozen[j]) continue;  // glued base: never interacts
+          const double range = p.radius[i] + p.radius[j] + skin_;
+          if (norm2(p.position[j] - xi) < range * range) out.push_back(j);
+        }
+      };
+      const std::uint64_t brick_end = x_lo | ((1u << kBrickBits) - 1);
       for (std::uint64_t z = cz == 0 ? 0 : cz - 1; z <= std::min(cz + 1, kMaxCoord); ++z)
-        for (std::uint64_t y = cy == 0 ? 0 : cy - 1; y <= std::min(cy + 1, kMaxCoord); ++y)
-          for (std::uint64_t x = cx == 0 ? 0 : cx - 1; x <= std::min(cx + 1, kMaxCoord); ++x) {
-            const std::uint64_t key = cell_key(x, y, z);
-            const int s = slot_of(key, shift);
-            for (int k = cell_start_[s]; k < cell_start_[s + 1]; ++k) {
-              if (item_key_[k] != key) continue;  // another cell in the same slot
-              const int j = cell_items_[k];
-              if (j <= i) continue;
-              if (p.frozen[i] && p.frozen[j]) continue;  // glued base: never interacts
-              const double range = p.radius[i] + p.radius[j] + skin_;
-              if (norm2(p.position[j] - xi) < range * range) out.push_back(j);
-            }
+        for (std::uint64_t y = cy == 0 ? 0 : cy - 1; y <= std::min(cy + 1, kMaxCoord); ++y) {
+          row_key = cell_key(x_lo, y, z);
+          if (x_hi <= brick_end) {
+            scan(slot_of(row_key, shift), static_cast<int>(x_hi - x_lo + 1));
+          } else {  // the row's cells straddle two bricks
+            scan(slot_of(row_key, shift), static_cast<int>(brick_end - x_lo + 1));
+            scan(slot_of(cell_key(brick_end + 1, y, z), shift), static_cast<int>(x_hi - brick_end));
           }
+        }
       std::sort(out.begin() + row_start, out.end());
       counts[i - block_begin[t]] = static_cast<int>(out.size() - row_start);
     }
