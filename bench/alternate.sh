@@ -13,9 +13,12 @@
 #   OUT=…      directory for the runs' JSON and runs.tsv (default runs/alternate-<timestamp>)
 #   ARGS=…     more options for every run, e.g. ARGS="--strays 0 10" (a bed alone and with a
 #              stray pellet 10 m above it: two cases per run)
+#   SETTLE=…   settle each run's bed this long (s) instead of loading a saved one, e.g. 0.05
+#              for a bed still collapsing, whose lists are rebuilt every ~100 steps
 #
 # Each run is `repose bench --beds BEDS --sizes SIZE --threads THREADS --steps STEPS ARGS`
-# (200 untimed steps, then the timed ones, from the saved state). Prints each case of each
+# (200 untimed steps, then the timed ones, from the saved state; with SETTLE, the bed is
+# settled in the run instead). Prints each case of each
 # run, then per binary and case the minimum and median ns per particle-step. Every binary is
 # copied into OUT first, so a rebuild during the rounds cannot change it.
 set -euo pipefail
@@ -36,7 +39,7 @@ STEPS=${STEPS:-$((4000000 / SIZE > 100 ? 4000000 / SIZE : 100))}
 [[ $STEPS =~ ^[1-9][0-9]*$ ]] || { echo "STEPS must be a positive integer, not '$STEPS'" >&2; exit 2; }
 install_missing jq:jq
 
-mkdir -p "$OUT" "$BEDS"
+mkdir -p "$OUT"
 OUT=$(cd "$OUT" && pwd)
 names=()
 for ((b = 1; b <= $#; ++b)); do
@@ -45,7 +48,13 @@ for ((b = 1; b <= $#; ++b)); do
   cp "$bin" "$OUT/repose-$b"
   names+=("$b:$bin")
 done
-[[ -f $BEDS/bed-$SIZE.csv ]] || settle_beds "$OUT/repose-1" "$BEDS" "$OUT" "$SIZE"
+if [[ -n ${SETTLE:-} ]]; then
+  bed_args=(--settle-time "$SETTLE")
+else
+  mkdir -p "$BEDS"
+  [[ -f $BEDS/bed-$SIZE.csv ]] || settle_beds "$OUT/repose-1" "$BEDS" "$OUT" "$SIZE"
+  bed_args=(--beds "$BEDS" --settle-time "$BED_SETTLE_TIME")
+fi
 
 printf 'round\tbinary\tpath\tcase\tns_per_particle_step\n' >"$OUT/runs.tsv"
 for ((r = 1; r <= ROUNDS; ++r)); do
@@ -55,8 +64,8 @@ for ((r = 1; r <= ROUNDS; ++r)); do
     wait_idle
     json="$OUT/round$r-binary$b.json"
     # shellcheck disable=SC2086  # ARGS is a list of options
-    "$OUT/repose-$b" bench --beds "$BEDS" --sizes "$SIZE" --threads "$THREADS" --steps "$STEPS" \
-      --settle-time "$BED_SETTLE_TIME" ${ARGS:-} --out "$json" >/dev/null
+    "$OUT/repose-$b" bench "${bed_args[@]}" --sizes "$SIZE" --threads "$THREADS" --steps "$STEPS" \
+      ${ARGS:-} --out "$json" >/dev/null
     jq -r '.runs[] | "stray \(.stray_m // 0) m\t\(.ns_per_particle_step)"' "$json" |
       while IFS=$'\t' read -r case ns; do
         printf '%s\t%s\t%s\t%s\t%.1f\n' "$r" "$b" "${names[b - 1]#*:}" "$case" "$ns"
