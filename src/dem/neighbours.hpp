@@ -61,7 +61,7 @@ class NeighbourList {
   std::vector<std::uint8_t> touching_;
   std::vector<Vec3> reference_;  // positions at the last build
   long builds_ = 0;
-  // Cell grid scratch, kept to avoid reallocations: slots of the hash table (~2 per
+  // Cell grid scratch, kept to avoid reallocations: slots of the hash table (2-4 per
   // particle) with their items, and each particle's and item's cell key.
   std::vector<int> cell_start_, cell_items_, particle_cell_;
   std::vector<std::uint64_t> cell_key_, item_key_;
