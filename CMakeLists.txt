@@ -14,6 +14,22 @@ add_compile_options(-ffp-contract=off)
 # f64x4 (dem/simd.hpp) is only passed between always-inlined functions: the note that its
 # by-value ABI differs without AVX does not apply.
 add_compile_options(-Wno-psabi)
+# The sanitized build (make test-sanitize): AddressSanitizer and UndefinedBehaviorSanitizer on
+# the library, the tools and every test; any report stops the program, so ctest sees it fail.
+option(REPOSE_SANITIZE "Build with -fsanitize=address,undefined (every report fatal)" OFF)
+if(REPOSE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+    -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+# The fuzz build (make fuzz, clang only): everything instrumented for libFuzzer's coverage and
+# sanitized; the targets themselves are fuzz/, linked with -fsanitize=fuzzer.
+option(REPOSE_FUZZ "Build the libFuzzer targets of fuzz/ (clang)" OFF)
+if(REPOSE_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+    -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 find_package(OpenMP REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
@@ -30,6 +46,12 @@ repose_embed_presets(${CMAKE_CURRENT_BINARY_DIR}/generated/presets_embedded.cpp)
 # (globbed so that a new small file needs no edit here).
 file(GLOB_RECURSE REPOSE_LIB_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(FILTER REPOSE_LIB_SOURCES EXCLUDE REGEX "/src/(cli|bench|scenes)/")
+if(REPOSE_FUZZ)
+  # The SIMD contact kernel and force finish are GCC code (vector extensions, target clones)
+  # that clang does not compile; the fuzzed readers never reach them, and a fuzz target that
+  # did would fail to link.
+  list(FILTER REPOSE_LIB_SOURCES EXCLUDE REGEX "/src/dem/(contact/contact_batch|finish_pass)\\.cpp$")
+endif()
 add_library(repose_lib ${REPOSE_LIB_SOURCES} ${CMAKE_CURRENT_BINARY_DIR}/generated/presets_embedded.cpp)
 target_include_directories(repose_lib PUBLIC src)
 target_link_libraries(repose_lib PUBLIC OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json
@@ -50,6 +72,10 @@ target_link_libraries(repose_tools PUBLIC repose_lib)
 file(GLOB REPOSE_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(repose ${REPOSE_CLI_SOURCES})
 target_link_libraries(repose PRIVATE repose_tools CLI11::CLI11)
+
+if(REPOSE_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 # The machine's memory latency and stream rates, for reading the benchmarks (bench/).
 add_executable(memory-probe bench/memory_probe.cpp)
