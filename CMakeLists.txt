@@ -88,6 +88,9 @@ if(BUILD_TESTING)
   add_executable(unit_tests ${UNIT_TESTS})
   target_link_libraries(unit_tests PRIVATE repose_tools GTest::gtest_main)
   target_include_directories(unit_tests PRIVATE tests)
+  # The inputs the fuzz targets found, fed again by that test file.
+  set_source_files_properties(tests/unit/test_fuzz_findings.cpp PROPERTIES COMPILE_DEFINITIONS
+    "REPOSE_FUZZ_FINDINGS_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/tests/unit/fuzz_findings\";REPOSE_SOURCE_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}\"")
   gtest_discover_tests(unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
   file(GLOB VERIFICATION_TESTS CONFIGURE_DEPENDS tests/verification/*.cpp)

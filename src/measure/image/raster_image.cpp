@@ -10,6 +10,7 @@
 
 #include "dem/errors.hpp"
 #include "measure/image/mat_view.hpp"
+#include "measure/image/png_chunks.hpp"
 
 namespace repose {
 
@@ -51,6 +52,8 @@ RasterImage read_image_file(const std::string& path) {
                                 std::istreambuf_iterator<char>());
   if (!in.good() && !in.eof()) throw InputError("image file '" + path + "': cannot be read");
   if (bytes.empty()) throw InputError("image file '" + path + "': the file is empty");
+  if (const std::string problem = png_chunk_problem({bytes.data(), bytes.size()}); !problem.empty())
+    throw InputError("image file '" + path + "': " + problem);
   cv::Mat m;
   try {
     // Decoding from memory avoids imread's silent failure modes (it returns an empty Mat
