@@ -155,6 +155,10 @@ if(BUILD_TESTING)
   add_test(NAME cli_option_errors
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/option_errors.sh $<TARGET_FILE:repose>)
   set_tests_properties(cli_option_errors PROPERTIES LABELS cli)
+  # The command-line tests that run dozens of small piles each: minutes apiece under the
+  # sanitizers, over code the kept pile tests already run; make test-sanitize leaves them out.
+  set_tests_properties(cli_speed_study cli_replicates cli_sweep cli_sweep_resume cli_calibrate
+    cli_study PROPERTIES LABELS "cli;slow")
   # docs/verification.md must be what the verification tests measure now.
   add_test(NAME verification_table_current
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/verification-table.sh --check)

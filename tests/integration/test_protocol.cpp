@@ -12,6 +12,7 @@
 #include "io/scenario_toml.hpp"
 #include "measure/pile_selection.hpp"
 #include "pile/protocol.hpp"
+#include "support/sanitized.hpp"
 
 namespace repose {
 namespace {
@@ -74,6 +75,7 @@ TEST(SimulatePile, APileSunkIntoItsBaseIsAWarningNotAnError) {
 }
 
 TEST(SimulatePile, LowFrictionPileIsClearlyFlatterThanHighFriction) {
+  REPOSE_SKIP_WHEN_SANITIZED();
   const PileResult low = simulate_pile(small_pile(0.1, 0.05));
   const PileResult high = simulate_pile(small_pile(0.6, 0.5));
   // A low-friction pile may spread into a single layer, where no slope can be fitted:
@@ -86,6 +88,7 @@ TEST(SimulatePile, LowFrictionPileIsClearlyFlatterThanHighFriction) {
 }
 
 TEST(SimulatePile, SameSeedGivesTheSameResultAndAnotherSeedDoesNot) {
+  REPOSE_SKIP_WHEN_SANITIZED();
   const Scenario s = small_pile(0.5, 0.3, {"protocol.final_time=0.5"});
   const PileResult a = simulate_pile(s), b = simulate_pile(s);
   nlohmann::json ja = result_to_json(a, 1), jb = result_to_json(b, 1);
