@@ -35,18 +35,23 @@ nlohmann::json study_json() {
   return j;
 }
 
+// Both flags live as long as the callback that holds them: CLI11 writes into them while it
+// parses, after register_study_data has returned.
+struct StudyDataArgs {
+  bool json = false, markdown = false;
+};
+
 }  // namespace
 
 void register_study_data(CLI::App& app) {
-  auto json = std::make_shared<bool>(false);
+  auto a = std::make_shared<StudyDataArgs>();
   CLI::App* c = app.add_subcommand(
       "study-data", "Print the study's groups, lab angles, materials and pairs (docs/study.md)");
-  auto markdown = std::make_shared<bool>(false);
   CLI::Option* md =
-      c->add_flag("--markdown", *markdown, "as the markdown tables of docs/study.md (default)");
-  c->add_flag("--json", *json, "as JSON (groups, materials, pairs, protocol)")->excludes(md);
-  c->callback([json]() {
-    if (*json)
+      c->add_flag("--markdown", a->markdown, "as the markdown tables of docs/study.md (default)");
+  c->add_flag("--json", a->json, "as JSON (groups, materials, pairs, protocol)")->excludes(md);
+  c->callback([a]() {
+    if (a->json)
       std::printf("%s\n", study_json().dump(2).c_str());
     else
       std::fputs(study::markdown_tables().c_str(), stdout);
