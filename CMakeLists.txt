@@ -130,6 +130,10 @@ if(BUILD_TESTING)
   add_test(NAME cli_sweep_resume
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/sweep_resume.sh $<TARGET_FILE:repose>)
   set_tests_properties(cli_sweep_resume PROPERTIES LABELS cli)
+  # Checkpoints resume bit for bit; SIGINT/SIGTERM stop runs and sweeps cleanly (130/143).
+  add_test(NAME cli_checkpoint
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/checkpoint.sh $<TARGET_FILE:repose>)
+  set_tests_properties(cli_checkpoint PROPERTIES LABELS cli)
   add_test(NAME cli_calibrate
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/calibrate.sh $<TARGET_FILE:repose>
             ${CMAKE_CURRENT_SOURCE_DIR})
@@ -168,6 +172,19 @@ if(BUILD_TESTING)
   add_test(NAME docs_tables_current
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/docs-tables.sh --check)
   set_tests_properties(docs_tables_current PROPERTIES LABELS cli
+    ENVIRONMENT "REPOSE=$<TARGET_FILE:repose>")
+  # Set-ups that cannot run (a sample that does not fit, a funnel above the domain, a frame
+  # per step) and measure's flags: refused with the source, the key and the range, exit 2.
+  add_test(NAME cli_bad_input
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/bad_input.sh $<TARGET_FILE:repose>)
+  set_tests_properties(cli_bad_input PROPERTIES LABELS cli)
+  # docs/errors.md must be what tests/errors/catalogue.txt says, and every entry of it must
+  # end as catalogued (exit code and message) when provoked.
+  add_test(NAME errors_catalogue_current
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/errors-catalogue.sh --check)
+  add_test(NAME errors_catalogue
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/errors-catalogue.sh --run)
+  set_tests_properties(errors_catalogue_current errors_catalogue PROPERTIES LABELS cli
     ENVIRONMENT "REPOSE=$<TARGET_FILE:repose>")
   add_test(NAME cli_presets COMMAND repose presets)
   set_tests_properties(cli_presets PROPERTIES PASS_REGULAR_EXPRESSION "P-Steel")
