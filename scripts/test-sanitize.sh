@@ -6,7 +6,6 @@
 #   scripts/test-sanitize.sh BUILD_DIR JOBS
 set -uo pipefail
 build=$(cd "$1" && pwd) jobs=$2
-here=$(cd "$(dirname "$0")/.." && pwd)
 reports="$build/sanitizer-reports"
 rm -rf "$reports"
 mkdir -p "$reports"

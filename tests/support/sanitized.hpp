@@ -1,6 +1,6 @@
 // Test helper: the sanitized run (make test-sanitize, which sets REPOSE_SANITIZED=1) skips
 // the tests that repeat whole pile simulations for their statistics: under AddressSanitizer
-// they take minutes each and exercise no code that the piles it keeps do not.
+// they take minutes each and exercise little code that the kept pile tests do not.
 #pragma once
 
 #include <gtest/gtest.h>
