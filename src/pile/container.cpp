@@ -1,30 +1,10 @@
-// Container walls and insertion region (see container.hpp).
+// The container's insertion region (see container.hpp); its walls are container_walls.cpp, so
+// that the scenario checks, which need the region, do not pull the engine in.
 #include "pile/container.hpp"
 
 #include <cmath>
 
 namespace repose {
-
-std::vector<int> add_container_walls(World& w, const ContainerSpec& c, double base_top) {
-  const int mat = w.materials().id(c.material);
-  const double z0 = base_top + c.lower_gap(), t = c.wall_thickness;
-  if (!c.is_funnel())
-    return {w.add_wall(make_shell_wall(
-        "cylinder", mat, ShellGeometry::cylinder(0, 0, c.inner_diameter, z0, z0 + c.height, t)))};
-  std::vector<int> walls;
-  double cone_bottom = z0 + 0.5 * t;  // the rounded rim then ends at z0
-  if (c.neck_height > 0) {
-    walls.push_back(w.add_wall(make_shell_wall(
-        "funnel neck", mat,
-        ShellGeometry::cylinder(0, 0, c.outlet_diameter, z0, z0 + c.neck_height, t))));
-    cone_bottom = z0 + c.neck_height;  // the cone's rim overlaps the neck's top rim
-  }
-  walls.push_back(w.add_wall(
-      make_shell_wall("funnel cone", mat,
-                      ShellGeometry::frustum(0, 0, c.outlet_diameter, c.top_diameter, cone_bottom,
-                                             z0 + c.neck_height + c.cone_height, t))));
-  return walls;
-}
 
 InsertionReach container_insertion_reach(const ContainerSpec& c, double clearance) {
   if (!c.is_funnel()) {
