@@ -161,8 +161,9 @@ if(BUILD_TESTING)
   set_tests_properties(cli_option_errors PROPERTIES LABELS cli)
   # The command-line tests that run dozens of small piles each: minutes apiece under the
   # sanitizers, over code the kept pile tests already run; make test-sanitize leaves them out.
+  # (cli_checkpoint's state code runs sanitized in the Checkpoint integration tests.)
   set_tests_properties(cli_speed_study cli_replicates cli_sweep cli_sweep_resume cli_calibrate
-    cli_study PROPERTIES LABELS "cli;slow")
+    cli_study cli_checkpoint PROPERTIES LABELS "cli;slow")
   # docs/verification.md must be what the verification tests measure now.
   add_test(NAME verification_table_current
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/verification-table.sh --check)
