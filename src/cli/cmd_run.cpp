@@ -38,39 +38,11 @@ void print_progress(const ProgressInfo& p, bool tty) {
   std::fflush(stdout);
 }
 
-// Checkpoints of one run, every `interval` wall seconds (and on a stop request), into
-// checkpoint.bin of the staging folder, with what `--resume` needs besides the state.
-class RunCheckpoints {
- public:
-  RunCheckpoints(CheckpointFile file, std::string path)
-      : file_(std::move(file)), path_(std::move(path)), last_(Clock::now()) {}
-  bool due() const {
-    return std::chrono::duration<double>(Clock::now() - last_).count() >= file_.interval_seconds;
-  }
-  void write(const std::string& state, const PvdSeries& particles, const PvdSeries& walls) {
-    file_.state = state;
-    file_.particle_frames = particles.entries();
-    file_.wall_frames = walls.entries();
-    write_checkpoint_file(path_, file_);
-    last_ = Clock::now();
-    ++written_;
-  }
-  int written() const { return written_; }
-  const std::string& path() const { return path_; }
-
- private:
-  using Clock = std::chrono::steady_clock;
-  CheckpointFile file_;
-  std::string path_;
-  Clock::time_point last_;
-  int written_ = 0;
-};
-
 constexpr const char* kCheckpointName = "checkpoint.bin";
 
 // The run itself, fresh or resumed (`resume`: the checkpoint it continues from).
 void execute(const RunArgs& a, const Scenario& s, StagedFolder& folder,
-             std::optional<RunCheckpoints> checkpoints, const CheckpointFile* resume) {
+             std::optional<CheckpointSchedule> checkpoints, const CheckpointFile* resume) {
   const std::string& out = folder.final_path();
   const std::string& staging = folder.path();
   const bool tty = !a.quiet && isatty(fileno(stdout));
@@ -93,7 +65,9 @@ void execute(const RunArgs& a, const Scenario& s, StagedFolder& folder,
   if (checkpoints) {
     o.checkpoint_due = [&] { return checkpoints->due(); };
     o.write_checkpoint = [&](const std::string& state) {
-      checkpoints->write(state, *particles, *walls);
+      checkpoints->file().particle_frames = particles->entries();
+      checkpoints->file().wall_frames = walls->entries();
+      checkpoints->write(state);
     };
   }
 
@@ -162,7 +136,7 @@ void run(const RunArgs& a) {
   const Scenario s = parse_scenario(src.text, src.source, a.overrides);
   const std::string out = a.out.value_or(default_output_folder(s.name));
   StagedFolder folder(out, "--out");
-  std::optional<RunCheckpoints> checkpoints;
+  std::optional<CheckpointSchedule> checkpoints;
   if (a.checkpoint_every) {
     CheckpointFile file;
     file.build = build_id();
@@ -239,7 +213,7 @@ void resume(const RunArgs& a) {
   CheckpointFile next = file;
   if (a.checkpoint_every) next.interval_seconds = *a.checkpoint_every;
   next.state.clear();
-  std::optional<RunCheckpoints> checkpoints;
+  std::optional<CheckpointSchedule> checkpoints;
   checkpoints.emplace(std::move(next), path);
   const CheckpointPlace at = checkpoint_place(file.state);
   if (!a.quiet)

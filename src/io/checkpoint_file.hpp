@@ -5,6 +5,7 @@
 // atomically: a run killed while writing keeps the previous checkpoint.
 #pragma once
 
+#include <chrono>
 #include <string>
 #include <vector>
 
@@ -29,5 +30,29 @@ const std::string& build_id();
 void write_checkpoint_file(const std::string& path, const CheckpointFile& c);
 // Throws InputError naming the path for a file that is not a checkpoint of this format.
 CheckpointFile read_checkpoint_file(const std::string& path);
+
+// A run's checkpoints into one file: due every file().interval_seconds of wall time since the
+// last one (or since it was made); each write is the file with the run's latest state.
+class CheckpointSchedule {
+ public:
+  CheckpointSchedule(CheckpointFile file, std::string path)
+      : file_(std::move(file)), path_(std::move(path)), last_(Clock::now()) {}
+  bool due() const {
+    return std::chrono::duration<double>(Clock::now() - last_).count() >= file_.interval_seconds;
+  }
+  // The parts besides the state, for the caller to bring up to date before a write.
+  CheckpointFile& file() { return file_; }
+  void write(const std::string& state) {
+    file_.state = state;
+    write_checkpoint_file(path_, file_);
+    last_ = Clock::now();
+  }
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  CheckpointFile file_;
+  std::string path_;
+  Clock::time_point last_;
+};
 
 }  // namespace repose

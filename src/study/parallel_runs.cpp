@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <chrono>
 #include <exception>
 #include <filesystem>
 #include <mutex>
@@ -32,22 +31,15 @@ std::string usable_state(const std::string& path, const std::string& scenario_js
 // says whether it continued from it.
 PileResult run_with_checkpoints(const Scenario& s, const std::string& path, double interval,
                                 bool& resumed) {
-  using Clock = std::chrono::steady_clock;
   CheckpointFile file;
   file.build = build_id();
   file.scenario_json = scenario_to_json(s).dump();
   file.interval_seconds = interval;
   const std::string resume = usable_state(path, file.scenario_json);
-  auto last = Clock::now();
+  CheckpointSchedule checkpoints(std::move(file), path);
   RunOptions o;
-  o.checkpoint_due = [&] {
-    return std::chrono::duration<double>(Clock::now() - last).count() >= interval;
-  };
-  o.write_checkpoint = [&](const std::string& state) {
-    file.state = state;
-    write_checkpoint_file(path, file);
-    last = Clock::now();
-  };
+  o.checkpoint_due = [&] { return checkpoints.due(); };
+  o.write_checkpoint = [&](const std::string& state) { checkpoints.write(state); };
   if (resume.empty()) return simulate_pile(s, o);
   o.resume_state = &resume;
   try {
