@@ -65,6 +65,9 @@ class NeighbourList {
   std::vector<std::uint8_t> touching_;
   std::vector<Vec3> reference_;  // positions at the last build
   long builds_ = 0;
+  // The list's fields, listed once for save_state and load_state (world_state.cpp).
+  template <class Stream, class Self>
+  static void list_fields(Stream& io, Self& self);
   // Cell grid scratch, kept to avoid reallocations: slots of the hash table (2-4 per
   // particle) with their items, and each particle's and item's cell key.
   std::vector<int> cell_start_, cell_items_, particle_cell_;

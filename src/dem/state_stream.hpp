@@ -1,5 +1,7 @@
 // Bytes of a simulation's state, as a checkpoint holds them: plain values and flat arrays
-// copied as they lie in memory. The reader is only ever given bytes of the same build (the
+// copied as they lie in memory. Writer and reader have the same calls (value, array, text,
+// texts, tag), so that a record's fields can be listed once, in a template over the stream,
+// for both directions. The reader is only ever given bytes of the same build (the
 // checkpoint file checks that), so layout and byte order match; it still checks every
 // length, and a truncated or inconsistent state throws StateError instead of reading past
 // the end.
@@ -78,6 +80,7 @@ class StateReader {
     if (n > left_) throw StateError("state truncated");
     return std::string(take(n), n);
   }
+  void text(std::string& s) { s = text(); }
   void texts(std::vector<std::string>& v) {
     const std::uint64_t n = value<std::uint64_t>();
     if (n > left_ / sizeof(std::uint64_t)) throw StateError("state truncated");

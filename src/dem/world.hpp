@@ -232,6 +232,10 @@ class World {
                    bool drift_next);
   void compute_wall_forces(int w, int thread, ThreadTotals& acc);
   void report_bad_particle(int i) const;
+  // The clock, counters and time-step figures of the state, listed once for save_state and
+  // load_state (Stream: StateWriter with a const World, or StateReader; world_state.cpp).
+  template <class Stream, class Self>
+  static void clock_fields(Stream& io, Self& self);
 };
 
 }  // namespace repose

@@ -8,38 +8,41 @@
 namespace repose {
 namespace {
 
-void save_particles(const Particles& p, StateWriter& out) {
-  out.tag("particles");
-  out.array(p.position);
-  out.array(p.velocity);
-  out.array(p.omega);
-  out.array(p.force);
-  out.array(p.torque);
-  out.array(p.radius);
-  out.array(p.mass);
-  out.array(p.inv_mass);
-  out.array(p.inv_inertia);
-  out.array(p.inv_roll_inertia);
-  out.array(p.material);
-  out.array(p.frozen);
-  out.array(p.id);
+// Each record's fields are listed once, for writing (a StateWriter with const records) and
+// for reading (a StateReader), so that the two directions cannot get out of step.
+template <class Stream, class P>
+void particle_fields(Stream& io, P& p) {
+  io.tag("particles");
+  io.array(p.position);
+  io.array(p.velocity);
+  io.array(p.omega);
+  io.array(p.force);
+  io.array(p.torque);
+  io.array(p.radius);
+  io.array(p.mass);
+  io.array(p.inv_mass);
+  io.array(p.inv_inertia);
+  io.array(p.inv_roll_inertia);
+  io.array(p.material);
+  io.array(p.frozen);
+  io.array(p.id);
 }
 
-void load_particles(Particles& p, StateReader& in) {
-  in.tag("particles");
-  in.array(p.position);
-  in.array(p.velocity);
-  in.array(p.omega);
-  in.array(p.force);
-  in.array(p.torque);
-  in.array(p.radius);
-  in.array(p.mass);
-  in.array(p.inv_mass);
-  in.array(p.inv_inertia);
-  in.array(p.inv_roll_inertia);
-  in.array(p.material);
-  in.array(p.frozen);
-  in.array(p.id);
+// A wall's motion and its candidate list with their history (its name is written before).
+template <class Stream, class W, class L>
+void wall_fields(Stream& io, W& wall, L& wl) {
+  io.value(wall.velocity);
+  io.value(wall.displacement);
+  io.value(wall.contact_force);
+  io.array(wl.particle);
+  io.array(wl.offset);
+  io.array(wl.feature);
+  io.array(wl.history);
+  io.value(wl.displacement_at_build);
+  io.value(wl.built);
+}
+
+void check_particles(const Particles& p) {
   const std::size_t n = p.radius.size();
   for (std::size_t size :
        {p.position.size(), p.velocity.size(), p.omega.size(), p.force.size(), p.torque.size(),
@@ -50,26 +53,24 @@ void load_particles(Particles& p, StateReader& in) {
 
 }  // namespace
 
+template <class Stream, class Self>
+void NeighbourList::list_fields(Stream& io, Self& self) {
+  io.tag("neighbours");
+  io.value(self.skin_);
+  io.array(self.offset_);
+  io.array(self.partner_);
+  io.array(self.history_);
+  io.array(self.touching_);
+  io.array(self.reference_);
+  io.value(self.builds_);
+}
+
 void NeighbourList::save_state(StateWriter& out) const {
-  out.tag("neighbours");
-  out.value(skin_);
-  out.array(offset_);
-  out.array(partner_);
-  out.array(history_);
-  out.array(touching_);
-  out.array(reference_);
-  out.value(builds_);
+  list_fields(out, *this);
 }
 
 void NeighbourList::load_state(StateReader& in) {
-  in.tag("neighbours");
-  in.value(skin_);
-  in.array(offset_);
-  in.array(partner_);
-  in.array(history_);
-  in.array(touching_);
-  in.array(reference_);
-  in.value(builds_);
+  list_fields(in, *this);
   // Saved after a build: one row per reference position, partners among them.
   const std::size_t n = reference_.size();
   if (offset_.size() != n + 1 || offset_.front() != 0 ||
@@ -82,55 +83,39 @@ void NeighbourList::load_state(StateReader& in) {
     if (j < 0 || j >= static_cast<int>(n)) throw StateError("neighbour out of range");
 }
 
+template <class Stream, class Self>
+void World::clock_fields(Stream& io, Self& self) {
+  io.tag("world");
+  io.value(self.time_);
+  io.value(self.steps_);
+  io.value(self.dt_);
+  io.value(self.contact_evaluations_);
+  io.value(self.builds_at_last_sort_);
+  io.value(self.stats_);
+  io.value(self.limits_.rayleigh);
+  io.value(self.limits_.hertz);
+  io.value(self.limits_.recommended);
+  io.value(self.limits_.max_allowed);
+  io.text(self.limits_.critical);
+  io.texts(self.warnings_);
+}
+
 void World::save_state(StateWriter& out) const {
-  out.tag("world");
-  out.value(time_);
-  out.value(steps_);
-  out.value(dt_);
-  out.value(contact_evaluations_);
-  out.value(builds_at_last_sort_);
-  out.value(stats_);
-  out.value(limits_.rayleigh);
-  out.value(limits_.hertz);
-  out.value(limits_.recommended);
-  out.value(limits_.max_allowed);
-  out.text(limits_.critical);
-  out.texts(warnings_);
-  save_particles(particles_, out);
+  clock_fields(out, *this);
+  particle_fields(out, particles_);
   neighbours_.save_state(out);
   out.tag("walls");
   out.value<int>(wall_count());
   for (int w = 0; w < wall_count(); ++w) {
-    const Wall& wall = walls_[w];
-    const WallCandidates& wl = wall_lists_[w];
-    out.text(wall.name);
-    out.value(wall.velocity);
-    out.value(wall.displacement);
-    out.value(wall.contact_force);
-    out.array(wl.particle);
-    out.array(wl.offset);
-    out.array(wl.feature);
-    out.array(wl.history);
-    out.value(wl.displacement_at_build);
-    out.value(wl.built);
+    out.text(walls_[w].name);
+    wall_fields(out, walls_[w], wall_lists_[w]);
   }
 }
 
 void World::load_state(StateReader& in) {
-  in.tag("world");
-  in.value(time_);
-  in.value(steps_);
-  in.value(dt_);
-  in.value(contact_evaluations_);
-  in.value(builds_at_last_sort_);
-  in.value(stats_);
-  in.value(limits_.rayleigh);
-  in.value(limits_.hertz);
-  in.value(limits_.recommended);
-  in.value(limits_.max_allowed);
-  limits_.critical = in.text();
-  in.texts(warnings_);
-  load_particles(particles_, in);
+  clock_fields(in, *this);
+  particle_fields(in, particles_);
+  check_particles(particles_);
   neighbours_.load_state(in);
   const int n = particles_.size();
   if (static_cast<int>(neighbours_.reference_positions().size()) != n)
@@ -141,15 +126,7 @@ void World::load_state(StateReader& in) {
     Wall& wall = walls_[w];
     WallCandidates& wl = wall_lists_[w];
     if (in.text() != wall.name) throw StateError("walls in a different order");
-    in.value(wall.velocity);
-    in.value(wall.displacement);
-    in.value(wall.contact_force);
-    in.array(wl.particle);
-    in.array(wl.offset);
-    in.array(wl.feature);
-    in.array(wl.history);
-    in.value(wl.displacement_at_build);
-    in.value(wl.built);
+    wall_fields(in, wall, wl);
     if (wl.offset.empty() || wl.offset.size() != wl.particle.size() + 1 ||
         wl.offset.back() != static_cast<int>(wl.feature.size()) ||
         wl.history.size() != wl.feature.size())

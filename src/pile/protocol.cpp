@@ -166,21 +166,31 @@ int stage_of(const std::string& phase) {
   throw std::logic_error("phase '" + phase + "' is not one of the protocol's");
 }
 
+// A phase report's fields and the result's running figures, listed once for writing and
+// reading (see state_stream.hpp).
+template <class Stream, class P>
+void phase_fields(Stream& io, P& p) {
+  io.text(p.name);
+  io.value(p.simulated_seconds);
+  io.value(p.wall_seconds);
+  io.value(p.steps);
+  io.value(p.particles);
+  io.value(p.at_rest);
+}
+
+template <class Stream, class R>
+void running_fields(Stream& io, R& r) {
+  io.texts(r.warnings);
+  io.value(r.max_overlap_ratio);
+  io.value(r.settled_height);
+  io.value(r.base_particles);
+}
+
 void save_report(StateWriter& out, const PileResult& r) {
   out.tag("result");
   out.value<std::uint64_t>(r.phases.size());
-  for (const PhaseReport& p : r.phases) {
-    out.text(p.name);
-    out.value(p.simulated_seconds);
-    out.value(p.wall_seconds);
-    out.value(p.steps);
-    out.value(p.particles);
-    out.value(p.at_rest);
-  }
-  out.texts(r.warnings);
-  out.value(r.max_overlap_ratio);
-  out.value(r.settled_height);
-  out.value(r.base_particles);
+  for (const PhaseReport& p : r.phases) phase_fields(out, p);
+  running_fields(out, r);
 }
 
 void load_report(StateReader& in, PileResult& r) {
@@ -188,18 +198,8 @@ void load_report(StateReader& in, PileResult& r) {
   const auto n = in.value<std::uint64_t>();
   if (n > kStages) throw StateError("more phases than the protocol has");
   r.phases.resize(n);
-  for (PhaseReport& p : r.phases) {
-    p.name = in.text();
-    in.value(p.simulated_seconds);
-    in.value(p.wall_seconds);
-    in.value(p.steps);
-    in.value(p.particles);
-    in.value(p.at_rest);
-  }
-  in.texts(r.warnings);
-  in.value(r.max_overlap_ratio);
-  in.value(r.settled_height);
-  in.value(r.base_particles);
+  for (PhaseReport& p : r.phases) phase_fields(in, p);
+  running_fields(in, r);
 }
 
 // One test from its scenario to its measured pile, as a sequence of stages (the phases
