@@ -54,7 +54,8 @@ class StateWriter {
 
 class StateReader {
  public:
-  explicit StateReader(const std::string& bytes) : data_(bytes.data()), left_(bytes.size()) {}
+  explicit StateReader(const std::string& bytes) : StateReader(bytes.data(), bytes.size()) {}
+  StateReader(const char* data, std::size_t size) : data_(data), left_(size) {}
 
   template <class T>
   T value() {

@@ -87,8 +87,7 @@ CheckpointFile read_checkpoint_file(const std::string& path) {
   const std::string magic = kMagic;
   if (bytes.compare(0, magic.size(), magic) != 0)
     throw InputError("'" + path + "' is not a repose checkpoint of this format");
-  const std::string body = bytes.substr(magic.size());
-  StateReader r(body);
+  StateReader r(bytes.data() + magic.size(), bytes.size() - magic.size());
   CheckpointFile c;
   try {
     c.build = r.text();
