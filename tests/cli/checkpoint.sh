@@ -31,6 +31,11 @@ wait_for() {  # a file matching the glob, up to 60 s
   done
   fail "no $1 after 60 s"
 }
+expect_exit() {  # code, log, what: the background run $pid ended with that code
+  local rc=0
+  wait "$pid" || rc=$?
+  [ "$rc" -eq "$1" ] || { cat "$2"; fail "$3: exit $rc, not $1"; }
+}
 expect_refusal() {  # expected message fragment, then the command
   local want=$1
   shift
@@ -61,11 +66,7 @@ for _ in $(seq 600); do
   sleep 0.1
 done
 kill -TERM "$pid"
-set +e
-wait "$pid"
-rc=$?
-set -e
-[ "$rc" -eq 143 ] || { cat resume.log; fail "SIGTERM: exit $rc, not 143"; }
+expect_exit 143 resume.log SIGTERM
 grep -q "stopped by SIGTERM at t = .* in phase '.*'; the checkpoint is kept in '.ck.partial-" \
   resume.log || { cat resume.log; fail "SIGTERM: no message naming the kept checkpoint"; }
 grep -qF 'repose run --resume ck' resume.log || fail "SIGTERM: no resume command"
@@ -104,11 +105,7 @@ rm -rf .cut.partial-abcdef
 pid=$!
 sleep 1
 kill -INT "$pid"
-set +e
-wait "$pid"
-rc=$?
-set -e
-[ "$rc" -eq 130 ] || { cat int.log; fail "SIGINT: exit $rc, not 130"; }
+expect_exit 130 int.log SIGINT
 grep -q "stopped by SIGINT .*; nothing is kept" int.log || { cat int.log; fail "SIGINT: message"; }
 [ -z "$(find . -maxdepth 1 -name '*nock*')" ] || fail "SIGINT left a folder"
 
@@ -121,11 +118,7 @@ sweep=(P-Steel --mu-s 0.3:0.6:0.1 --set sample.count=300 --set container.inner_d
 pid=$!
 wait_for 'sw/cases/*/*/result.json'
 kill -TERM "$pid"
-set +e
-wait "$pid"
-rc=$?
-set -e
-[ "$rc" -eq 143 ] || { cat sw.log; fail "sweep SIGTERM: exit $rc, not 143"; }
+expect_exit 143 sw.log "sweep SIGTERM"
 grep -q "stopped by SIGTERM after .* runs; the finished runs are kept (the stopped ones keep a checkpoint" sw.log ||
   { cat sw.log; fail "sweep SIGTERM: message"; }
 [ -z "$(find sw -name '*.partial*')" ] || fail "the stopped sweep left a staging folder"
