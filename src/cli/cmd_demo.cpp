@@ -27,6 +27,9 @@ void register_demo(CLI::App& app) {
   c->add_option("--rolling", o->rolling,
                 "rolling model: epsd, epsd2, cdt, edem_rvd, edem_standard, none")
       ->capture_default_str();
+  c->add_option("--rolling-limiter", o->rolling_limiter,
+                "moment limiter of the constant-torque models: none, stop")
+      ->capture_default_str();
   c->add_option("--time-step", o->time_step, "time step (s); 0 = automatic")
       ->check(finite_in(0.0, 1.0))
       ->capture_default_str();

@@ -152,6 +152,9 @@ void World::compute_pair_forces(int t, ThreadTotals& acc) {
   std::uint8_t* __restrict touching = neighbours_.touching();
   Vec3* __restrict F = force_sum_.data();
   Vec3* __restrict T = torque_sum_.data();
+  Vec3* __restrict Roll = rolling_sum_.data();
+  double* __restrict Cap = rolling_cap_sum_.data();
+  const bool limit = limiting();
   long contacts = 0;
   double max_ratio = 0.0;
 
@@ -160,13 +163,19 @@ void World::compute_pair_forces(int t, ThreadTotals& acc) {
   int lane_pair[kBatch], lane_row[kBatch];
   // Forces on the current row's particle are summed here and stored once per row.
   int row_open = -1;
-  Vec3 Fi, Ti;
+  Vec3 Fi, Ti, Ri;
+  double Ci = 0.0;
   auto flush_row = [&] {
     if (row_open >= 0) {
       F[row_open] += Fi;
       T[row_open] += Ti;
+      if (limit) {
+        Roll[row_open] += Ri;
+        Cap[row_open] += Ci;
+      }
     }
-    Fi = Ti = Vec3{};
+    Fi = Ti = Ri = Vec3{};
+    Ci = 0.0;
   };
 
   const int row_end = partition_.end(t);
@@ -215,9 +224,17 @@ void World::compute_pair_forces(int t, ThreadTotals& acc) {
       const Vec3 f = b.force_i(m);
       Fi += f;
       Ti += b.torque_i(m);
+      if (limit) {
+        Ri += b.rolling_i(m);
+        Ci += b.cap_i[m];
+      }
       if (j < row_end) {  // else a ghost pair of j's owner
         F[j] -= f;
         T[j] += b.torque_j(m);
+        if (limit) {
+          Roll[j] += b.rolling_j(m);
+          Cap[j] += b.cap_j[m];
+        }
       }
       // The largest overlap ratio, divided only when it grows (rare after the first steps).
       const double Rmin = std::min(b.Ri[m], b.Rj[m]);
@@ -244,6 +261,9 @@ void World::compute_ghost_pairs(int t) {
   const ContactHistory* __restrict history = ghost_history_[2 * t + ghost_parity_].data();
   Vec3* __restrict F = force_sum_.data();
   Vec3* __restrict T = torque_sum_.data();
+  Vec3* __restrict Roll = rolling_sum_.data();
+  double* __restrict Cap = rolling_cap_sum_.data();
+  const bool limit = limiting();
   constexpr int kBatch = ContactBatch::kSize;
   ContactBatch b;
   int lane_ghost[kBatch];
@@ -265,6 +285,10 @@ void World::compute_ghost_pairs(int t) {
       const int j = partner[ghosts[lane_ghost[m]].pair];
       F[j] -= b.force_i(m);
       T[j] += b.torque_j(m);
+      if (limit) {
+        Roll[j] += b.rolling_j(m);
+        Cap[j] += b.cap_j[m];
+      }
     }
   }
 }
@@ -277,6 +301,9 @@ void World::compute_wall_forces(int w, int t, ThreadTotals& acc) {
   const Particles& p = particles_;
   Vec3* __restrict F = force_sum_.data();
   Vec3* __restrict T = torque_sum_.data();
+  Vec3* __restrict Roll = rolling_sum_.data();
+  double* __restrict Cap = rolling_cap_sum_.data();
+  const bool limit = limiting();
   Vec3* __restrict block_force = wall_block_force_.data() + w * wall_blocks();
   Wall& wall = walls_[w];
   WallCandidates& wl = wall_lists_[w];
@@ -301,6 +328,10 @@ void World::compute_wall_forces(int w, int t, ThreadTotals& acc) {
       const Vec3 f = b.force_i(m);
       F[i] += f;
       T[i] += b.torque_i(m);
+      if (limit) {
+        Roll[i] += b.rolling_i(m);
+        Cap[i] += b.cap_i[m];
+      }
       block_force[i / RowPartition::kAlign] -= f;
       *lane_history[m] = b.history(m);
     }
@@ -391,6 +422,10 @@ void World::compute_forces(double kick_h, bool drift_next) {
   if (static_cast<int>(thread_busy_.size()) != threads_) thread_busy_.assign(threads_, {});
   if (drift_next || static_cast<int>(thread_drift_.size()) != threads_)
     thread_drift_.assign(threads_, DriftTally{});
+  if (limiting() && static_cast<int>(rolling_sum_.size()) != particles_.size()) {
+    rolling_sum_.assign(particles_.size(), Vec3{});
+    rolling_cap_sum_.assign(particles_.size(), 0.0);
+  }
   const std::size_t blocks = wall_count() * static_cast<std::size_t>(wall_blocks());
   if (wall_block_force_.size() != blocks) wall_block_force_.assign(blocks, Vec3{});
   for (auto& acc : thread_totals_) acc.reset();

@@ -8,6 +8,7 @@
 #include <sstream>
 #include <utility>
 
+#include "dem/contact/rolling_limiter.hpp"
 #include "dem/errors.hpp"
 #include "dem/finish_pass.hpp"
 #include "dem/spatial_sort.hpp"
@@ -92,6 +93,13 @@ void World::prepare() {
                        std::to_string(particles_.radius[i]) +
                        " is out of range; allowed (0, inf) m");
   build_pair_params();
+  const ContactOptions& c = settings_.contact;
+  if (c.rolling_limiter != RollingLimiter::none && c.rolling != RollingModel::none &&
+      !is_constant_torque(c.rolling))
+    throw InputError(std::string("the moment limiter (contact.rolling_limiter) is for the "
+                                 "constant-torque rolling models cdt, edem_rvd and edem_standard, "
+                                 "not ") +
+                     rolling_model_name(c.rolling));
 
   // Time step: the smallest particle of each material sets its bounds.
   TimeStepInputs in;
@@ -326,11 +334,23 @@ void World::integrate_rows(const std::pair<int, int>* runs, int run_count, doubl
   }
 }
 
+void World::limit_rolling_rows(const std::pair<int, int>* runs, int run_count) {
+  Particles& p = particles_;
+  for (int run = 0; run < run_count; ++run)
+    for (int i = runs[run].first; i < runs[run].second; ++i) {
+      torque_sum_[i] = limit_rolling_torque(torque_sum_[i], rolling_sum_[i], rolling_cap_sum_[i],
+                                            p.omega[i], p.inv_inertia[i], dt_);
+      rolling_sum_[i] = Vec3{};
+      rolling_cap_sum_[i] = 0.0;
+    }
+}
+
 void World::finish_rows(const std::vector<std::pair<int, int>>& runs, int t, double kick_h,
                         bool drift_next) {
   DriftTally& d = thread_drift_[t];
   const auto* r = runs.data();
   const int count = static_cast<int>(runs.size());
+  if (limiting()) limit_rolling_rows(r, count);
   if (drift_next && kick_h > 0.0)
     integrate_rows<true, true, true>(r, count, kick_h, d);
   else if (drift_next)
@@ -383,7 +403,7 @@ std::size_t World::memory_bytes() const {
                   bytes(p.inv_inertia) + bytes(p.inv_roll_inertia) + bytes(p.material) +
                   bytes(p.frozen) + bytes(p.id);
   b += neighbours_.memory_bytes() + bytes(pair_params_) + bytes(force_sum_) + bytes(torque_sum_) +
-       bytes(wall_block_force_);
+       bytes(rolling_sum_) + bytes(rolling_cap_sum_) + bytes(wall_block_force_);
   for (int t = 0; t < partition_.threads(); ++t)
     b += bytes(partition_.ghosts(t)) + bytes(partition_.shared_runs(t)) +
          bytes(partition_.free_runs(t));

@@ -149,6 +149,13 @@ class World {
   // Contact forces and torques summed per particle, each row by its owner thread; zero
   // between force passes (the final sum clears them).
   std::vector<Vec3> force_sum_, torque_sum_;
+  // With the moment limiter: the rolling part of torque_sum_ and the sum of the contacts'
+  // rolling caps, summed in the same order and cleared by the limiter (empty without it).
+  std::vector<Vec3> rolling_sum_;
+  std::vector<double> rolling_cap_sum_;
+  bool limiting() const { return settings_.contact.rolling_limiter != RollingLimiter::none; }
+  // The moment limiter on the summed torques of the runs' rows (rolling_limiter.hpp).
+  void limit_rolling_rows(const std::pair<int, int>* runs, int run_count);
   // Force of each wall summed per block of RowPartition::kAlign rows, [wall][block], then
   // over the blocks in order: a total that does not depend on the split either.
   std::vector<Vec3> wall_block_force_;

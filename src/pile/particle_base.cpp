@@ -34,6 +34,7 @@ ContactOptions spreading_contact(const ContactOptions& with_friction) {
   ContactOptions frictionless = with_friction;
   frictionless.tangential_model = TangentialModel::none;
   frictionless.rolling = RollingModel::none;
+  frictionless.rolling_limiter = RollingLimiter::none;  // no rolling torque to limit
   return frictionless;
 }
 

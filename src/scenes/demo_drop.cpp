@@ -19,6 +19,7 @@ World make_demo_drop(const DemoDropOptions& o) {
   s.threads = o.threads;
   s.tuning = o.tuning;
   s.contact.rolling = parse_rolling_model(o.rolling);
+  s.contact.rolling_limiter = parse_rolling_limiter(o.rolling_limiter);
   const double inner_d = 0.10, height = 0.30, d = 0.010, r = 0.5 * d;
   s.domain_min = {-0.5, -0.5, -0.1};
   s.domain_max = {0.5, 0.5, 1.0};

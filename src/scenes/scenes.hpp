@@ -14,7 +14,8 @@ struct DemoDropOptions {
   double restitution = 0.42;  // pellet-pellet pair of the study
   double mu_s = 0.65, mu_r = 0.24;
   std::string rolling = "epsd";
-  double time_step = 1.5e-5;  // s (the study's step)
+  std::string rolling_limiter = "none";  // "stop": the moment limiter
+  double time_step = 1.5e-5;             // s (the study's step)
   int threads = 1;
   std::uint64_t seed = 1;
   EngineTuning tuning;  // changes no bit of the results

@@ -97,6 +97,27 @@ TEST(World, AnyThreadCountGivesTheSameBits) {
   }
 }
 
+TEST(World, AnyThreadCountGivesTheSameBitsWithTheMomentLimiter) {
+  // The limiter sums each particle's rolling torques and caps beside its torque, in the
+  // same order, and holds spins by them: the same bits for any split too.
+  auto limited = [](int threads) {
+    DemoDropOptions o;
+    o.count = 300;
+    o.threads = threads;
+    o.rolling = "edem_rvd";
+    o.rolling_limiter = "stop";
+    return make_demo_drop(o);
+  };
+  World one = limited(1);
+  one.run(3000);
+  ASSERT_GT(one.last_stats().contacts, 100);
+  for (int threads : {2, 3}) {
+    World w = limited(threads);
+    w.run(3000);
+    expect_same_state(one, w, std::to_string(threads) + " threads, edem_rvd with its limiter");
+  }
+}
+
 TEST(World, WhereTheRowsAreSplitChangesNoBit) {
   World one = demo_world(1);
   one.run(2000);

@@ -6,10 +6,9 @@
 #include <cmath>
 #include <string>
 
-#include "dem/contact/effective_properties.hpp"
 #include "study/study_data.hpp"
+#include "support/incline_rig.hpp"
 #include "support/record.hpp"
-#include "support/rigs.hpp"
 
 namespace repose {
 namespace {
@@ -17,32 +16,10 @@ namespace {
 using testing::expect_at_most_recorded;
 using testing::expect_near_recorded;
 
-constexpr double kG = 9.81, kR = 0.005, kDeg = M_PI / 180.0;
+using testing::incline;
+using testing::vx_at;
 
-// A pellet resting at its static overlap on a steel plane z = 0, with gravity tilted by
-// theta about y so that "downhill" is +x. Returns the world, not yet stepped.
-World incline(double theta, double mu_s, double mu_r, RollingModel rolling, Vec3 v0 = {},
-              Vec3 w0 = {}) {
-  const Material pellet = study::pellet(), steel = study::steel();
-  MaterialTable t = testing::table_with(
-      pellet, steel, study::find_pair("pellet", "pellet")->coefficients, {0.62, mu_s, mu_r});
-  WorldSettings s = testing::quiet_settings(1e-5, rolling);
-  s.gravity = {kG * std::sin(theta), 0.0, -kG * std::cos(theta)};
-  World w(std::move(t), s);
-  w.add_wall(make_plane_wall("plane", 1, {0, 0, 0}, {0, 0, 1}));
-  const double m = 4.0 / 3.0 * M_PI * kR * kR * kR * pellet.density;
-  const double F = m * kG * std::cos(theta);
-  const double delta =
-      std::pow(3 * F / (4 * effective_youngs(pellet, steel) * std::sqrt(kR)), 2.0 / 3);
-  w.particles().add({0, 0, kR - delta}, kR, pellet.density, 0, false, v0, w0);
-  return w;
-}
-
-// Velocity along x of the centre at time t (runs the world forward to t).
-double vx_at(World& w, double t) {
-  while (w.time() < t - 0.5 * w.dt()) w.step();
-  return w.particles().velocity[0].x;
-}
+constexpr double kG = testing::kInclineG, kR = testing::kInclineRadius, kDeg = M_PI / 180.0;
 
 TEST(Incline, RollsWithoutSlipAtFiveSeventhsGSinTheta) {
   const double mu_s = study::find_pair("pellet", "steel")->coefficients.mu_s;

@@ -55,15 +55,19 @@ template <class T>
 [[gnu::always_inline]] inline ContactHistoryT<T> load_history(const ContactBatchArrays& b, int m) {
   return {load3<T>(b.tx, b.ty, b.tz, m), load3<T>(b.mx, b.my, b.mz, m)};
 }
-// The new history and the force and torque on i.
+// The new history and the force and torque on i, with the limiter the rolling part and cap.
 template <class T>
 [[gnu::always_inline]] inline void store_common(ContactBatchArrays& b, int m,
                                                 const ContactHistoryT<T>& h,
-                                                const ContactResultT<T>& r) {
+                                                const ContactResultT<T>& r, bool limiter) {
   store3(b.tx, b.ty, b.tz, m, h.tangential);
   store3(b.mx, b.my, b.mz, m, h.rolling);
   store3(b.fx, b.fy, b.fz, m, r.force_i);
   store3(b.tix, b.tiy, b.tiz, m, r.torque_i);
+  if (limiter) {
+    store3(b.rix, b.riy, b.riz, m, r.rolling_i);
+    store(b.cap_i + m, r.rolling_cap_i);
+  }
 }
 
 // Lanes past the last contact of a partial group repeat the last contact, so that every
@@ -94,6 +98,7 @@ void pad_last_group(WallContactBatch& b, int count) {
 template <class T, class Rolling>
 [[gnu::always_inline]] inline void evaluate_groups(ContactBatch& b, int count,
                                                    const ContactOptions& o, double dt) {
+  const bool limiter = o.rolling_limiter != RollingLimiter::none;
   for (int m = 0; m < count; m += lane_count<T>) {
     T arm_i, arm_j;
     const ContactFrameT<T> c = pair_contact_frame(
@@ -103,8 +108,12 @@ template <class T, class Rolling>
     const PairParamsT<T> p = load_params<T>(b, m);
     ContactHistoryT<T> h = load_history<T>(b, m);
     const ContactResultT<T> r = ContactLaw<Rolling>::evaluate(c, arm_i, arm_j, p, o, dt, h);
-    store_common(b, m, h, r);
+    store_common(b, m, h, r, limiter);
     store3(b.tjx, b.tjy, b.tjz, m, r.torque_j);
+    if (limiter) {
+      store3(b.rjx, b.rjy, b.rjz, m, r.rolling_j);
+      store(b.cap_j + m, r.rolling_cap_j);
+    }
     store(b.overlap + m, c.overlap);
   }
 }
@@ -112,6 +121,7 @@ template <class T, class Rolling>
 template <class T, class Rolling>
 [[gnu::always_inline]] inline void evaluate_groups(WallContactBatch& b, int count,
                                                    const ContactOptions& o, double dt) {
+  const bool limiter = o.rolling_limiter != RollingLimiter::none;
   const Vec3T<T> vw{lane_splat<T>(b.wall_velocity.x), lane_splat<T>(b.wall_velocity.y),
                     lane_splat<T>(b.wall_velocity.z)};
   for (int m = 0; m < count; m += lane_count<T>) {
@@ -124,7 +134,7 @@ template <class T, class Rolling>
     ContactHistoryT<T> h = load_history<T>(b, m);
     const ContactResultT<T> r =
         ContactLaw<Rolling>::evaluate(c, arm, lane_splat<T>(0.0), p, o, dt, h);
-    store_common(b, m, h, r);
+    store_common(b, m, h, r, limiter);
   }
 }
 

@@ -11,7 +11,8 @@
 namespace repose {
 
 // The lanes both kinds of batch have: the pair's parameters, the history (read on entry,
-// updated in place) and the force and torque on particle i.
+// updated in place), the force and torque on particle i, and for the moment limiter the
+// rolling part of that torque and its cap (stored only when the limiter is on).
 struct ContactBatchArrays {
   static constexpr int kSize = 64;
   alignas(64) double E_eff[kSize], G_eff[kSize], beta[kSize], mu_s[kSize], mu_r[kSize],
@@ -20,6 +21,8 @@ struct ContactBatchArrays {
   alignas(64) double mx[kSize], my[kSize], mz[kSize];     // M_k
   alignas(64) double fx[kSize], fy[kSize], fz[kSize];     // force on i
   alignas(64) double tix[kSize], tiy[kSize], tiz[kSize];  // torque on i
+  alignas(64) double rix[kSize], riy[kSize], riz[kSize];  // its rolling part
+  alignas(64) double cap_i[kSize];                        // the rolling cap on i
 
   void set_params(int m, const PairParams& p) {
     E_eff[m] = p.E_eff;
@@ -36,6 +39,7 @@ struct ContactBatchArrays {
   ContactHistory history(int m) const { return {{tx[m], ty[m], tz[m]}, {mx[m], my[m], mz[m]}}; }
   Vec3 force_i(int m) const { return {fx[m], fy[m], fz[m]}; }
   Vec3 torque_i(int m) const { return {tix[m], tiy[m], tiz[m]}; }
+  Vec3 rolling_i(int m) const { return {rix[m], riy[m], riz[m]}; }
 
  protected:
   // Lane m of three component arrays.
@@ -54,8 +58,11 @@ struct ContactBatch : ContactBatchArrays {
   alignas(64) double wjx[kSize], wjy[kSize], wjz[kSize];
   alignas(64) double Ri[kSize], Rj[kSize];
   alignas(64) double inv_mass_sum[kSize], inv_roll_sum[kSize];  // 1/m_i + 1/m_j, 1/I_ri + 1/I_rj
-  // Outputs besides force and torque on i: torque on j (j gets -force_i), overlap.
+  // Outputs besides force and torque on i: torque on j (j gets -force_i), its rolling part
+  // and cap (with the limiter), overlap.
   alignas(64) double tjx[kSize], tjy[kSize], tjz[kSize];
+  alignas(64) double rjx[kSize], rjy[kSize], rjz[kSize];
+  alignas(64) double cap_j[kSize];
   alignas(64) double overlap[kSize];
 
   // The inputs of lane m: d = x_j - x_i, dv = v_i - v_j, the spins, radii, and the sums of
@@ -72,6 +79,7 @@ struct ContactBatch : ContactBatchArrays {
     inv_roll_sum[m] = inv_roll_i_plus_j;
   }
   Vec3 torque_j(int m) const { return {tjx[m], tjy[m], tjz[m]}; }
+  Vec3 rolling_j(int m) const { return {rjx[m], rjy[m], rjz[m]}; }
 };
 
 // Particle-wall contacts: the wall's geometry has given each contact its normal and overlap;

@@ -23,6 +23,8 @@ constexpr NameTable<RollingModel> kRolling = {{"epsd", RollingModel::epsd},
                                               {"edem_rvd", RollingModel::edem_rvd},
                                               {"edem_standard", RollingModel::edem_standard},
                                               {"none", RollingModel::none}};
+constexpr NameTable<RollingLimiter> kLimiter = {{"none", RollingLimiter::none},
+                                                {"stop", RollingLimiter::stop}};
 
 template <class Model>
 std::vector<std::string> names_of(NameTable<Model> table) {
@@ -55,6 +57,9 @@ std::vector<std::string> tangential_model_names() {
 std::vector<std::string> rolling_model_names() {
   return names_of(kRolling);
 }
+std::vector<std::string> rolling_limiter_names() {
+  return names_of(kLimiter);
+}
 
 NormalModel parse_normal_model(const std::string& name) {
   return parse(kNormal, name, "contact.normal", "a normal model");
@@ -67,6 +72,9 @@ TangentialModel parse_tangential_model(const std::string& name) {
 }
 RollingModel parse_rolling_model(const std::string& name) {
   return parse(kRolling, name, "contact.rolling", "a rolling model");
+}
+RollingLimiter parse_rolling_limiter(const std::string& name) {
+  return parse(kLimiter, name, "contact.rolling_limiter", "a rolling limiter");
 }
 
 const char* rolling_model_name(RollingModel m) {

@@ -24,17 +24,28 @@ enum class NormalModel { hertz };
 enum class DampingModel { viscous, none };
 enum class TangentialModel { mindlin, none };
 enum class RollingModel { none, cdt, epsd, epsd2, edem_rvd, edem_standard };
+// The moment limiter of the constant-torque models (contact.rolling_limiter,
+// rolling_limiter.hpp): none, or stop (the rolling torques may stop a spin, never reverse it).
+enum class RollingLimiter { none, stop };
+
+// The models whose torque has a constant size while the spin turns (cdt, edem_rvd,
+// edem_standard): the ones the moment limiter is for.
+constexpr bool is_constant_torque(RollingModel m) {
+  return m == RollingModel::cdt || m == RollingModel::edem_rvd || m == RollingModel::edem_standard;
+}
 
 // The names of each family, in the order messages list them.
 std::vector<std::string> normal_model_names();
 std::vector<std::string> damping_model_names();
 std::vector<std::string> tangential_model_names();
 std::vector<std::string> rolling_model_names();
+std::vector<std::string> rolling_limiter_names();
 // Each parser throws InputError naming the key and the allowed names.
 NormalModel parse_normal_model(const std::string& name);
 DampingModel parse_damping_model(const std::string& name);
 TangentialModel parse_tangential_model(const std::string& name);
 RollingModel parse_rolling_model(const std::string& name);
+RollingLimiter parse_rolling_limiter(const std::string& name);
 const char* rolling_model_name(RollingModel m);
 
 struct ContactOptions {
@@ -42,6 +53,7 @@ struct ContactOptions {
   DampingModel damping = DampingModel::viscous;
   TangentialModel tangential_model = TangentialModel::mindlin;
   RollingModel rolling = RollingModel::epsd;
+  RollingLimiter rolling_limiter = RollingLimiter::none;
   bool limit_normal_force = false;  // clip Fn at 0 (LIGGGHTS limitForce); off as in physics.md
   TangentialOptions tangential;
   RollingOptions rolling_options;
@@ -53,6 +65,10 @@ struct ContactResultT {
   Vec3T<T> torque_i;  // tangential + rolling torque on i
   Vec3T<T> torque_j;  // on j (ignored for walls)
   T fn{};             // total normal force (E9)
+  // The rolling parts of torque_i and torque_j and their caps, which the moment limiter
+  // sums per particle.
+  Vec3T<T> rolling_i, rolling_j;
+  T rolling_cap_i{}, rolling_cap_j{};
 };
 using ContactResult = ContactResultT<double>;
 
@@ -81,6 +97,10 @@ struct ContactLaw {
     r.torque_i = nxf * arm_i + tr.i;
     r.torque_j = nxf * arm_j + tr.j;  // + (-t) is the same IEEE operation as - t
     r.fn = fn.total;
+    r.rolling_i = tr.i;
+    r.rolling_j = tr.j;
+    r.rolling_cap_i = tr.cap_i;
+    r.rolling_cap_j = tr.cap_j;
     return r;
   }
 };

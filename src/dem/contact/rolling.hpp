@@ -8,8 +8,9 @@
 //   RollingEdemStandard - EDEM's "standard rolling friction" (E16): each body braked
 //                         against its own spin, with its own arm to the contact point
 // All cap the torque at mu_r R* Fn, except edem_standard (mu_r R_i Fn). Each returns the
-// rolling torques on i and on j; the models that conserve angular momentum give j the
-// negative of i's. Walls take no reaction torque.
+// rolling torques on i and on j, and each body's cap, which the moment limiter sums as the
+// torque the contacts can hold the body with (rolling_limiter.hpp); the models that conserve
+// angular momentum give j the negative of i's torque. Walls take no reaction torque.
 #pragma once
 
 #include <cmath>
@@ -25,10 +26,12 @@ struct RollingOptions {
   bool epsd_project_history = true;  // keep M_k in the tangent plane (LAMMPS does; LIGGGHTS not)
 };
 
-// The rolling torques on the two bodies of a contact.
+// The rolling torques on the two bodies of a contact, and the largest torque the contact's
+// rolling resistance can exert on each (its cap; 0 without rolling resistance).
 template <class T>
 struct RollingTorqueT {
   Vec3T<T> i, j;
+  T cap_i{}, cap_j{};
 };
 using RollingTorque = RollingTorqueT<double>;
 
@@ -44,15 +47,20 @@ inline Vec3T<T> relative_spin(const ContactFrameT<T>& c) {
   return c.omega_i - c.omega_j;
 }
 
-// A constant torque of size mu_r Fn arm against `spin`: -mu_r Fn arm spin / |spin|, and none
-// below kRollingEpsilon (rad/s), which guards the unit vector. The constant-torque models
-// differ only in the spin they brake and the arm.
+// The cap of a constant torque, mu_r Fn arm.
+template <class T>
+inline T braking_cap(const PairParamsT<T>& p, const NormalForceT<T>& fn, const RollingOptions& o,
+                     T arm) {
+  return p.mu_r * rolling_fn(fn, o) * arm;
+}
+// A constant torque of size cap against `spin`: -cap spin / |spin|, and none below
+// kRollingEpsilon (rad/s), which guards the unit vector. The constant-torque models differ
+// only in the spin they brake and the arm.
 inline constexpr double kRollingEpsilon = 1e-12;
 template <class T>
-inline Vec3T<T> braking_torque(const Vec3T<T>& spin, const PairParamsT<T>& p,
-                               const NormalForceT<T>& fn, const RollingOptions& o, T arm) {
+inline Vec3T<T> braking_torque(const Vec3T<T>& spin, T cap) {
   const T w = norm(spin);
-  const Vec3T<T> torque = spin * (-p.mu_r * rolling_fn(fn, o) * arm / w);
+  const Vec3T<T> torque = spin * (-cap / w);
   return lane_select(w < kRollingEpsilon, Vec3T<T>{}, torque);
 }
 
@@ -75,8 +83,9 @@ struct RollingCdt {
                                  const NormalForceT<T>& fn, const RollingOptions& o, double,
                                  ContactHistoryT<T>&) {
     const Vec3T<T> w = tangential_part(relative_spin(c), c.n);  // (E20) torsion removed
-    const Vec3T<T> ti = braking_torque(w, p, fn, o, c.R_eff);
-    return {ti, -ti};
+    const T cap = braking_cap(p, fn, o, c.R_eff);
+    const Vec3T<T> ti = braking_torque(w, cap);
+    return {ti, -ti, cap, cap};
   }
 };
 
@@ -105,11 +114,11 @@ struct RollingSpringDashpot {
     const auto at_limit = M2 > Mmax * Mmax;
     if (lane_any(at_limit)) M = lane_select(at_limit, M * (Mmax / lane_sqrt(M2)), M);
     if constexpr (kEpsd2) {
-      return {-M, M};
+      return {-M, M, Mmax, Mmax};
     } else {
       const T Cr = 2.0 * o.epsd_viscosity * lane_sqrt(c.I_roll * kr);  // (E21d)
       const Vec3T<T> ti = lane_select(at_limit, -M, -(M + w * Cr));    // (E21e)
-      return {ti, -ti};
+      return {ti, -ti, Mmax, Mmax};
     }
   }
 };
@@ -127,8 +136,9 @@ struct RollingEdemRvd {
                                  const NormalForceT<T>& fn, const RollingOptions& o, double,
                                  ContactHistoryT<T>&) {
     const Vec3T<T> w = tangential_part(c.omega_i + c.omega_j, c.n);  // (E18)
-    const Vec3T<T> t = braking_torque(w, p, fn, o, c.R_eff);         // (E19)
-    return {t, t};
+    const T cap = braking_cap(p, fn, o, c.R_eff);
+    const Vec3T<T> t = braking_torque(w, cap);  // (E19)
+    return {t, t, cap, cap};
   }
 };
 
@@ -140,8 +150,8 @@ struct RollingEdemStandard {
   static RollingTorqueT<T> apply(const ContactFrameT<T>& c, const PairParamsT<T>& p,
                                  const NormalForceT<T>& fn, const RollingOptions& o, double,
                                  ContactHistoryT<T>&) {
-    return {braking_torque(c.omega_i, p, fn, o, c.arm_i),
-            braking_torque(c.omega_j, p, fn, o, c.arm_j)};
+    const T cap_i = braking_cap(p, fn, o, c.arm_i), cap_j = braking_cap(p, fn, o, c.arm_j);
+    return {braking_torque(c.omega_i, cap_i), braking_torque(c.omega_j, cap_j), cap_i, cap_j};
   }
 };
 
