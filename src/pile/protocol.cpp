@@ -418,6 +418,7 @@ ContactOptions contact_options(const ContactSpec& c) {
   o.damping = parse_damping_model(c.damping);
   o.tangential_model = parse_tangential_model(c.tangential);
   o.rolling = parse_rolling_model(c.rolling);
+  o.rolling_limiter = parse_rolling_limiter(c.rolling_limiter);
   o.limit_normal_force = c.limit_normal_force;
   o.rolling_options.epsd_viscosity = c.rolling_viscosity;
   return o;

@@ -156,6 +156,17 @@ void validate_vtk_interval(const Scenario& s) {
   throw InputError(msg.str());
 }
 
+// The limiter stops a spin that a constant torque would overshoot; a spring model (epsd,
+// epsd2) reverses the spin on purpose, and without rolling resistance there is none to limit.
+void validate_rolling_limiter(const ContactSpec& c) {
+  if (c.rolling_limiter == "none" || is_constant_torque(parse_rolling_model(c.rolling))) return;
+  throw InputError("key 'contact.rolling_limiter' = \"" + c.rolling_limiter +
+                   "\" needs a constant-torque rolling model, but contact.rolling = \"" +
+                   c.rolling +
+                   "\"; allowed with it: none (or contact.rolling = cdt, edem_rvd or "
+                   "edem_standard)");
+}
+
 }  // namespace
 
 double pile_footprint_radius(double sample_volume) {
@@ -258,6 +269,7 @@ void validate_scenario(const Scenario& s) {
   }
   validate_time_step(s);
   validate_vtk_interval(s);
+  validate_rolling_limiter(s.contact);
 
   if (!s.protocol.rest_detection && s.protocol.lift_distance == 0)
     throw InputError(

@@ -24,6 +24,7 @@ struct ContactSpec {
   std::string damping = "viscous";
   std::string tangential = "mindlin";
   std::string rolling = "epsd";
+  std::string rolling_limiter = "none";  // "stop": the moment limiter (physics.md 3.6)
   bool limit_normal_force = false;
   double rolling_viscosity = 0.3;  // eta_r of epsd (physics.md E21d)
 };

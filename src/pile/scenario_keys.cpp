@@ -186,6 +186,12 @@ std::vector<ScenarioKey> make_keys() {
              "dashpot); cdt: constant torque against the relative spin; edem_rvd: EDEM's RVD, "
              "constant torque against the summed spins; edem_standard: EDEM's standard, each "
              "body braked against its own spin; none"),
+      choice("contact.rolling_limiter", rolling_limiter_names(),
+             &in<&S::contact, &C::rolling_limiter>,
+             "stop: the moment limiter of the constant-torque models (cdt, edem_rvd, "
+             "edem_standard): per particle the rolling torques may stop the spin within a step, "
+             "never reverse it, so a pile comes to rest instead of chattering; none: the model "
+             "as it is"),
       flag("contact.limit_normal_force", &in<&S::contact, &C::limit_normal_force>,
            "clip the total normal force at 0 (no viscous attraction)"),
       number("contact.rolling_viscosity", "", non_negative_range(10),

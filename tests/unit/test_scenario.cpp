@@ -29,8 +29,9 @@ TEST(Scenario, OverridesTakeDottedKeysAndPairsInEitherOrder) {
   const Scenario s =
       load_scenario("P-Steel", {"pairs.steel-pellet.mu_s=0.45", "pairs.pellet-steel.mu_r=0.20",
                                 "protocol.lift_speed=0.3", "sample.count=1234", "time_step=1e-5",
-                                "seed=7", "contact.rolling=epsd2", "protocol.rest_detection=false",
-                                "protocol.lift_distance=0.35", "container.inner_diameter=0.12"});
+                                "seed=7", "contact.rolling=epsd2", "contact.rolling_limiter=none",
+                                "protocol.rest_detection=false", "protocol.lift_distance=0.35",
+                                "container.inner_diameter=0.12"});
   EXPECT_DOUBLE_EQ(s.find_pair("pellet", "steel")->coefficients.mu_s, 0.45);
   EXPECT_DOUBLE_EQ(s.find_pair("pellet", "steel")->coefficients.mu_r, 0.20);
   EXPECT_EQ(s.pairs.size(), load_scenario("P-Steel").pairs.size());  // no duplicate pair
