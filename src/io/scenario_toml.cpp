@@ -1,7 +1,8 @@
-// TOML -> Scenario with strict keys, typed values and overrides.
+// TOML -> Scenario with strict keys, typed values and overrides; the JSON form both ways.
 #include "io/scenario_toml.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -256,6 +257,59 @@ void refuse_empty(const std::string& text, const std::string& what) {
                      "must set at least one key, e.g. name = \"custom\"");
 }
 
+// The table's scenario with the overrides applied, validated; an error is blamed on the origin
+// of the key it quotes (the source, or the --set that gave it).
+Scenario scenario_of_table(toml::table& root, const std::string& source,
+                           const std::vector<std::string>& overrides) {
+  KeyOrigins origins(source);
+  origins.record_file(root);
+  for (const auto& o : overrides) apply_override(root, o, origins);
+  try {
+    Scenario s = from_table(root);
+    validate_scenario(s);
+    return s;
+  } catch (const InputError& e) {
+    throw InputError(origins.attribute(e.what()));
+  }
+}
+
+// The JSON form (scenario_to_json) as the TOML table it mirrors, so that the one reader of
+// scenarios reads it: objects are tables and each value keeps its type (a seed as an integer,
+// a float as a float, "auto" as the string), hence the same numbers to the last bit.
+toml::table table_of_json(const nlohmann::json& j, const std::string& prefix,
+                          const std::string& source) {
+  toml::table t;
+  for (const auto& [key, v] : j.items()) {
+    const std::string dotted = prefix.empty() ? key : prefix + "." + key;
+    switch (v.type()) {
+      case nlohmann::json::value_t::object:
+        t.insert(key, table_of_json(v, dotted, source));
+        break;
+      case nlohmann::json::value_t::string:
+        t.insert(key, v.get<std::string>());
+        break;
+      case nlohmann::json::value_t::boolean:
+        t.insert(key, v.get<bool>());
+        break;
+      case nlohmann::json::value_t::number_integer:
+        t.insert(key, v.get<std::int64_t>());
+        break;
+      case nlohmann::json::value_t::number_unsigned:
+        if (v.get<std::uint64_t>() > static_cast<std::uint64_t>(INT64_MAX))
+          throw InputError(source + ": key '" + dotted + "' is above the 64-bit integer range");
+        t.insert(key, static_cast<std::int64_t>(v.get<std::uint64_t>()));
+        break;
+      case nlohmann::json::value_t::number_float:
+        t.insert(key, v.get<double>());
+        break;
+      default:  // null (a NaN written out), an array, a binary value: no key holds one
+        throw InputError(source + ": key '" + dotted + "' holds " + v.dump() +
+                         ", which no scenario key takes");
+    }
+  }
+  return t;
+}
+
 }  // namespace
 
 Scenario parse_scenario(const std::string& text, const std::string& source,
@@ -269,16 +323,7 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
       << ": TOML syntax error: " << e.description();
     throw InputError(m.str());
   }
-  KeyOrigins origins(source);
-  origins.record_file(root);
-  for (const auto& o : overrides) apply_override(root, o, origins);
-  try {
-    Scenario s = from_table(root);
-    validate_scenario(s);
-    return s;
-  } catch (const InputError& e) {
-    throw InputError(origins.attribute(e.what()));
-  }
+  return scenario_of_table(root, source, overrides);
 }
 
 ScenarioSource read_scenario_source(const std::string& what) {
@@ -302,6 +347,13 @@ ScenarioSource read_scenario_source(const std::string& what) {
 Scenario load_scenario(const std::string& what, const std::vector<std::string>& overrides) {
   const ScenarioSource src = read_scenario_source(what);
   return parse_scenario(src.text, src.source, overrides);
+}
+
+Scenario scenario_from_json(const nlohmann::json& j, const std::string& source) {
+  if (!j.is_object())
+    throw InputError(source + ": not a scenario (a JSON object of its keys, as result.json holds)");
+  toml::table root = table_of_json(j, "", source);
+  return scenario_of_table(root, source, {});
 }
 
 nlohmann::json scenario_to_json(const Scenario& s) {

@@ -1,7 +1,8 @@
 // Reading scenarios: a TOML file or a built-in preset, plus command-line overrides with
 // dotted keys (--set pairs.pellet-steel.mu_s=0.45), into a validated Scenario. Unknown
 // keys, wrong types and out-of-range values are refused naming the source, the key and
-// the allowed range. Also writes a Scenario back out as JSON (for result.json).
+// the allowed range. Also writes a Scenario out as JSON (for result.json, sweep.json) and
+// reads that JSON back.
 #pragma once
 
 #include <string>
@@ -29,6 +30,15 @@ Scenario load_scenario(const std::string& what, const std::vector<std::string>& 
 Scenario parse_scenario(const std::string& text, const std::string& source,
                         const std::vector<std::string>& overrides = {});
 
+// The scenario as JSON: every key it uses (a cylinder's without a funnel's), tables as
+// objects, numbers to the last bit, 0 of an "auto" key as "auto". What result.json and
+// sweep.json hold.
 nlohmann::json scenario_to_json(const Scenario& s);
+
+// The scenario that scenario_to_json wrote, read by the same rules as a TOML file (the JSON's
+// objects as its tables; unknown keys, wrong types and bad values refused naming `source`):
+// scenario_to_json(scenario_from_json(scenario_to_json(s))) == scenario_to_json(s). A key the
+// JSON leaves out takes its default. Throws InputError.
+Scenario scenario_from_json(const nlohmann::json& j, const std::string& source);
 
 }  // namespace repose

@@ -1,5 +1,6 @@
 // Scenario reading: defaults, presets, overrides with dotted keys (pairs in either order),
-// and refusal of unknown keys, wrong types and out-of-range values with source and key.
+// refusal of unknown keys, wrong types and out-of-range values with source and key, and the
+// JSON form read back to the same scenario.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -267,6 +268,55 @@ TEST(Scenario, TimeStepAndStiffnessAreCheckedWithTheirSource) {
   EXPECT_EQ(load_scenario("P-Steel", {"time_step=auto", "materials.pellet.youngs_modulus=2.5e11"})
                 .time_step,
             0.0);
+}
+
+// The JSON form read back is the same scenario to the last bit: every preset, and the keys
+// the presets leave at their defaults (a funnel, a normal size spread, a glued base, an
+// "auto" step, a material and a pair of one's own, a seed above 32 bits, a sum that is not
+// the decimal it looks like).
+TEST(Scenario, JsonFormReadsBackToTheSameScenario) {
+  std::vector<Scenario> all;
+  for (const Preset& p : presets()) all.push_back(load_scenario(p.name));
+  all.push_back(parse_scenario(
+      "name = \"odd\"\nseed = 9007199254740993\ntime_step = \"auto\"\n"
+      "[materials.glass]\ndensity = 2500.0\nyoungs_modulus = 6.3e10\npoisson_ratio = 0.23\n"
+      "[pairs.glass-steel]\nrestitution = 0.7\nmu_s = 0.3\nmu_r = 0.01\n"
+      "[contact]\nrolling = \"edem_rvd\"\n"
+      "[sample]\nmaterial = \"glass\"\ncount = 300\ndistribution = \"normal\"\n"
+      "[container]\nkind = \"funnel\"\ntop_diameter = 0.25\noutlet_diameter = 0.06\n"
+      "cone_height = 0.15\nneck_height = 0.02\noutlet_gap = 0.001\n"
+      "[base]\nkind = \"particles\"\nmaterial = \"glass\"\n",
+      "odd.toml"));
+  Scenario sum = load_scenario("P-Steel");
+  sum.protocol.lift_speed = 0.1 + 0.2;  // 0.30000000000000004
+  all.push_back(sum);
+  for (const Scenario& s : all) {
+    const nlohmann::json j = scenario_to_json(s);
+    // Through text, as sweep.json keeps it.
+    const Scenario back = scenario_from_json(nlohmann::json::parse(j.dump(2)), "sweep.json");
+    EXPECT_EQ(scenario_to_json(back), j) << s.name;
+    EXPECT_EQ(back.seed, s.seed);
+    EXPECT_EQ(back.protocol.lift_speed, s.protocol.lift_speed);  // bit for bit
+    EXPECT_EQ(back.contact.rolling, s.contact.rolling);
+    EXPECT_EQ(back.materials.size(), s.materials.size());
+  }
+  EXPECT_EQ(all[all.size() - 2].seed, 9007199254740993u);  // not a double's 2^53 + 1
+}
+
+TEST(Scenario, JsonFormIsCheckedAsAFileIs) {
+  nlohmann::json j = scenario_to_json(load_scenario("P-Steel"));
+  j["contact"]["spin"] = 1;
+  repose::testing::expect_input_error([&] { scenario_from_json(j, "old/sweep.json"); },
+                                      {"old/sweep.json", "unknown key 'contact.spin'"});
+  j = scenario_to_json(load_scenario("P-Steel"));
+  j["pairs"]["pellet-steel"]["mu_s"] = -0.1;
+  repose::testing::expect_input_error([&] { scenario_from_json(j, "old/sweep.json"); },
+                                      {"old/sweep.json", "pairs.pellet-steel.mu_s"});
+  j["pairs"]["pellet-steel"]["mu_s"] = nullptr;  // what a NaN is written as
+  repose::testing::expect_input_error([&] { scenario_from_json(j, "old/sweep.json"); },
+                                      {"old/sweep.json", "pairs.pellet-steel.mu_s", "null"});
+  repose::testing::expect_input_error(
+      [&] { scenario_from_json(nlohmann::json::array(), "x.json"); }, {"x.json", "not a scenario"});
 }
 
 }  // namespace
