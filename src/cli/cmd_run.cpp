@@ -6,7 +6,6 @@
 // `repose run --resume DIR` continues it there.
 #include <unistd.h>
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -21,6 +20,7 @@
 #include "dem/errors.hpp"
 #include "dem/value_range.hpp"
 #include "io/checkpoint_file.hpp"
+#include "io/json_file.hpp"
 #include "io/run_folder.hpp"
 #include "io/scenario_toml.hpp"
 #include "io/vtk_writer.hpp"
@@ -158,17 +158,6 @@ void run(const RunArgs& a) {
   execute(a, s, folder, std::move(checkpoints), nullptr);
 }
 
-// The first key at which two scenarios (as scenario_to_json gives them) differ, dotted.
-std::string first_difference(const nlohmann::json& a, const nlohmann::json& b) {
-  for (const auto& op : nlohmann::json::diff(a, b)) {
-    std::string key = op["path"].get<std::string>();  // a JSON pointer: /sample/count
-    if (!key.empty() && key[0] == '/') key.erase(0, 1);
-    std::replace(key.begin(), key.end(), '/', '.');
-    return key;
-  }
-  return "";
-}
-
 void resume(const RunArgs& a) {
   namespace fs = std::filesystem;
   const std::string& out = *a.resume;
@@ -201,7 +190,8 @@ void resume(const RunArgs& a) {
     if (given != saved)
       throw InputError("the checkpoint '" + path + "' is of another scenario: the one given (" +
                        a.scenario + " with its --set options) differs from the checkpoint's (" +
-                       file.scenario_source + ") at key '" + first_difference(saved, given) +
+                       file.scenario_source + ") at key '" +
+                       first_json_difference(saved, given).key +
                        "'; give --resume DIR alone to continue the checkpoint's");
   } else if (!a.overrides.empty()) {
     throw InputError(

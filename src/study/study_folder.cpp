@@ -8,6 +8,27 @@
 namespace repose {
 namespace fs = std::filesystem;
 
+namespace {
+
+// The first field of the definition that the folder's differs in, and within a table (the
+// resolved scenario) the first key, with both values: a preset changed under the same name
+// then reads as the key that changed, not as a whole scenario that differs.
+std::string first_difference(const nlohmann::json& held, const nlohmann::json& definition) {
+  if (!held.is_object()) return "its whole content (not a JSON object)";
+  for (const auto& [field, value] : definition.items()) {
+    if (!held.contains(field)) return "'" + field + "', which the folder's lacks";
+    const JsonDifference d = first_json_difference(held.at(field), value);
+    if (!d.differ) continue;
+    return "'" + field + "'" + (d.key.empty() ? "" : " at key '" + d.key + "'") + ": " + d.first +
+           " there, " + d.second + " now";
+  }
+  for (const auto& [field, value] : held.items())
+    if (!definition.contains(field)) return "'" + field + "', which this one lacks";
+  return "nothing";  // unreachable: the two differ
+}
+
+}  // namespace
+
 StudyFolderClaim claim_study_folder(const std::string& dir, const std::string& definition_file,
                                     const nlohmann::json& definition, const std::string& what,
                                     const std::string& flag) {
@@ -15,17 +36,10 @@ StudyFolderClaim claim_study_folder(const std::string& dir, const std::string& d
   claim.definition = fs::path(dir) / definition_file;
   if (fs::exists(claim.definition)) {
     const nlohmann::json held = read_json(claim.definition.string());
-    if (held != definition) {
-      std::string differs;  // the first field that differs, to say what changed
-      for (const auto& [field, value] : definition.items())
-        if (!held.is_object() || !held.contains(field) || held[field] != value) {
-          differs = field;
-          break;
-        }
+    if (held != definition)
       throw InputError(flag + " " + dir + ": holds a different " + what + " (" + definition_file +
-                       " differs in '" + differs +
-                       "'); give another folder, or the same command as before to resume");
-    }
+                       " differs in " + first_difference(held, definition) +
+                       "); give another folder, or the same command as before to resume");
     return claim;
   }
   // Another shard may have made the folder and be writing its definition right now (the

@@ -21,8 +21,10 @@ struct StudyFolderClaim {
 // DIR/`definition_file` (e.g. "sweep.json"): written when absent, into a new or empty folder
 // (or one holding only the study's `cases`, as another shard leaves it); when present it
 // must hold `definition`. Throws InputError naming `flag` and DIR for a folder that holds a
-// different definition (naming the first field of `definition` that differs and calling the
-// folder's study "a different `what`") or that is not empty and holds no definition.
+// different definition (naming the first field of `definition` that differs, within a table
+// such as the resolved scenario its first key, e.g. 'resolved_scenario' at key
+// 'contact.rolling', with the folder's value and this one's, and calling the folder's study
+// "a different `what`") or that is not empty and holds no definition.
 StudyFolderClaim claim_study_folder(const std::string& dir, const std::string& definition_file,
                                     const nlohmann::json& definition, const std::string& what,
                                     const std::string& flag = "--out");

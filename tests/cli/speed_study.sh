@@ -124,7 +124,7 @@ set +e
 "$repose" speed-study P-Steel --speeds 0.3,0.5 "${study[@]}" > "$dir/log3" 2> "$dir/err"
 rc=$?
 set -e
-[ "$rc" -eq 2 ] && grep -q "holds a different speed study (sweep.json differs in 'speeds')" "$dir/err" ||
+[ "$rc" -eq 2 ] && grep -qF "holds a different speed study (sweep.json differs in 'speeds': [0.3,0.6] there, [0.3,0.5] now)" "$dir/err" ||
   { echo "another study into the folder: exit $rc"; cat "$dir/err"; exit 1; }
 [ ! -e "$dir/study/cases/c0002" ] && cmp -s "$dir/study/speed-mean.csv" "$dir/mean-before.csv" ||
   { echo "the refused study changed the folder"; exit 1; }

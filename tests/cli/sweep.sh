@@ -70,8 +70,9 @@ set +e
 "$repose" sweep "$dir/mine.toml" "${mine[@]}" 2> "$dir/err"
 rc=$?
 set -e
-[ "$rc" -eq 2 ] && grep -q "holds a different sweep" "$dir/err" ||
-  { echo "changed scenario file resumed: exit $rc"; exit 1; }
+[ "$rc" -eq 2 ] && grep -q "holds a different sweep" "$dir/err" &&
+  grep -qF "at key 'pairs.pellet-steel.restitution': 0.62 there, 0.6 now" "$dir/err" ||
+  { echo "changed scenario file resumed: exit $rc"; cat "$dir/err"; exit 1; }
 
 # Shards: each runs its share and leaves the tables to --collect, which says what is missing.
 expect_refused shard "--shard 3/2: allowed 1 <= K <= N" --mu-s 0.3:0.5:0.2 --shard 3/2

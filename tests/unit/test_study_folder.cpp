@@ -1,6 +1,6 @@
 // A resumable study's folder: the definition file is written once, the same definition
-// resumes, a different one is refused naming the field, and a release removes only what the
-// claim made.
+// resumes, a different one is refused naming the field (within a table, the key) and both
+// values, and a release removes only what the claim made.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -57,6 +57,39 @@ TEST_F(StudyFolder, ADifferentDefinitionIsRefusedNamingTheField) {
   expect_input_error([&] { claim_study_folder(dir, "sweep.json", other, "sweep", "--dir"); },
                      {"--dir " + dir, "differs in 'first_seed'"});
   EXPECT_EQ(read_json(dir + "/sweep.json"), definition_);  // left as it was
+}
+
+TEST_F(StudyFolder, ADifferenceWithinATableNamesTheKeyAndBothValues) {
+  const nlohmann::json scenario = {{"contact", {{"rolling", "epsd"}}},
+                                   {"pairs", {{"pellet-steel", {{"mu_s", 0.36}}}}}};
+  const nlohmann::json held = {{"replicates", 3}, {"resolved_scenario", scenario}};
+  const std::string dir = (root_ / "s").string();
+  claim_study_folder(dir, "sweep.json", held, "sweep");
+  nlohmann::json now = held;
+  now["resolved_scenario"]["contact"]["rolling"] = "edem_rvd";
+  now["resolved_scenario"]["pairs"]["pellet-steel"]["mu_s"] = 0.4;  // a later key: not named
+  expect_input_error([&] { claim_study_folder(dir, "sweep.json", now, "sweep"); },
+                     {"differs in 'resolved_scenario' at key 'contact.rolling': \"epsd\" there, "
+                      "\"edem_rvd\" now)"});
+  now = held;
+  now["replicates"] = 4;
+  expect_input_error([&] { claim_study_folder(dir, "sweep.json", now, "sweep"); },
+                     {"differs in 'replicates': 3 there, 4 now)"});
+  now = held;
+  now["resolved_scenario"].erase("pairs");
+  expect_input_error([&] { claim_study_folder(dir, "sweep.json", now, "sweep"); },
+                     {"at key 'pairs': {\"pellet-steel\":{\"mu_s\":0.36}} there, absent now"});
+
+  // Within lists: an element that is a table is entered, a list of numbers is quoted whole.
+  const JsonDifference d = first_json_difference(nlohmann::json::array({scenario}),
+                                                 nlohmann::json::array({now["resolved_scenario"]}));
+  EXPECT_TRUE(d.differ);
+  EXPECT_EQ(d.key, "[0].pairs");
+  const JsonDifference speeds = first_json_difference({0.3, 0.6}, {0.3, 0.5});
+  EXPECT_EQ(speeds.key, "");
+  EXPECT_EQ(speeds.first, "[0.3,0.6]");
+  EXPECT_EQ(speeds.second, "[0.3,0.5]");
+  EXPECT_FALSE(first_json_difference(scenario, scenario).differ);
 }
 
 TEST_F(StudyFolder, AFolderOfOtherFilesIsRefused) {
