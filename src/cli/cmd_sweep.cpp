@@ -119,11 +119,9 @@ void run_sweep_command(const SweepArgs& a) {
   const std::vector<SweepCase> cases = sweep_cases(base, axes);
   replicate_scenarios(base, a.replicates);  // refuses a bad count
   const std::string dir = a.out.empty() ? default_output_folder("sweep-" + base.name) : a.out;
-  // The resolved scenario too: a preset or file changed under the same name is another sweep.
-  nlohmann::json definition =
-      sweep_definition_json(a.scenario, a.overrides, axes, a.replicates, base.seed);
-  definition["resolved_scenario"] = scenario_to_json(base);
-  claim_study_folder(dir, "sweep.json", definition, "sweep");
+  claim_study_folder(dir, "sweep.json",
+                     sweep_definition_json(a.scenario, a.overrides, base, axes, a.replicates),
+                     "sweep");
 
   const std::vector<SweepJob> all = sweep_jobs(dir, cases, a.replicates, base.seed);
   std::vector<SweepJob> jobs;  // this shard's: every count-th from index - 1

@@ -8,6 +8,7 @@
 
 #include "dem/errors.hpp"
 #include "io/number_text.hpp"
+#include "io/scenario_toml.hpp"
 #include "pile/scenario_keys.hpp"
 
 namespace repose {
@@ -175,16 +176,17 @@ std::vector<SweepCase> sweep_cases_of_values(const Scenario& base, const std::st
 
 nlohmann::json sweep_definition_json(const std::string& scenario_source,
                                      const std::vector<std::string>& overrides,
-                                     const std::vector<SweepAxis>& axes, int replicates,
-                                     std::uint64_t first_seed) {
+                                     const Scenario& base, const std::vector<SweepAxis>& axes,
+                                     int replicates) {
   nlohmann::json j;
   j["scenario"] = scenario_source;
   j["set"] = overrides;
+  j["resolved_scenario"] = scenario_to_json(base);
   j["vary"] = nlohmann::json::array();
   for (const SweepAxis& a : axes)
     j["vary"].push_back({{"key", a.key}, {"from", a.from}, {"to", a.to}, {"step", a.step}});
   j["replicates"] = replicates;
-  j["first_seed"] = first_seed;
+  j["first_seed"] = base.seed;
   return j;
 }
 

@@ -55,11 +55,16 @@ std::vector<SweepCase> sweep_cases_of_values(const Scenario& base, const std::st
                                              const std::vector<double>& values,
                                              const std::string& flag);
 
-// The sweep's definition as sweep.json holds it: the scenario's name, its overrides, the
-// axes and the replicates. Two sweeps with equal definitions may share a folder.
+// The sweep's definition as sweep.json holds it: the scenario's name and its overrides as
+// given, `base` (that scenario resolved, the overrides applied, before the varied keys) as
+// "resolved_scenario" in scenario_to_json's form, the axes, the replicates and the first seed
+// (base's). The resolved scenario is what the folder is read back with (load_sweep_folder), so
+// that a preset or file changed since, or a relative path read from elsewhere, does not
+// change it; and a preset or file changed under the same name makes another definition. Two
+// sweeps with equal definitions may share a folder.
 nlohmann::json sweep_definition_json(const std::string& scenario_source,
                                      const std::vector<std::string>& overrides,
-                                     const std::vector<SweepAxis>& axes, int replicates,
-                                     std::uint64_t first_seed);
+                                     const Scenario& base, const std::vector<SweepAxis>& axes,
+                                     int replicates);
 
 }  // namespace repose

@@ -121,11 +121,20 @@ TEST(SweepDefinition, BadListedValuesAreRefusedNamingTheFlag) {
 
 TEST(SweepDefinition, DefinitionJsonHoldsWhatMakesTwoSweepsTheSame) {
   const std::vector<SweepAxis> axes{parse_sweep_axis("pairs.pellet-steel.mu_s=0.1:0.3:0.1")};
-  const auto a = sweep_definition_json("P-Steel", {"output.vtk=false"}, axes, 3, 1);
-  EXPECT_EQ(a, sweep_definition_json("P-Steel", {"output.vtk=false"}, axes, 3, 1));
-  EXPECT_NE(a, sweep_definition_json("P-Steel", {"output.vtk=false"}, axes, 4, 1));
+  const std::vector<std::string> set{"output.vtk=false"};
+  const Scenario base = load_scenario("P-Steel", set);
+  const auto a = sweep_definition_json("P-Steel", set, base, axes, 3);
+  EXPECT_EQ(a, sweep_definition_json("P-Steel", set, base, axes, 3));
+  EXPECT_NE(a, sweep_definition_json("P-Steel", set, base, axes, 4));
   EXPECT_EQ(a["vary"][0]["key"], "pairs.pellet-steel.mu_s");
   EXPECT_EQ(a["vary"][0]["step"], 0.1);
+  EXPECT_EQ(a["first_seed"], base.seed);
+  // The scenario as it resolved, so that the same name resolving otherwise is another sweep.
+  EXPECT_EQ(a["resolved_scenario"], scenario_to_json(base));
+  EXPECT_EQ(a["resolved_scenario"]["output"]["vtk"], false);
+  Scenario changed = base;
+  changed.contact.rolling = "edem_rvd";
+  EXPECT_NE(a, sweep_definition_json("P-Steel", set, changed, axes, 3));
 }
 
 }  // namespace
