@@ -130,6 +130,11 @@ if(BUILD_TESTING)
   add_test(NAME cli_sweep_resume
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/sweep_resume.sh $<TARGET_FILE:repose>)
   set_tests_properties(cli_sweep_resume PROPERTIES LABELS cli)
+  # A sweep folder keeps the scenario it ran: a changed file is refused on resume (naming the
+  # key) and not used by calibrate --from or --collect; an older sweep.json warns.
+  add_test(NAME cli_sweep_scenario
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/sweep_scenario.sh $<TARGET_FILE:repose>)
+  set_tests_properties(cli_sweep_scenario PROPERTIES LABELS cli)
   # Checkpoints resume bit for bit; SIGINT/SIGTERM stop runs and sweeps cleanly (130/143).
   add_test(NAME cli_checkpoint
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/checkpoint.sh $<TARGET_FILE:repose>)
@@ -162,8 +167,8 @@ if(BUILD_TESTING)
   # The command-line tests that run dozens of small piles each: minutes apiece under the
   # sanitizers, over code the kept pile tests already run; make test-sanitize leaves them out.
   # (cli_checkpoint's state code runs sanitized in the Checkpoint integration tests.)
-  set_tests_properties(cli_speed_study cli_replicates cli_sweep cli_sweep_resume cli_calibrate
-    cli_study cli_checkpoint PROPERTIES LABELS "cli;slow")
+  set_tests_properties(cli_speed_study cli_replicates cli_sweep cli_sweep_resume
+    cli_sweep_scenario cli_calibrate cli_study cli_checkpoint PROPERTIES LABELS "cli;slow")
   # docs/verification.md must be what the verification tests measure now.
   add_test(NAME verification_table_current
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/verification-table.sh --check)

@@ -6,6 +6,7 @@
 
 #include "cli/arg_parsing.hpp"
 #include "cli/staged_folder.hpp"
+#include "cli/study_commands.hpp"
 #include "io/json_file.hpp"
 #include "io/scenario_toml.hpp"
 #include "measure/image/bell_compare.hpp"
@@ -200,6 +201,7 @@ CalibrationPlan plan_calibration(const CalibrateArgs& a) {
   std::optional<SweepFolder> single_sweep;
   if (!a.all && !a.from.empty()) {
     single_sweep = load_sweep_folder(a.from, "--from");
+    warn_of_sweep_folder(*single_sweep);
     const std::string swept = single_sweep->definition.value("scenario", std::string());
     if (!a.scenario.empty() && a.scenario != swept)
       throw InputError("--from " + a.from + ": a sweep of '" + swept + "', not of '" + a.scenario +
@@ -218,8 +220,12 @@ CalibrationPlan plan_calibration(const CalibrateArgs& a) {
       for (double s : {box.mu_s_low, box.mu_s_high})
         for (double m : {box.mu_r_low, box.mu_r_high}) friction_case(r.base, s, m);
     } else {
-      r.sweep =
-          a.all ? load_sweep_folder((fs::path(a.from) / name).string(), "--from") : *single_sweep;
+      if (a.all) {
+        r.sweep = load_sweep_folder((fs::path(a.from) / name).string(), "--from");
+        warn_of_sweep_folder(*r.sweep);
+      } else {
+        r.sweep = *single_sweep;
+      }
       if (!a.overrides.empty())
         throw InputError(
             "--set: a calibration from a sweep runs the sweep's scenario; give the "

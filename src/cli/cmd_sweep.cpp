@@ -96,10 +96,15 @@ void collect(const std::string& dir, const std::vector<SweepCase>& cases,
 // --collect DIR: the sweep rebuilt from its sweep.json.
 void collect_command(const std::string& dir) {
   const SweepFolder f = load_sweep_folder(dir, "--collect");
+  warn_of_sweep_folder(f);
   collect(dir, f.cases, f.axes, f.jobs, {}, f.base.name + ": angle of repose");
 }
 
 }  // namespace
+
+void warn_of_sweep_folder(const SweepFolder& f) {
+  if (!f.warning.empty()) std::fprintf(stderr, "warning: %s\n", f.warning.c_str());
+}
 
 void run_sweep_command(const SweepArgs& a) {
   if (!a.collect.empty()) return collect_command(a.collect);

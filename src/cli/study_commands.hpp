@@ -39,4 +39,9 @@ void run_sweep_command(const SweepArgs& a);
 void run_speed_study_command(const SpeedStudyArgs& a);
 void run_calibrate_command(const CalibrateArgs& a);
 
+// The warning of a sweep folder read back (SweepFolder::warning), if any, on stderr: the
+// commands that read a sweep folder back (sweep --collect, calibrate --from) say it once per
+// folder.
+void warn_of_sweep_folder(const SweepFolder& f);
+
 }  // namespace repose::cli
