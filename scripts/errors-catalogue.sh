@@ -19,6 +19,9 @@
 #   cause:   why it happens
 #   fix:     what to do
 set -euo pipefail
+# Bash 5.2 reads '&' in a ${var//pattern/replacement} as the match: the setups' " && " join
+# needs it literal.
+shopt -u patsub_replacement 2> /dev/null || true
 cd "$(dirname "$0")/.."
 catalogue=tests/errors/catalogue.txt
 doc=docs/errors.md
