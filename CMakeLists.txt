@@ -79,6 +79,9 @@ endif()
 
 # The machine's memory latency and stream rates, for reading the benchmarks (bench/).
 add_executable(memory-probe bench/memory_probe.cpp)
+# How the grains still moving at the end of a pile test move, step by step (physics.md 3.5).
+add_executable(spin-probe EXCLUDE_FROM_ALL bench/spin_probe.cpp)
+target_link_libraries(spin-probe PRIVATE repose_lib)
 
 include(CTest)
 if(BUILD_TESTING)
