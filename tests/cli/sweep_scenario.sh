@@ -19,11 +19,11 @@ sweep=(--mu-s 0.2:0.5:0.3 --mu-r 0.1:0.4:0.3 "${tiny[@]}" --out s)
 mkdir "$dir/work"
 cd "$dir/work"
 "$repose" presets --show P-Steel > mine.toml
-grep -q '^rolling = "epsd"' mine.toml && grep -q '^mu_s = 0.65' mine.toml || fail "preset text"
+grep -q '^rolling = "edem_rvd"' mine.toml && grep -q '^mu_s = 0.65' mine.toml || fail "preset text"
 "$repose" sweep mine.toml "${sweep[@]}" > /dev/null
-jq -e '.scenario == "mine.toml" and .resolved_scenario.contact.rolling == "epsd" and
+jq -e '.scenario == "mine.toml" and .resolved_scenario.contact.rolling == "edem_rvd" and
   .resolved_scenario.sample.count == 150' s/sweep.json > /dev/null || fail "sweep.json record"
-sed -i -e 's/^rolling = "epsd"/rolling = "edem_rvd"/' -e 's/^mu_s = 0.65/mu_s = 0.5/' mine.toml
+sed -i -e 's/^rolling = "edem_rvd"/rolling = "cdt"/' -e 's/^mu_s = 0.65/mu_s = 0.5/' mine.toml
 
 # The same command under the changed file: another sweep, refused naming the key.
 set +e
@@ -31,7 +31,7 @@ set +e
 rc=$?
 set -e
 [ "$rc" -eq 2 ] || fail "resumed under a changed file: exit $rc, expected 2"
-grep -qF "sweep.json differs in 'resolved_scenario' at key 'contact.rolling': \"epsd\" there, \"edem_rvd\" now" \
+grep -qF "sweep.json differs in 'resolved_scenario' at key 'contact.rolling': \"edem_rvd\" there, \"cdt\" now" \
   "$dir/err" || fail "the refusal does not name contact.rolling"
 
 # From another directory: the calibration verifies with the sweep's scenario, no warning.
@@ -39,12 +39,12 @@ cd "$dir"
 "$repose" calibrate --from work/s --target 19 --replicates 2 --jobs 2 --quiet --out cal \
   > "$dir/out" 2> "$dir/err" || fail "calibrate --from the sweep failed"
 ! grep -q warning "$dir/err" || fail "a warning for a sweep that records its scenario"
-jq -e '.resolved_scenarios[0].contact.rolling == "epsd" and
+jq -e '.resolved_scenarios[0].contact.rolling == "edem_rvd" and
   .resolved_scenarios[0].pairs["pellet-pellet"].mu_s == 0.65' cal/calibrate.json > /dev/null ||
   fail "calibrate.json: not the sweep's scenario"
 [ "$(find cal/verification -name result.json | wc -l)" -eq 2 ] || fail "verification runs"
 for r in $(find cal/verification -name result.json); do
-  jq -e '.scenario.contact.rolling == "epsd" and .scenario.pairs["pellet-pellet"].mu_s == 0.65 and
+  jq -e '.scenario.contact.rolling == "edem_rvd" and .scenario.pairs["pellet-pellet"].mu_s == 0.65 and
     .scenario.sample.count == 150' "$r" > /dev/null || fail "$r: not verified with the sweep's scenario"
 done
 "$repose" sweep --collect work/s > "$dir/out" 2> "$dir/err" || fail "collect from elsewhere"
@@ -62,7 +62,7 @@ cd "$dir/work"
 "$repose" calibrate --from old --target 19 --replicates 2 --jobs 2 --quiet --out "$dir/cal-old" \
   > "$dir/out" 2> "$dir/err" || fail "calibrate --from an older folder"
 [ "$(grep -c "predates the record" "$dir/err")" -eq 1 ] || fail "calibrate: not one warning"
-jq -e '.resolved_scenarios[0].contact.rolling == "edem_rvd"' "$dir/cal-old/calibrate.json" \
+jq -e '.resolved_scenarios[0].contact.rolling == "cdt"' "$dir/cal-old/calibrate.json" \
   > /dev/null || fail "an older folder is not read as its scenario resolves now"
 # From elsewhere its relative path does not resolve: refused, naming all three.
 cd "$dir"

@@ -18,14 +18,16 @@ namespace {
 TEST(PileImage, SilhouettesAgreeWithTheProfileMethod) {
   // A high-friction pile, tall enough (about 5 d) for the profile method to have several bins
   // in its band in every direction; a squatter pile makes its directions scatter by 5 deg.
-  // The container is given in full (the narrow 0.10 m cylinder; 600 pellets would fill the
-  // presets' squat one only 2 d high) so a preset change cannot change this pile.
+  // The container and the rolling model are given in full (the narrow 0.10 m cylinder; 600
+  // pellets would fill the presets' squat one only 2 d high) so a preset change cannot change
+  // this pile.
   // docs/image.md gives the differences over more piles.
   const PileResult r = simulate_pile(load_scenario(
       "P-Steel",
       {"sample.count=600", "container.kind=cylinder", "container.inner_diameter=0.10",
        "container.height=0.30", "pairs.pellet-pellet.mu_s=0.6", "pairs.pellet-pellet.mu_r=0.5",
-       "pairs.pellet-steel.mu_s=0.6", "pairs.pellet-steel.mu_r=0.5"}));
+       "pairs.pellet-steel.mu_s=0.6", "pairs.pellet-steel.mu_r=0.5", "contact.rolling=epsd",
+       "contact.rolling_limiter=none"}));
   ASSERT_TRUE(std::isfinite(r.measurement.angle_mean));
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("repose-pile-image-" + std::to_string(getpid()));

@@ -133,7 +133,7 @@ TEST(SweepDefinition, DefinitionJsonHoldsWhatMakesTwoSweepsTheSame) {
   EXPECT_EQ(a["resolved_scenario"], scenario_to_json(base));
   EXPECT_EQ(a["resolved_scenario"]["output"]["vtk"], false);
   Scenario changed = base;
-  changed.contact.rolling = "edem_rvd";
+  changed.contact.rolling = "cdt";
   EXPECT_NE(a, sweep_definition_json("P-Steel", set, changed, axes, 3));
 }
 

@@ -68,7 +68,7 @@ class SweepFolderScenario : public ::testing::Test {
   // mine.toml after the sweep: another rolling model and pellet-pellet friction.
   void change_the_file() {
     std::string text =
-        replaced(*find_preset("P-Steel"), "rolling = \"epsd\"", "rolling = \"edem_rvd\"");
+        replaced(*find_preset("P-Steel"), "rolling = \"edem_rvd\"", "rolling = \"cdt\"");
     text = replaced(text, "mu_s = 0.65", "mu_s = 0.5");
     write_text(root_ / "mine.toml", text);
   }
@@ -80,19 +80,19 @@ TEST_F(SweepFolderScenario, TheFolderGivesTheScenarioItRanNotWhatItsFileSaysNow)
   const Scenario ran = load_scenario("mine.toml", set_);
   claim_sweep("sweep");
   change_the_file();
-  ASSERT_EQ(load_scenario("mine.toml").contact.rolling, "edem_rvd");  // the file did change
+  ASSERT_EQ(load_scenario("mine.toml").contact.rolling, "cdt");  // the file did change
 
   fs::current_path(root_ / "elsewhere");  // mine.toml is not here: the name would not resolve
   const SweepFolder f = load_sweep_folder((root_ / "sweep").string(), "--from");
   EXPECT_EQ(scenario_to_json(f.base), scenario_to_json(ran));
-  EXPECT_EQ(f.base.contact.rolling, "epsd");
+  EXPECT_EQ(f.base.contact.rolling, "edem_rvd");
   EXPECT_EQ(f.base.find_pair("pellet", "pellet")->coefficients.mu_s, 0.65);
   EXPECT_EQ(f.base.sample.count, 150);  // the --set options are in it
   EXPECT_TRUE(f.warning.empty()) << f.warning;
   // The cases (what a calibration fits and verifies with) are the sweep's scenario too.
   ASSERT_EQ(f.cases.size(), 4u);
   for (const SweepCase& c : f.cases) {
-    EXPECT_EQ(c.scenario.contact.rolling, "epsd");
+    EXPECT_EQ(c.scenario.contact.rolling, "edem_rvd");
     EXPECT_EQ(c.scenario.find_pair("pellet", "pellet")->coefficients.mu_s, 0.65);
   }
   EXPECT_EQ(f.cases[3].scenario.find_pair("pellet", "steel")->coefficients.mu_s, 0.4);
@@ -106,7 +106,7 @@ TEST_F(SweepFolderScenario, AnOlderSweepJsonIsReadByItsNameWithAWarning) {
   write_text("old/sweep.json", d.dump(2));
   change_the_file();
   const SweepFolder f = load_sweep_folder("old", "--collect");
-  EXPECT_EQ(f.base.contact.rolling, "edem_rvd");  // the scenario as it resolves now
+  EXPECT_EQ(f.base.contact.rolling, "cdt");  // the scenario as it resolves now
   EXPECT_EQ(f.base.sample.count, 150);
   for (const std::string& part :
        {std::string("old/sweep.json"), std::string("predates the record of the resolved scenario"),
@@ -135,7 +135,7 @@ TEST_F(SweepFolderScenario, AResumeAfterTheScenarioChangedIsRefusedNamingTheKey)
   expect_input_error([&] { claim_sweep("sweep"); },
                      {"--out sweep: holds a different sweep",
                       "sweep.json differs in 'resolved_scenario' at key 'contact.rolling': "
-                      "\"epsd\" there, \"edem_rvd\" now",
+                      "\"edem_rvd\" there, \"cdt\" now",
                       "give another folder"});
   EXPECT_EQ(read_json("sweep/sweep.json"), first);  // left as it was
   // Only the friction changed: that key is named.
