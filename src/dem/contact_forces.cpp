@@ -163,18 +163,18 @@ void World::compute_pair_forces(int t, ThreadTotals& acc) {
   int lane_pair[kBatch], lane_row[kBatch];
   // Forces on the current row's particle are summed here and stored once per row.
   int row_open = -1;
-  Vec3 Fi, Ti, Ri;
-  double Ci = 0.0;
+  Vec3 Fi, Ti, Mi;  // force, torque, and the rolling part of the torque
+  double Ci = 0.0;  // the rolling caps
   auto flush_row = [&] {
     if (row_open >= 0) {
       F[row_open] += Fi;
       T[row_open] += Ti;
       if (limit) {
-        Roll[row_open] += Ri;
+        Roll[row_open] += Mi;
         Cap[row_open] += Ci;
       }
     }
-    Fi = Ti = Ri = Vec3{};
+    Fi = Ti = Mi = Vec3{};
     Ci = 0.0;
   };
 
@@ -225,7 +225,7 @@ void World::compute_pair_forces(int t, ThreadTotals& acc) {
       Fi += f;
       Ti += b.torque_i(m);
       if (limit) {
-        Ri += b.rolling_i(m);
+        Mi += b.rolling_i(m);
         Ci += b.cap_i[m];
       }
       if (j < row_end) {  // else a ghost pair of j's owner
