@@ -80,13 +80,15 @@ Points without_plateau(const Points& p, int min_points) {
   return slice(p, best, p.r.size());
 }
 
-// The contiguous run of p (sorted by r) left after dropping, from either end, the points
-// more than `drop` below the line.
+// The contiguous run of p (sorted by r) left after dropping, from the inner end, the points
+// more than `drop` below the line (the top's rounding and plateau), and from the outer end
+// the points more than `drop` off it either way: below where the foot thins, above where the
+// flank bends out into the run-out (a draped or heaped foot is concave).
 Points window(const Points& p, const RobustLine& line, double drop) {
-  auto below = [&](std::size_t k) { return p.h[k] < line.intercept + line.slope * p.r[k] - drop; };
+  auto off = [&](std::size_t k) { return p.h[k] - line.intercept - line.slope * p.r[k]; };
   std::size_t first = 0, last = p.r.size();
-  while (first < last && below(first)) ++first;
-  while (last > first && below(last - 1)) --last;
+  while (first < last && off(first) < -drop) ++first;
+  while (last > first && std::fabs(off(last - 1)) > drop) --last;
   return slice(p, first, last);
 }
 

@@ -6,9 +6,10 @@
 //   2. split off a flat top: the inner points that sit better at one height than on the
 //      line through the rest (least absolute deviation), then fit a Theil–Sen line to the
 //      rest;
-//   3. narrow the window along r: from either end, drop the points that lie more than
-//      window_residual below that line (the top's rounding and plateau at the inner end,
-//      the thinning foot at the outer end), and refit; twice.
+//   3. narrow the window along r: from the inner end, drop the points that lie more than
+//      window_residual below that line (the top's rounding and plateau), from the outer end
+//      those more than window_residual below or above it (the thinning foot, and the foot
+//      bending out into the run-out), and refit; twice.
 // Loose grains on the flank and missing surface particles inside the window are outliers
 // the Theil–Sen fit ignores. The band rule, a least-squares line over the heights in
 // [band_low H, band_high H], stays beside it for comparison: it is the common textbook rule
