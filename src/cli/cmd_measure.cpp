@@ -36,6 +36,8 @@ struct MeasureArgs {
   double slab = ProfileOptions{}.slab_half_width;
   double bin = ProfileOptions{}.bin_width;
   bool four_directions = false;
+  int azimuths = ProfileOptions{}.azimuths;
+  int bin_phases = ProfileOptions{}.bin_phases;
   bool exclude_frozen = true;
 };
 
@@ -76,6 +78,8 @@ void run_measure(const MeasureArgs& a) {
   o.slab_half_width = a.slab;
   o.bin_width = a.bin;
   o.diagonals = !a.four_directions;
+  o.azimuths = a.azimuths;
+  o.bin_phases = a.bin_phases;
   if (!parse_flank_method(a.flank, o.method))
     throw InputError("--flank '" + a.flank + "': expected ruler or band");
   o.toe_height = a.toe;
@@ -105,7 +109,8 @@ void run_measure(const MeasureArgs& a) {
               a.exclude_frozen && frozen > 0 ? ", frozen base left out" : "");
   std::printf("axis (%.4f, %.4f) m (%s), base z %.4f m (%s)\n", o.axis_x, o.axis_y, axis_origin,
               o.base_z, base_origin);
-  for (const auto& p : m.directions) {
+  for (std::size_t k = 0; k < m.directions.size() && k < 8; ++k) {  // the named ones
+    const DirectionProfile& p = m.directions[k];
     if (p.valid)
       std::printf("  %-5s %6.2f deg  (%d bins fitted, r %.4f..%.4f m)\n", p.name.c_str(),
                   p.angle_deg, p.bins_used, p.r_min, p.r_max);
@@ -113,8 +118,8 @@ void run_measure(const MeasureArgs& a) {
       std::printf("  %-5s   invalid    (%d bins)\n", p.name.c_str(), p.bins_used);
   }
   std::printf(
-      "angle of repose %.2f +- %.2f deg (mean +- standard error over %zu directions, "
-      "flank rule %s)\n",
+      "angle of repose %.2f +- %.2f deg (mean over %zu directions +- standard error over the "
+      "named ones, flank rule %s)\n",
       m.angle_mean, m.angle_sem, m.directions.size(), flank_method_name(o.method));
   std::printf("four directions %.2f deg (+x, -x, +y, -y)\n", m.four_mean);
   std::printf("cone fit        %.2f deg\n", m.cone_angle_deg);
@@ -167,6 +172,14 @@ void register_measure(CLI::App& app) {
       ->capture_default_str();
   c->add_option("--slab", a->slab, "slab half-width in mean diameters")->capture_default_str();
   c->add_option("--bin", a->bin, "bin width in mean diameters")->capture_default_str();
+  c->add_option("--azimuths", a->azimuths,
+                "directions around the axis whose mean is the angle (a multiple of 8)")
+      ->check(CLI::Range(8, 720))
+      ->capture_default_str();
+  c->add_option("--bin-phases", a->bin_phases,
+                "fits per direction, the bins shifted by a fraction of a bin each time")
+      ->check(CLI::Range(1, 16))
+      ->capture_default_str();
   c->add_flag("--four-directions", a->four_directions,
               "only +x, -x, +y and -y (the study's four) instead of eight directions");
   c->add_flag("--exclude-frozen,!--keep-frozen", a->exclude_frozen,

@@ -101,10 +101,13 @@ void execute(const RunArgs& a, const Scenario& s, StagedFolder& folder,
 
   const PileMeasurement& m = r.measurement;
   std::printf("angle of repose (profile method, %s):", s.name.c_str());
-  for (const auto& d : m.directions)
+  for (std::size_t k = 0; k < m.directions.size() && k < 8; ++k) {  // the named ones
+    const DirectionProfile& d = m.directions[k];
     std::printf("  %s %.2f", d.name.c_str(), d.valid ? d.angle_deg : NAN);
+  }
   std::printf(
-      "\n  mean %.2f +- %.2f deg (standard error over the %zu directions, std %.2f; four "
+      "\n  mean %.2f +- %.2f deg (mean over %zu directions, standard error and std %.2f over "
+      "the named ones; four "
       "directions %.2f; cone fit %.2f)\n  pile height %.4f m (settled fill %.4f m), base "
       "radius %.4f m\n  %d particles (+%d base), %ld steps, %.2f s simulated, %.1f s wall, "
       "%.3g particle-steps/s\n",

@@ -25,15 +25,28 @@ std::string fmt(const char* format, double a, double b = 0.0, double c = 0.0) {
 }
 
 struct Direction {
-  const char* name;
+  std::string name;
   double ux, uy;  // horizontal unit vector
 };
 
-std::vector<Direction> directions_to_measure(bool diagonals) {
+// +x, -x, +y, -y, then the diagonals, then (azimuths > 8) the directions between them,
+// named by their angle from +x in degrees.
+std::vector<Direction> directions_to_measure(bool diagonals, int azimuths, double offset_deg) {
   std::vector<Direction> dirs{{"+x", 1, 0}, {"-x", -1, 0}, {"+y", 0, 1}, {"-y", 0, -1}};
   if (diagonals) {
     const double c = std::sqrt(0.5);
     dirs.insert(dirs.end(), {{"+x+y", c, c}, {"-x+y", -c, c}, {"-x-y", -c, -c}, {"+x-y", c, -c}});
+    for (int k = 0; k < azimuths && azimuths > 8; ++k) {
+      if (k % (azimuths / 8) == 0) continue;  // one of the eight
+      const double a = 2 * M_PI * k / azimuths;
+      char name[32];
+      std::snprintf(name, sizeof name, "%.4g", 360.0 * k / azimuths);
+      dirs.push_back({name, std::cos(a), std::sin(a)});
+    }
+  }
+  if (offset_deg != 0.0) {
+    const double c = std::cos(offset_deg * M_PI / 180), s = std::sin(offset_deg * M_PI / 180);
+    for (Direction& d : dirs) d = {d.name, c * d.ux - s * d.uy, s * d.ux + c * d.uy};
   }
   return dirs;
 }
@@ -42,6 +55,7 @@ void check_options(const ProfileOptions& o) {
   auto refuse = [](const std::string& what) { throw InputError("profile option " + what); };
   if (!std::isfinite(o.axis_x) || !std::isfinite(o.axis_y)) refuse("axis_x/axis_y must be finite");
   if (!std::isfinite(o.base_z)) refuse("base_z must be finite");
+  if (!std::isfinite(o.direction_offset_deg)) refuse("direction_offset_deg must be finite");
   if (!(o.slab_half_width > 0) || !std::isfinite(o.slab_half_width))
     refuse(fmt("slab_half_width = %g must be in (0, inf) (units of d)", o.slab_half_width));
   if (!(o.bin_width >= kMinBinWidthD && o.bin_width <= kMaxBinWidthD))
@@ -56,6 +70,10 @@ void check_options(const ProfileOptions& o) {
   if (!(o.band_low >= 0 && o.band_low < o.band_high && o.band_high <= 1))
     refuse(fmt("band_low, band_high = %g, %g must satisfy 0 <= low < high <= 1 (fractions of H)",
                o.band_low, o.band_high));
+  if (!(o.azimuths >= 8 && o.azimuths % 8 == 0 && o.azimuths <= 720))
+    refuse(fmt("azimuths = %g must be a multiple of 8 in [8, 720]", o.azimuths));
+  if (o.bin_phases < 1 || o.bin_phases > 16)
+    refuse(fmt("bin_phases = %g must be in [1, 16]", o.bin_phases));
   if (o.min_bins < 2)
     refuse(fmt("min_bins = %g must be at least 2 (a line needs two)", o.min_bins));
 }
@@ -95,7 +113,7 @@ FlankSettings flank_settings(const ProfileOptions& o, double d) {
 }
 
 DirectionProfile profile_along(const Direction& dir, const PileSample& s, const ProfileOptions& o,
-                               double d) {
+                               double d, double phase = 0.0) {
   const double half_width = o.slab_half_width * d, bin = o.bin_width * d;
   std::map<long, SurfacePoint> bins;  // ordered by bin index, so r comes out increasing
   for (std::size_t i = 0; i < s.centre.size(); ++i) {
@@ -106,7 +124,7 @@ DirectionProfile profile_along(const Direction& dir, const PileSample& s, const 
     // The true distance from the axis, not the projection on the direction: on a cone every
     // particle of the slab then lies on the same line h(r), wherever it sits across the slab.
     const double r = std::hypot(dx, dy);
-    keep_highest(bins[static_cast<long>(std::floor(r / bin))],
+    keep_highest(bins[static_cast<long>(std::floor(r / bin - phase))],
                  s.centre[i].z + s.radius[i] - o.base_z, r);
   }
   DirectionProfile p;
@@ -144,10 +162,13 @@ void fit_direction(DirectionProfile& p, const FlankSettings& settings, double H,
 double surface_fit_angle(const PileSample& s, const ProfileOptions& o, double d, double H,
                          const FlankSettings& settings, std::vector<std::string>& warnings) {
   std::map<std::pair<long, long>, SurfacePoint> cells;
+  // The grid turns with the directions.
+  const double c = std::cos(o.direction_offset_deg * M_PI / 180),
+               sn = std::sin(o.direction_offset_deg * M_PI / 180);
   for (std::size_t i = 0; i < s.centre.size(); ++i) {
     const double dx = s.centre[i].x - o.axis_x, dy = s.centre[i].y - o.axis_y;
-    const std::pair<long, long> cell{static_cast<long>(std::floor(dx / d)),
-                                     static_cast<long>(std::floor(dy / d))};
+    const std::pair<long, long> cell{static_cast<long>(std::floor((c * dx + sn * dy) / d)),
+                                     static_cast<long>(std::floor((c * dy - sn * dx) / d))};
     keep_highest(cells[cell], s.centre[i].z + s.radius[i] - o.base_z, std::hypot(dx, dy));
   }
   std::vector<double> rho, h;
@@ -182,29 +203,57 @@ PileMeasurement measure_pile(const PileSample& s, const ProfileOptions& o) {
             m.height, top, o.base_z));
 
   const FlankSettings settings = flank_settings(o, m.mean_diameter);
-  for (const auto& dir : directions_to_measure(o.diagonals)) {
+  int unnamed = 0, unnamed_invalid = 0;
+  for (const auto& dir : directions_to_measure(o.diagonals, o.azimuths, o.direction_offset_deg)) {
     m.directions.push_back(profile_along(dir, s, o, m.mean_diameter));
-    fit_direction(m.directions.back(), settings, m.height, m.warnings);
+    DirectionProfile& p = m.directions.back();
+    // The named directions warn one by one, the others in one line below.
+    std::vector<std::string> quiet;
+    const bool named = m.directions.size() <= 8;
+    fit_direction(p, settings, m.height, named ? m.warnings : quiet);
+    if (!named) {
+      ++unnamed;
+      unnamed_invalid += !p.valid;
+    }
+    if (!p.valid || o.bin_phases <= 1) continue;
+    double sum = p.angle_deg;
+    int fits = 1;
+    for (int k = 1; k < o.bin_phases; ++k) {
+      DirectionProfile shifted =
+          profile_along(dir, s, o, m.mean_diameter, static_cast<double>(k) / o.bin_phases);
+      std::vector<std::string> ignored;  // the phase-0 fit speaks for the direction
+      fit_direction(shifted, settings, m.height, ignored);
+      if (!shifted.valid) continue;
+      sum += shifted.angle_deg;
+      ++fits;
+    }
+    p.angle_deg = sum / fits;
   }
 
-  std::vector<double> angles, four;
+  if (unnamed_invalid > 0)
+    m.warnings.push_back(std::to_string(unnamed_invalid) + " of the " + std::to_string(unnamed) +
+                         " directions between the named ones had too few bins; left out of "
+                         "the mean");
+  std::vector<double> angles, named, four;
   double toe_sum = 0;
   int toes = 0;
   for (std::size_t k = 0; k < m.directions.size(); ++k) {
     const DirectionProfile& p = m.directions[k];
     if (!p.valid) continue;
     angles.push_back(p.angle_deg);
+    if (k < 8) named.push_back(p.angle_deg);
     if (k < 4) four.push_back(p.angle_deg);
     if (p.slope < 0) {
       toe_sum += -p.intercept / p.slope;
       ++toes;
     }
   }
-  const MeanStd a = mean_std(angles);
+  const MeanStd a = mean_std(angles), spread = mean_std(named);
   const int n = a.count;
   m.angle_mean = a.mean;
-  m.angle_std = a.std;
-  m.angle_sem = n >= 2 ? a.std / std::sqrt(static_cast<double>(n)) : kNaN;
+  m.angle_std = spread.std;
+  m.angle_sem =
+      spread.count >= 2 ? spread.std / std::sqrt(static_cast<double>(spread.count)) : kNaN;
   m.four_mean = mean_std(four).mean;
   m.base_radius = toes > 0 ? toe_sum / toes : kNaN;
   if (n == 0) m.warnings.push_back("no valid direction: the angle of repose is undefined");

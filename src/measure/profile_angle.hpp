@@ -31,8 +31,20 @@ struct ProfileOptions {
   // The band rule: a least-squares line over the heights in [band_low H, band_high H].
   double band_low = 0.2;
   double band_high = 0.8;
-  bool diagonals = true;  // eight directions for the headline mean; false: the study's four
-  int min_bins = 3;       // fewer bins in the fit make a direction invalid
+  bool diagonals = true;  // false: the study's four directions only
+  // The directions evenly spaced around the axis, a multiple of 8: +x, -x, +y, -y first,
+  // then the diagonals, then the rest. The headline is their mean: 64 slabs overlap, so that
+  // the mean hardly moves when the directions turn or the axis shifts by a fraction of a
+  // grain (docs/precision.md). 8: the named directions only. Without diagonals: the four.
+  int azimuths = 64;
+  // Each direction's flank is fitted this many times, the bins shifted by 1/bin_phases of a
+  // bin each time, and its angle is the mean: where a grain falls relative to the bin edges
+  // then moves the angle less (a shifted axis moves every grain's r).
+  int bin_phases = 8;
+  // The directions turned counter-clockwise about the axis by this angle (degrees): a pile's
+  // angle should not depend on it, and the checks of the rule's stability turn them.
+  double direction_offset_deg = 0.0;
+  int min_bins = 3;  // fewer bins in the fit make a direction invalid
 };
 
 // The profile seen along one horizontal direction and the straight line fitted to its flank.
@@ -50,9 +62,12 @@ struct DirectionProfile {
 
 struct PileMeasurement {
   double angle_mean = 0.0;  // degrees, over the valid directions (NaN if none): the headline
-  double angle_std = 0.0;   // degrees, sample standard deviation (NaN if fewer than two)
-  double angle_sem = 0.0;   // degrees, this pile's standard error, angle_std / sqrt(n)
-  double four_mean = 0.0;   // degrees, over the valid ones of +x, -x, +y, -y (the study's)
+  // degrees, the sample standard deviation over the valid named directions (the eight, or
+  // the four: slabs that do not overlap) and this pile's standard error, angle_std / sqrt(n)
+  // over them (NaN if fewer than two)
+  double angle_std = 0.0;
+  double angle_sem = 0.0;
+  double four_mean = 0.0;  // degrees, over the valid ones of +x, -x, +y, -y (the study's)
   std::vector<DirectionProfile> directions;
   double height = 0.0;          // m, H: highest particle top above base_z
   double base_radius = 0.0;     // m, mean toe radius (where the fitted lines reach h = 0)

@@ -10,7 +10,7 @@ dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
 small=(--set sample.count=150 --set container.inner_diameter=0.08 --set protocol.final_time=0.3
   --set output.vtk=false --jobs 2 --quiet)
-args=(--groups P-P,P-Steel --mu-s 0.2:0.5:0.3 --mu-r 0.1:0.4:0.3 --replicates 2 --speeds 0.2,0.6
+args=(--groups P-P,P-Steel --mu-s 0.2:0.8:0.6 --mu-r 0.1:0.5:0.4 --replicates 2 --speeds 0.2,0.6
   --seeds 2 --verification-replicates 2 "${small[@]}")
 fail() { echo "$1"; [ -f "$dir/log" ] && cat "$dir/log"; exit 1; }
 

@@ -41,8 +41,9 @@ TEST(SimulatePile, FormsAPileAndLosesNothing) {
     EXPECT_GT(x.z, 0.0) << "particle " << i << " below the plate";
     EXPECT_LT(std::hypot(x.x, x.y), 0.5) << "particle " << i << " ran away";
   }
-  ASSERT_EQ(r.measurement.directions.size(), 8u);
-  for (const auto& d : r.measurement.directions) EXPECT_TRUE(d.valid) << d.name;
+  ASSERT_EQ(r.measurement.directions.size(), 64u);
+  for (std::size_t k = 0; k < 8; ++k)  // the named ones
+    EXPECT_TRUE(r.measurement.directions[k].valid) << r.measurement.directions[k].name;
   EXPECT_TRUE(std::isfinite(r.measurement.angle_mean));
   EXPECT_GT(r.measurement.angle_mean, 5.0);
   EXPECT_LT(r.measurement.angle_mean, 60.0);

@@ -65,7 +65,7 @@ TEST(Measure, AnalyticConesGiveTheirAngleInEveryDirection) {
   for (double alpha : {20.0, 25.0, 30.0, 35.0}) {
     SCOPED_TRACE("alpha = " + std::to_string(alpha));
     const PileMeasurement m = measure_pile(column_cone(alpha), ProfileOptions{});
-    ASSERT_EQ(m.directions.size(), 8u);
+    ASSERT_EQ(m.directions.size(), 64u);
     for (const DirectionProfile& p : m.directions) {
       EXPECT_TRUE(p.valid) << p.name;
       EXPECT_NEAR(p.angle_deg, alpha, 0.5) << p.name;
@@ -142,7 +142,10 @@ TEST(Measure, DiagonalsAreAddedOnlyWhenAskedFor) {
   ProfileOptions o;
   o.diagonals = true;
   const PileMeasurement m = measure_pile(column_cone(25), o);
-  ASSERT_EQ(m.directions.size(), 8u);
+  ASSERT_EQ(m.directions.size(), 64u);  // the eight named ones first
+  for (std::size_t k = 0; k < 8; ++k)
+    EXPECT_EQ(m.directions[k].name, (std::vector<std::string>{"+x", "-x", "+y", "-y", "+x+y",
+                                                              "-x+y", "-x-y", "+x-y"}[k]));
   for (const char* name : {"+x+y", "-x+y", "-x-y", "+x-y"})
     EXPECT_NEAR(direction(m, name).angle_deg, 25.0, 1.0) << name;
   EXPECT_NEAR(m.angle_mean, 25.0, 1.0);
@@ -164,13 +167,17 @@ TEST(Measure, JsonHasTheStableFieldNames) {
   EXPECT_EQ(keys(j), (Keys{"angle", "pile", "method", "warnings"}));
   EXPECT_EQ(keys(j["angle"]),
             (Keys{"mean", "std", "sem", "four_directions", "directions", "cone_fit"}));
-  EXPECT_EQ(keys(j["angle"]["directions"]),
-            (Keys{"+x", "-x", "+y", "-y", "+x+y", "-x+y", "-x-y", "+x-y"}));
+  const Keys named{"+x", "-x", "+y", "-y", "+x+y", "-x+y", "-x-y", "+x-y"};
+  const Keys all = keys(j["angle"]["directions"]);
+  EXPECT_EQ(all.size(), 64u);  // the named ones and 56 between them, named by their angle
+  for (const auto& k : named) EXPECT_EQ(all.count(k), 1u) << k;
+  EXPECT_EQ(all.count("5.625"), 1u);
   EXPECT_EQ(keys(j["pile"]), (Keys{"height", "base_radius"}));
-  EXPECT_EQ(keys(j["method"]),
-            (Keys{"axis_x", "axis_y", "base_z", "flank", "toe_height", "top_margin",
-                  "window_residual", "slab_half_width", "bin_width", "band_low", "band_high",
-                  "diagonals", "min_bins", "mean_diameter"}));
+  EXPECT_EQ(
+      keys(j["method"]),
+      (Keys{"axis_x", "axis_y", "base_z", "flank", "toe_height", "top_margin", "window_residual",
+            "slab_half_width", "bin_width", "band_low", "band_high", "diagonals", "azimuths",
+            "bin_phases", "direction_offset_deg", "min_bins", "mean_diameter"}));
   EXPECT_DOUBLE_EQ(j["angle"]["mean"].get<double>(), m.angle_mean);
   EXPECT_DOUBLE_EQ(j["angle"]["directions"]["-x"].get<double>(), direction(m, "-x").angle_deg);
   EXPECT_DOUBLE_EQ(j["angle"]["cone_fit"].get<double>(), m.cone_angle_deg);
