@@ -18,5 +18,6 @@ void register_keys(CLI::App& app);
 void register_sweep(CLI::App& app);
 void register_calibrate(CLI::App& app);
 void register_study(CLI::App& app);
+void register_cone(CLI::App& app);
 
 }  // namespace repose::cli

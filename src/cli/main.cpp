@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   repose::cli::register_sweep(app);
   repose::cli::register_calibrate(app);
   repose::cli::register_study(app);
+  repose::cli::register_cone(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
