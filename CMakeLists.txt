@@ -79,6 +79,9 @@ endif()
 
 # The machine's memory latency and stream rates, for reading the benchmarks (bench/).
 add_executable(memory-probe bench/memory_probe.cpp)
+# How far a pile's measured angles move with the axis and the directions (bench/).
+add_executable(measure-stability bench/measure_stability.cpp)
+target_link_libraries(measure-stability PRIVATE repose_tools)
 
 include(CTest)
 if(BUILD_TESTING)
@@ -95,7 +98,7 @@ if(BUILD_TESTING)
 
   file(GLOB VERIFICATION_TESTS CONFIGURE_DEPENDS tests/verification/*.cpp)
   add_executable(verification_tests ${VERIFICATION_TESTS})
-  target_link_libraries(verification_tests PRIVATE repose_lib GTest::gtest_main)
+  target_link_libraries(verification_tests PRIVATE repose_tools GTest::gtest_main)
   target_include_directories(verification_tests PRIVATE tests)
   gtest_discover_tests(verification_tests PROPERTIES LABELS verification DISCOVERY_TIMEOUT 60)
 
