@@ -55,7 +55,7 @@ done
 /usr/bin/python3 - "$OUT" $ANGLES <<'EOF'
 import json, math, sys, pathlib
 out = pathlib.Path(sys.argv[1]); angles = sys.argv[2:]
-names = [("eight_directions", "eight-direction profile"), ("four_directions", "four-direction profile"),
+names = [("profile", "profile (64 directions), the headline"), ("four_directions", "four-direction profile"),
          ("surface_fit", "surface (cone) fit"), ("silhouettes_line", "silhouettes' line"),
          ("bell_inflection", "bell inflection")]
 T975 = {1: 12.706, 2: 4.303, 3: 3.182, 4: 2.776, 5: 2.571, 6: 2.447, 7: 2.365, 8: 2.306, 9: 2.262,

@@ -125,10 +125,10 @@ void measure_file(const Args& a, const std::string& file) {
     p.direction_offset_deg = t;
     turned.push_back(angles(p));  // the silhouettes' views do not turn: their change is 0
   }
-  const char* names[] = {"eight", "four", "surface", "silhouettes", "bell"};
+  const char* names[] = {"profile", "four", "surface", "silhouettes", "bell"};
   for (int e = 0; e < 5; ++e) {
     auto pick = [e](const EstimatorAngles& x) {
-      const double v[] = {x.eight, x.four, x.surface, x.silhouettes, x.bell};
+      const double v[] = {x.profile, x.four, x.surface, x.silhouettes, x.bell};
       return v[e];
     };
     if (std::isnan(pick(base))) continue;

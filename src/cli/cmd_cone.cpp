@@ -32,7 +32,7 @@ struct ConeArgs {
 
 nlohmann::json estimators_json(const EstimatorAngles& a, double truth) {
   nlohmann::json j = nlohmann::json::object();
-  const std::pair<const char*, double> rows[] = {{"eight_directions", a.eight},
+  const std::pair<const char*, double> rows[] = {{"profile", a.profile},
                                                  {"four_directions", a.four},
                                                  {"surface_fit", a.surface},
                                                  {"silhouettes_line", a.silhouettes},
@@ -58,9 +58,9 @@ void run_cone(const ConeArgs& a) {
       c.cone_particles, c.drape_particles, r.simulated_seconds, r.wall_seconds,
       r.phases.empty() || r.phases.back().at_rest ? "" : " (not at rest)");
   std::printf(
-      "eight directions %.2f, four %.2f, surface fit %.2f, silhouettes %.2f, bell %.2f deg; "
+      "profile %.2f, four directions %.2f, surface fit %.2f, silhouettes %.2f, bell %.2f deg; "
       "pile height %.4f m\n",
-      e.eight, e.four, e.surface, e.silhouettes, e.bell, r.measurement.height);
+      e.profile, e.four, e.surface, e.silhouettes, e.bell, r.measurement.height);
   std::printf("poured layer: slope %.2f deg, %.2f d deep near the top and %.2f d at the foot\n",
               c.drape.angle_deg, c.drape.depth_top / r.measurement.mean_diameter,
               c.drape.depth_foot / r.measurement.mean_diameter);

@@ -200,7 +200,7 @@ PileSample draped_cone_sample(const Particles& p) {
 
 EstimatorAngles estimators_of(const PileMeasurement& m, const std::vector<SilhouetteView>& views) {
   EstimatorAngles a;
-  a.eight = m.angle_mean;
+  a.profile = m.angle_mean;
   a.four = m.four_mean;
   a.surface = m.cone_angle_deg;
   a.silhouettes = a.bell = std::nan("");

@@ -29,7 +29,7 @@ struct DrapedConeOptions {
 
 // Every estimator of docs/precision.md for one pile, degrees (NaN where invalid).
 struct EstimatorAngles {
-  double eight = 0;        // eight-direction profile: the headline
+  double profile = 0;      // the profile over its directions: the headline
   double four = 0;         // +x, -x, +y, -y
   double surface = 0;      // the surface (cone) fit
   double silhouettes = 0;  // the four silhouettes' line

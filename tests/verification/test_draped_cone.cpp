@@ -55,10 +55,10 @@ TEST(DrapedCone, HeadlineReadsTheConesSlope) {
   std::printf(
       "draped cone %.1f deg: headline %.2f, four %.2f, surface %.2f, silhouettes %.2f, "
       "bell %.2f deg; layer %.2f deg\n",
-      kAngle, c.angles.eight, c.angles.four, c.angles.surface, c.angles.silhouettes, c.angles.bell,
-      c.drape.angle_deg);
+      kAngle, c.angles.profile, c.angles.four, c.angles.surface, c.angles.silhouettes,
+      c.angles.bell, c.drape.angle_deg);
   expect_near_recorded("draped cone 20 deg, 6 d high, P-Steel pellets",
-                       "headline (profile, 64 directions) (deg)", kAngle, c.angles.eight, 1.5);
+                       "headline (profile, 64 directions) (deg)", kAngle, c.angles.profile, 1.5);
   // The height band reads the same surface too low: the tolerance above separates them.
   ProfileOptions band = about_the_cone();
   band.method = FlankMethod::band;
