@@ -144,6 +144,9 @@ if(BUILD_TESTING)
   add_test(NAME cli_study
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/study.sh $<TARGET_FILE:repose>)
   set_tests_properties(cli_study PROPERTIES LABELS cli)
+  add_test(NAME cli_cone
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/cone.sh $<TARGET_FILE:repose>)
+  set_tests_properties(cli_cone PROPERTIES LABELS cli)
   add_test(NAME cli_run_and_measure
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/run_and_measure.sh $<TARGET_FILE:repose>)
   # Output folders: never delete a user's NAME.partial; --out DIR/, ., .. and "" handled up front.
