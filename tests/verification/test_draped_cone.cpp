@@ -21,16 +21,14 @@ using testing::expect_near_recorded;
 
 constexpr double kAngle = 20.0;
 
-// One pour for every test here: the P-Steel materials over a 20 deg cone 6 d high.
-const DrapedConeResult& draped_cone() {
-  static const DrapedConeResult result = [] {
-    DrapedConeOptions o;
-    o.angle_deg = kAngle;
-    o.cone_height = 6.0;
-    o.seed = 3;
-    return simulate_draped_cone(load_scenario("P-Steel"), o);
-  }();
-  return result;
+// The P-Steel materials over a 20 deg cone 6 d high (2300 grains, 3 s to pour): one pour,
+// checked in one test so that ctest, which runs each test in its own process, pours once.
+DrapedConeResult draped_cone() {
+  DrapedConeOptions o;
+  o.angle_deg = kAngle;
+  o.cone_height = 6.0;
+  o.seed = 3;
+  return simulate_draped_cone(load_scenario("P-Steel"), o);
 }
 
 ProfileOptions about_the_cone() {
@@ -39,8 +37,7 @@ ProfileOptions about_the_cone() {
   return o;
 }
 
-TEST(DrapedCone, PourComesToRestAsAnEvenLayer) {
-  const DrapedConeResult& c = draped_cone();
+void pour_comes_to_rest_as_an_even_layer(const DrapedConeResult& c) {
   ASSERT_FALSE(c.pile.phases.empty());
   EXPECT_TRUE(c.pile.phases.back().at_rest);
   EXPECT_GT(c.drape_particles, 200);
@@ -50,8 +47,7 @@ TEST(DrapedCone, PourComesToRestAsAnEvenLayer) {
                        c.drape.angle_deg, 0.5);
 }
 
-TEST(DrapedCone, HeadlineReadsTheConesSlope) {
-  const DrapedConeResult& c = draped_cone();
+void headline_reads_the_cones_slope(const DrapedConeResult& c) {
   std::printf(
       "draped cone %.1f deg: headline %.2f, four %.2f, surface %.2f, silhouettes %.2f, "
       "bell %.2f deg; layer %.2f deg\n",
@@ -67,8 +63,7 @@ TEST(DrapedCone, HeadlineReadsTheConesSlope) {
   EXPECT_GT(std::fabs(m.angle_mean - kAngle), 1.5);
 }
 
-TEST(DrapedCone, HeadlineStableUnderAxisShiftAndTurn) {
-  const DrapedConeResult& c = draped_cone();
+void headline_stable_under_axis_shift_and_turn(const DrapedConeResult& c) {
   const PileSample pile = draped_cone_sample(c.pile.final_state);
   const double d = c.pile.measurement.mean_diameter;
   const double base = measure_pile(pile, about_the_cone()).angle_mean;
@@ -91,6 +86,13 @@ TEST(DrapedCone, HeadlineStableUnderAxisShiftAndTurn) {
                           shifted);
   expect_at_most_recorded("draped cone 20 deg, 6 d high, P-Steel pellets",
                           "headline change, directions turned 7, 22.5, 30 deg (deg)", 0.2, turned);
+}
+
+TEST(DrapedCone, HeadlineReadsTheSlopeAndHoldsUnderAxisShiftAndTurn) {
+  const DrapedConeResult c = draped_cone();
+  pour_comes_to_rest_as_an_even_layer(c);
+  headline_reads_the_cones_slope(c);
+  headline_stable_under_axis_shift_and_turn(c);
 }
 
 }  // namespace
