@@ -82,6 +82,9 @@ add_executable(memory-probe bench/memory_probe.cpp)
 # How the grains still moving at the end of a pile test move, step by step (physics.md 3.5).
 add_executable(spin-probe EXCLUDE_FROM_ALL bench/spin_probe.cpp)
 target_link_libraries(spin-probe PRIVATE repose_lib)
+# How far a pile's measured angles move with the axis and the directions (bench/).
+add_executable(measure-stability bench/measure_stability.cpp)
+target_link_libraries(measure-stability PRIVATE repose_tools)
 
 include(CTest)
 if(BUILD_TESTING)
@@ -98,7 +101,7 @@ if(BUILD_TESTING)
 
   file(GLOB VERIFICATION_TESTS CONFIGURE_DEPENDS tests/verification/*.cpp)
   add_executable(verification_tests ${VERIFICATION_TESTS})
-  target_link_libraries(verification_tests PRIVATE repose_lib GTest::gtest_main)
+  target_link_libraries(verification_tests PRIVATE repose_tools GTest::gtest_main)
   target_include_directories(verification_tests PRIVATE tests)
   gtest_discover_tests(verification_tests PROPERTIES LABELS verification DISCOVERY_TIMEOUT 60)
 
@@ -149,6 +152,9 @@ if(BUILD_TESTING)
   add_test(NAME cli_study
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/study.sh $<TARGET_FILE:repose>)
   set_tests_properties(cli_study PROPERTIES LABELS cli)
+  add_test(NAME cli_cone
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/cone.sh $<TARGET_FILE:repose>)
+  set_tests_properties(cli_cone PROPERTIES LABELS cli)
   add_test(NAME cli_run_and_measure
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/run_and_measure.sh $<TARGET_FILE:repose>)
   # Output folders: never delete a user's NAME.partial; --out DIR/, ., .. and "" handled up front.

@@ -1,5 +1,5 @@
 // The image measurement of a real simulated pile: 600 pellets settle and are lifted (one
-// thread, seconds), then the four rendered silhouettes give an angle within 1.5 degrees of
+// thread, seconds), then the four rendered silhouettes give an angle within 2 degrees of
 // the profile method on the same pile, and the run's image files and JSON are complete.
 #include <gtest/gtest.h>
 
@@ -41,7 +41,10 @@ TEST(PileImage, SilhouettesAgreeWithTheProfileMethod) {
       "bell %.3f deg\n",
       r.measurement.angle_mean, r.measurement.angle_std, image, j["angle"]["std"].get<double>(),
       j["angle"]["gaussian"]["mean"].get<double>());
-  EXPECT_NEAR(image, r.measurement.angle_mean, 1.5);
+  // The silhouettes read flanks low (on draped cones of known slope by 1.5-2.5 deg at 15-20
+  // deg, the profile by 0.8-1.5; docs/precision.md), and this small pile's eight named
+  // directions scatter by 6.5 deg: the two agree within 2 deg.
+  EXPECT_NEAR(image, r.measurement.angle_mean, 2.0);
   for (const char* d : {"+x", "-x", "+y", "-y"}) {
     EXPECT_TRUE(j["directions"][d]["mean"].is_number()) << d;
     EXPECT_GT(j["gaussian"][d]["a"].get<double>(), 0.5 * r.measurement.height * 1e3) << d;
