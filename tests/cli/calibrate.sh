@@ -45,14 +45,14 @@ expect_refused photo-and-lab "--photo and --lab" P-Steel --from "$dir/sweep" --l
   --photo "$src/docs/image/lab-pile.jpg" --mm-per-px 0.7
 
 # From the sweep: 8 runs fitted, 3 fresh replicates at the choice.
-"$repose" calibrate P-Steel --target 18 --from "$dir/sweep" --replicates 3 --jobs 2 \
+"$repose" calibrate P-Steel --target 15 --from "$dir/sweep" --replicates 3 --jobs 2 \
   --out "$dir/cal" > "$dir/log"
 c=$dir/cal/calibration.json
 for f in calibration.json calibrate.json report.md surface.dat surface.gp surface-sd.gp region.dat \
   iso-target.dat chosen.dat; do
   [ -s "$dir/cal/$f" ] || fail "calibrate: missing $f"
 done
-jq -e '.target.angle == 18 and (.target.sd | type) == "number"' "$c" > /dev/null || fail "target"
+jq -e '.target.angle == 15 and (.target.sd | type) == "number"' "$c" > /dev/null || fail "target"
 jq -e '(.chosen.mu_s | type) == "number" and (.chosen.mu_r | type) == "number"' "$c" > /dev/null ||
   fail "chosen"
 jq -e '.verification.n == 3 and (.verification.values | length) == 3 and
@@ -69,7 +69,7 @@ jq -e '.chosen.mu_s > .chosen.mu_r' "$c" > /dev/null || fail "the choice breaks 
 
 # The same command again: nothing runs, the same answer.
 cp "$c" "$dir/first.json"
-"$repose" calibrate P-Steel --target 18 --from "$dir/sweep" --replicates 3 --jobs 2 \
+"$repose" calibrate P-Steel --target 15 --from "$dir/sweep" --replicates 3 --jobs 2 \
   --out "$dir/cal" > "$dir/log"
 jq -e '.verification.values' "$c" > "$dir/v2"
 jq -e '.verification.values' "$dir/first.json" > "$dir/v1"
@@ -79,7 +79,7 @@ cp "$c" "$dir/first.json"
 
 # Another calibration into the same folder is refused, and the folder is left as it was.
 set +e
-"$repose" calibrate P-Steel --target 19 --from "$dir/sweep" --replicates 3 --out "$dir/cal" \
+"$repose" calibrate P-Steel --target 16 --from "$dir/sweep" --replicates 3 --out "$dir/cal" \
   > /dev/null 2> "$dir/err"
 rc=$?
 set -e
@@ -94,9 +94,9 @@ grep -q "Identifiability" "$dir/cal/report.md" || fail "report lacks the identif
 
 # With a lab contour of the small pile's size (bell a 26 mm, c 39 mm): rule c is checked for
 # every candidate, and the verified choice's bell is drawn against the lab's.
-echo '{"gaussian": {"a": 26, "c": 39}, "angle": {"mean": 18, "gaussian": {"mean": 22.0}}}' \
+echo '{"gaussian": {"a": 26, "c": 39}, "angle": {"mean": 15, "gaussian": {"mean": 22.0}}}' \
   > "$dir/small-lab.json"
-"$repose" calibrate P-Steel --target 18 --from "$dir/sweep" --replicates 2 --jobs 2 \
+"$repose" calibrate P-Steel --target 15 --from "$dir/sweep" --replicates 2 --jobs 2 \
   --lab "$dir/small-lab.json" --out "$dir/cal-lab" > /dev/null
 jq -e 'all(.candidates[]; (.rules.c | type) == "boolean") and .chosen.rules.c == true and
   .lab_bell.a_mm == 26' "$dir/cal-lab/calibration.json" > /dev/null || fail "rule c with --lab"
@@ -104,14 +104,14 @@ jq -e 'all(.candidates[]; (.rules.c | type) == "boolean") and .chosen.rules.c ==
   grep -q "Contour against the lab" "$dir/cal-lab/report.md" || fail "no contour plot with --lab"
 # The docs' lab photo is of a pile three times the size: no candidate passes rule c.
 "$repose" photo "$src/docs/image/lab-pile.jpg" --mm-per-px 0.7 --out "$dir/lab" > /dev/null
-"$repose" calibrate P-Steel --target 18 --from "$dir/sweep" --replicates 2 --jobs 2 \
+"$repose" calibrate P-Steel --target 15 --from "$dir/sweep" --replicates 2 --jobs 2 \
   --lab "$dir/lab/photo.json" --out "$dir/cal-big" > /dev/null || true
 jq -e '(.candidates | length) > 0 and all(.candidates[]; .rules.c == false) and
   (.chosen | type) == "null"' "$dir/cal-big/calibration.json" > /dev/null ||
   fail "a lab pile three times the size passed rule c"
 
 # Adaptive: the design, its replicates and the verification stay within the budget.
-"$repose" calibrate P-Steel --target 18 --budget 17 --replicates 3 "${tiny[@]}" --jobs 2 \
+"$repose" calibrate P-Steel --target 15 --budget 17 --replicates 3 "${tiny[@]}" --jobs 2 \
   --out "$dir/adaptive" > "$dir/log"
 jq -e '.simulations <= 17 and .mode == "adaptive" and .verification.n == 3' \
   "$dir/adaptive/calibration.json" > /dev/null || fail "adaptive over budget"
