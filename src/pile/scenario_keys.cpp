@@ -313,7 +313,8 @@ std::vector<ScenarioKey> make_keys() {
       number("measure.band_high", "pile height", {0, false, 1, true},
              &in<&S::measure, &M::band_high>, "band: ... to this", "above measure.band_low"),
       flag("measure.diagonals", &in<&S::measure, &M::diagonals>,
-           "eight directions for the headline mean; false: the study's four"),
+           "the headline's mean over 64 directions (the eight named ones and those between); "
+           "false: the study's four"),
 
       flag("output.vtk", &in<&S::output, &O::vtk>,
            "ParaView files particles.pvd and walls.pvd (with frames)"),
