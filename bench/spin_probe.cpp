@@ -89,6 +89,7 @@ int main(int argc, char** argv) try {
     throw repose::InputError("spin-probe: the scenario needs a fixed time_step");
   s.output.vtk_interval = s.time_step;  // a frame, so a call, every step
   int n = 0;
+  long subnormal_spins = 0, tiny_spins = 0, spin_components = 0;  // over the final phase
   repose::RunOptions o;
   o.frame = [&](const repose::World& world, const std::string& phase) {
     if (phase != "final") return;
@@ -104,6 +105,12 @@ int main(int argc, char** argv) try {
     }
     w.next = (w.next + 1) % w.steps;
     ++w.filled;
+    for (int i = 0; i < p.size(); ++i)
+      for (double c : {p.omega[i].x, p.omega[i].y, p.omega[i].z}) {
+        subnormal_spins += c != 0.0 && std::fabs(c) < 2.2250738585072014e-308;
+        tiny_spins += c != 0.0 && std::fabs(c) < 1e-200;
+      }
+    spin_components += 3L * p.size();
   };
   const repose::PileResult r = repose::simulate_pile(s, o);
   std::vector<int> moving, free_grains;
@@ -117,6 +124,9 @@ int main(int argc, char** argv) try {
   std::printf("%s: final phase %.3f s, %s; angle %.2f deg\n", s.name.c_str(),
               final_phase.simulated_seconds, final_phase.at_rest ? "at rest" : "on its limit",
               r.measurement.angle_mean);
+  std::printf(
+      "spin components over the final phase: %ld, of them subnormal %ld, below 1e-200 %ld\n",
+      spin_components, subnormal_spins, tiny_spins);
   report("faster than the rest speed", moving, w, n);
   report("all free grains", free_grains, w, n);
   return 0;
