@@ -23,13 +23,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-MaterialTable build_table(const Scenario& s) {
-  MaterialTable t;
-  for (const auto& m : s.materials) t.add(m);
-  for (const auto& p : s.pairs) t.set_pair(p.a, p.b, p.coefficients);
-  return t;
-}
-
 // The sample's diameters as drawn, with what the set-up is sized by.
 struct DrawnSample {
   std::vector<double> diameters;
@@ -216,7 +209,7 @@ class PileTest {
         drawn_(draw_sample(s, rng_)),
         base_radius_(s.base.radius > 0 ? s.base.radius
                                        : base_auto_radius(drawn_.volume, drawn_.max_diameter)),
-        w_(build_table(s), world_settings_for(s, o.threads, domain_reach())),
+        w_(s.material_table(), world_settings_for(s, o.threads, domain_reach())),
         run_(s, o, w_, r_) {
     r_.scenario = s;
     for (const auto& m : s.materials) r_.material_names.push_back(m.name);

@@ -99,13 +99,8 @@ std::vector<Vec3> insert_without_overlap(const std::vector<double>& radii,
   for (double r : radii) volume += 4.0 / 3.0 * M_PI * r * r * r;
   double height = insertion_column_height(volume, reach, rmax, fraction);
 
-  // Hash grid of cell 2 rmax: any overlapping pair lies in neighbouring cells.
-  const double cell = 2.0 * rmax;
-  auto key = [&](int ix, int iy, int iz) {
-    return (static_cast<std::int64_t>(ix + 100000) << 40) ^
-           (static_cast<std::int64_t>(iy + 100000) << 20) ^ static_cast<std::int64_t>(iz);
-  };
-  std::unordered_map<std::int64_t, std::vector<int>> grid;
+  // Cells of 2 rmax: any overlapping pair lies in neighbouring cells.
+  OverlapGrid grid(2.0 * rmax);
   std::vector<Vec3> centres;
   centres.reserve(radii.size());
   std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -120,31 +115,32 @@ std::vector<Vec3> insert_without_overlap(const std::vector<double>& radii,
       const double rho = bound * std::sqrt(u(rng)), phi = 2 * M_PI * u(rng);
       const Vec3 x{rho * std::cos(phi), rho * std::sin(phi),
                    z_bottom + r + (height - 2 * r) * u(rng)};
-      if (rho > reach(x.z - z_bottom, r)) continue;
-      const int ix = static_cast<int>(std::floor(x.x / cell));
-      const int iy = static_cast<int>(std::floor(x.y / cell));
-      const int iz = static_cast<int>(std::floor((x.z - z_bottom) / cell));
-      bool free = true;
-      for (int dz = -1; dz <= 1 && free; ++dz)
-        for (int dy = -1; dy <= 1 && free; ++dy)
-          for (int dx = -1; dx <= 1 && free; ++dx) {
-            auto it = grid.find(key(ix + dx, iy + dy, iz + dz));
-            if (it == grid.end()) continue;
-            for (int j : it->second) {
-              const double s = r + radii[j];
-              if (norm2(centres[j] - x) < s * s) {
-                free = false;
-                break;
-              }
-            }
-          }
-      if (!free) continue;
-      grid[key(ix, iy, iz)].push_back(static_cast<int>(n));
+      if (rho > reach(x.z - z_bottom, r) || !grid.clear(x, r)) continue;
+      grid.add(x, r);
       centres.push_back(x);
       placed = true;
     }
   }
   return centres;
+}
+
+bool OverlapGrid::clear(const Vec3& x, double r) const {
+  const long ci = cell(x.x), cj = cell(x.y), ck = cell(x.z);
+  for (long i = ci - 1; i <= ci + 1; ++i)
+    for (long j = cj - 1; j <= cj + 1; ++j)
+      for (long k = ck - 1; k <= ck + 1; ++k) {
+        const auto it = cells_.find(key(i, j, k));
+        if (it == cells_.end()) continue;
+        for (int n : it->second)
+          if (norm2(centre_[n] - x) < (radius_[n] + r) * (radius_[n] + r)) return false;
+      }
+  return true;
+}
+
+void OverlapGrid::add(const Vec3& x, double r) {
+  cells_[key(cell(x.x), cell(x.y), cell(x.z))].push_back(static_cast<int>(centre_.size()));
+  centre_.push_back(x);
+  radius_.push_back(r);
 }
 
 }  // namespace repose

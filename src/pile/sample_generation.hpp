@@ -4,9 +4,11 @@
 // that 10^4 particles take milliseconds. Deterministic for a given seed.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <random>
+#include <unordered_map>
 #include <vector>
 
 #include "dem/vec3.hpp"
@@ -17,6 +19,26 @@ namespace repose {
 // Diameters of the sample: count from sample.count, or from sample.mass and the density.
 std::vector<double> draw_sample_diameters(const SampleSpec& s, double density,
                                           std::mt19937_64& rng);
+
+// Spheres placed so far, kept in cells of `cell` (at least the largest diameter), so that a
+// new sphere is tested against its neighbours only: clear() says whether a sphere at x of
+// radius r overlaps none of them.
+class OverlapGrid {
+ public:
+  explicit OverlapGrid(double cell) : cell_(cell) {}
+  bool clear(const Vec3& x, double r) const;
+  void add(const Vec3& x, double r);
+
+ private:
+  double cell_;
+  std::vector<Vec3> centre_;
+  std::vector<double> radius_;
+  std::unordered_map<long, std::vector<int>> cells_;
+  long cell(double v) const { return static_cast<long>(std::floor(v / cell_)); }
+  static long key(long i, long j, long k) {
+    return ((i & 0x1fffff) << 42) | ((j & 0x1fffff) << 21) | (k & 0x1fffff);
+  }
+};
 
 // Centres for spheres of the given radii inside the cylinder r < radius (about the z axis
 // through (0, 0)), z >= z_bottom, each at least one radius from the side and the bottom,

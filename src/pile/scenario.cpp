@@ -208,6 +208,13 @@ double sample_solid_volume(const SampleSpec& a, double density) {
   return a.count > 0 ? a.count * mean_particle_volume(a) : a.mass / density;
 }
 
+MaterialTable Scenario::material_table() const {
+  MaterialTable t;
+  for (const auto& m : materials) t.add(m);
+  for (const auto& p : pairs) t.set_pair(p.a, p.b, p.coefficients);
+  return t;
+}
+
 const Material* Scenario::find_material(const std::string& n) const {
   for (const auto& m : materials)
     if (m.name == n) return &m;

@@ -130,6 +130,8 @@ struct Scenario {
 
   const Material* find_material(const std::string& name) const;
   const PairSpec* find_pair(const std::string& a, const std::string& b) const;  // either order
+  // The engine's table of the scenario's materials and pairs.
+  MaterialTable material_table() const;
 };
 
 // Limits of the checks: the most particles of a sample (or a particle base), the largest

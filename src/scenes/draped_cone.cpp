@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstdio>
 #include <random>
-#include <unordered_map>
 
 #include "dem/errors.hpp"
 #include "measure/image/run_silhouettes.hpp"
@@ -25,47 +24,6 @@ constexpr double kDeg = M_PI / 180.0;
 constexpr double kRestFraction = 0.58, kInsertFraction = 0.3;
 // s: the longest a layer of the pour settles before the next one is poured over it.
 constexpr double kLayerTime = 0.4;
-
-MaterialTable table_of(const Scenario& s) {
-  MaterialTable t;
-  for (const auto& m : s.materials) t.add(m);
-  for (const auto& p : s.pairs) t.set_pair(p.a, p.b, p.coefficients);
-  return t;
-}
-
-// Centres kept in cells of one largest diameter, to test a new sphere against its
-// neighbours only.
-class OverlapGrid {
- public:
-  explicit OverlapGrid(double cell) : cell_(cell) {}
-  bool clear(const Vec3& x, double r) const {
-    const long ci = cell(x.x), cj = cell(x.y), ck = cell(x.z);
-    for (long i = ci - 1; i <= ci + 1; ++i)
-      for (long j = cj - 1; j <= cj + 1; ++j)
-        for (long k = ck - 1; k <= ck + 1; ++k) {
-          const auto it = cells_.find(key(i, j, k));
-          if (it == cells_.end()) continue;
-          for (int n : it->second)
-            if (norm2(centre_[n] - x) < (radius_[n] + r) * (radius_[n] + r)) return false;
-        }
-    return true;
-  }
-  void add(const Vec3& x, double r) {
-    cells_[key(cell(x.x), cell(x.y), cell(x.z))].push_back(static_cast<int>(centre_.size()));
-    centre_.push_back(x);
-    radius_.push_back(r);
-  }
-
- private:
-  double cell_;
-  std::vector<Vec3> centre_;
-  std::vector<double> radius_;
-  std::unordered_map<long, std::vector<int>> cells_;
-  long cell(double v) const { return static_cast<long>(std::floor(v / cell_)); }
-  static long key(long i, long j, long k) {
-    return ((i & 0x1fffff) << 42) | ((j & 0x1fffff) << 21) | (k & 0x1fffff);
-  }
-};
 
 struct ConeGeometry {
   double tan_t = 0, sin_t = 0, cos_t = 0;
@@ -258,7 +216,7 @@ DrapedConeResult simulate_draped_cone(const Scenario& s, const DrapedConeOptions
   ws.contact = contact_options(s.contact);
   ws.domain_min = {-reach, -reach, -0.5};
   ws.domain_max = {reach, reach, g.apex + 1.0};
-  World w(table_of(s), ws);
+  World w(s.material_table(), ws);
   const int plate =
       w.materials().id(s.base.kind == "steel" ? s.base.material : s.container.material);
   w.add_wall(make_plane_wall("base plate", plate, {0, 0, 0}, {0, 0, 1}));
