@@ -130,6 +130,10 @@ void add_calibrate_options(CLI::App* c, CalibrateArgs& a) {
   c->add_option("--budget", a.budget,
                 "simulations for the adaptive design, verification included (default " +
                     std::to_string(kDefaultBudget) + ")");
+  c->add_option("--batch", a.batch,
+                "the adaptive design's runs per round, in [1, " + std::to_string(kMaxDesignBatch) +
+                    "] (default " + std::to_string(kDefaultDesignBatch) +
+                    "; part of the design, so the same on any machine)");
   c->add_option("--mu-s", a.mu_s, "FROM:TO, the adaptive design's mu_s range")
       ->capture_default_str();
   c->add_option("--mu-r", a.mu_r, "FROM:TO, the adaptive design's mu_r range")
@@ -162,11 +166,18 @@ CalibrationPlan plan_calibration(const CalibrateArgs& a) {
     throw InputError(
         "--from and --budget: calibrate from a sweep or by the adaptive design, "
         "not both");
+  if (!a.from.empty() && !a.batch.empty())
+    throw InputError(
+        "--batch: the adaptive design's runs per round; a calibration --from a "
+        "sweep has no design");
   const double tolerance = parse_flag_number("--tolerance", a.tolerance, "degrees");
   if (!(tolerance > 0 && tolerance < 90))
     throw InputError("--tolerance " + a.tolerance + ": allowed (0, 90) degrees");
   const int replicates = static_cast<int>(whole_option("--replicates", a.replicates, 2, 1000));
   int budget = 0;
+  const int batch = a.batch.empty()
+                        ? kDefaultDesignBatch
+                        : static_cast<int>(whole_option("--batch", a.batch, 1, kMaxDesignBatch));
   if (a.from.empty()) {
     budget = a.budget.empty() ? kDefaultBudget
                               : static_cast<int>(whole_option("--budget", a.budget, 0, 100000));
@@ -243,6 +254,7 @@ CalibrationPlan plan_calibration(const CalibrateArgs& a) {
     r.settings.verification_replicates = replicates;
     r.settings.jobs = a.jobs;
     r.settings.budget = budget;
+    r.settings.design_batch = batch;
     r.record.group = r.base.name;
     r.record.scenario = name;
     r.dir = a.all ? (fs::path(plan.out) / r.base.name).string() : plan.out;
@@ -256,6 +268,7 @@ CalibrationPlan plan_calibration(const CalibrateArgs& a) {
                      {"resolved_scenarios", resolved},
                      {"from", a.from},
                      {"budget", budget},
+                     {"batch", a.from.empty() ? nlohmann::json(batch) : nlohmann::json()},
                      {"box", {box.mu_s_low, box.mu_s_high, box.mu_r_low, box.mu_r_high}},
                      {"target", a.target},
                      {"target_sd", a.target_sd},

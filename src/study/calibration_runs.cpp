@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <thread>
 
 #include "dem/errors.hpp"
 #include "io/number_text.hpp"
@@ -18,10 +17,6 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr std::uint64_t kDesignFirstSeed = 1;
-
-int parallel_runs(int jobs) {
-  return jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-}
 
 // Runs the jobs not yet finished, one progress line per finished run.
 SweepRunSummary run_jobs(const std::vector<SweepCase>& cases, const std::vector<SweepJob>& jobs,
@@ -176,7 +171,7 @@ CalibrationOutcome calibrate_adaptively(const Scenario& base, const CalibrationS
         {c, seed, (fs::path(dir) / "cases" / cases[c].id / std::to_string(seed)).string()});
     jobs.push_back(batch.back());
   };
-  const int parallel = parallel_runs(settings.jobs);
+  const int batch_size = settings.design_batch;
 
   // The first design: a 3 x 3 grid at 0.1, 0.5 and 0.9 of the box, the centre run three times.
   std::vector<SweepJob> batch;
@@ -207,7 +202,7 @@ CalibrationOutcome calibrate_adaptively(const Scenario& base, const CalibrationS
       const bool new_point =
           std::find(verified.begin(), verified.end(), i * n + j) == verified.end();
       const bool sure = choice->angle.sd <= 0.25 * settings.target.tolerance;
-      const bool last_chance = left < settings.verification_replicates + parallel;
+      const bool last_chance = left < settings.verification_replicates + batch_size;
       if (left >= settings.verification_replicates && new_point && (sure || last_chance)) {
         const std::size_t c = case_of(i, j);
         std::vector<SweepJob> check;
@@ -234,7 +229,7 @@ CalibrationOutcome calibrate_adaptively(const Scenario& base, const CalibrationS
       }
     }
     // Room for design runs that still leaves a verification in the budget.
-    const int room = std::min(parallel, left - settings.verification_replicates);
+    const int room = std::min(batch_size, left - settings.verification_replicates);
     if (room < 1) break;
     // The next batch: where the band is least certain, 1.96 sd - |mean - target| largest,
     // picks at least 4 lattice steps apart.

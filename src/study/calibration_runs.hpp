@@ -17,6 +17,9 @@
 
 namespace repose {
 
+inline constexpr int kDefaultDesignBatch = 2;
+inline constexpr int kMaxDesignBatch = 64;
+
 struct CalibrationSettings {
   CalibrationTarget target;
   FrictionBox box;
@@ -25,6 +28,10 @@ struct CalibrationSettings {
   std::uint64_t verification_first_seed = 1001;
   int jobs = 0;    // runs at a time (0: one per core)
   int budget = 0;  // simulations the adaptive design may use, its verifications included
+  // Design runs per round of the adaptive design. Part of the design, not of the machine:
+  // the same command picks the same runs on any number of cores, so a calibration resumed
+  // elsewhere reuses every finished run.
+  int design_batch = kDefaultDesignBatch;
 };
 
 // The scenario with the varied pair's mu_s and mu_r set, checked; id "s0.3000-r0.1500".
@@ -68,7 +75,7 @@ CalibrationOutcome analyse_sweep_runs(const std::vector<SweepCase>& cases,
 int minimum_adaptive_budget(int verification_replicates);
 
 // Without a sweep: a 3 x 3 design over the box (the centre three times, for the seed noise),
-// then batches of one case per job where 1.96 sd - |mean - target| is largest (a replicate
+// then batches of design_batch cases where 1.96 sd - |mean - target| is largest (a replicate
 // when that is a case already run), a verification once the choice's sd is below a quarter of
 // the tolerance, and again after any that misses; stops when a verification passes or the
 // budget is spent. Runs into dir/cases/<case-id>/<seed>/.

@@ -4,7 +4,8 @@
 # (target, chosen, verification, candidates with their rules, region, simulations) and the
 # report; the same command again runs nothing more; another calibration into the folder is
 # refused; --report writes the report again from the folder alone; with a lab photo.json the
-# bell rule is checked; the adaptive design keeps to its budget.
+# bell rule is checked; the adaptive design keeps to its budget and picks the same runs
+# whatever --jobs is.
 # Usage: calibrate.sh REPOSE SOURCE_DIR
 set -euo pipefail
 repose=$1
@@ -38,6 +39,8 @@ expect_refused from-and-budget "--budget" P-Steel --from "$dir/sweep" --budget 4
 expect_refused no-sweep "--from" P-Steel --from "$dir/missing"
 expect_refused one-key-sweep "mu_r" P-Steel --from "$dir/one-key"
 expect_refused replicates "--replicates" P-Steel --from "$dir/sweep" --replicates 1
+expect_refused batch-zero "--batch 0" P-Steel --batch 0 "${tiny[@]}"
+expect_refused batch-from "--batch" P-Steel --from "$dir/sweep" --batch 4
 expect_refused all-and-target "--target" --all --target 30
 echo '{"angle": 30}' > "$dir/lab.json"
 expect_refused lab-fields "lab.json" P-Steel --from "$dir/sweep" --lab "$dir/lab.json"
@@ -117,4 +120,13 @@ jq -e '.simulations <= 17 and .mode == "adaptive" and .verification.n == 3' \
   "$dir/adaptive/calibration.json" > /dev/null || fail "adaptive over budget"
 runs=$(find "$dir/adaptive/cases" -name result.json | wc -l)
 [ "$runs" -eq "$(jq .simulations "$dir/adaptive/calibration.json")" ] || fail "adaptive: $runs runs on disk"
+# The design is the design's, not the machine's: one run at a time picks the same runs.
+"$repose" calibrate P-Steel --target 15 --budget 17 --replicates 3 "${tiny[@]}" --jobs 1 \
+  --out "$dir/adaptive-one-job" > "$dir/log"
+listing() { (cd "$1/cases" && find . -name result.json | sort); }
+[ "$(listing "$dir/adaptive")" = "$(listing "$dir/adaptive-one-job")" ] ||
+  fail "adaptive: --jobs 1 ran other cases or seeds than --jobs 2"
+cmp -s <(jq -S 'walk(if type == "object" then del(.wall_seconds, .source) else . end)' "$dir/adaptive/calibration.json") \
+  <(jq -S 'walk(if type == "object" then del(.wall_seconds, .source) else . end)' "$dir/adaptive-one-job/calibration.json") ||
+  fail "adaptive: --jobs 1 chose differently from --jobs 2"
 echo "calibrate: ok"
