@@ -152,8 +152,7 @@ void World::compute_pair_forces(int t, ThreadTotals& acc) {
   std::uint8_t* __restrict touching = neighbours_.touching();
   Vec3* __restrict F = force_sum_.data();
   Vec3* __restrict T = torque_sum_.data();
-  Vec3* __restrict Roll = rolling_sum_.data();
-  double* __restrict Cap = rolling_cap_sum_.data();
+  RollingSum* __restrict Roll = rolling_sum_.data();
   const bool limit = limiting();
   long contacts = 0;
   double max_ratio = 0.0;
@@ -170,8 +169,8 @@ void World::compute_pair_forces(int t, ThreadTotals& acc) {
       F[row_open] += Fi;
       T[row_open] += Ti;
       if (limit) {
-        Roll[row_open] += Mi;
-        Cap[row_open] += Ci;
+        Roll[row_open].torque += Mi;
+        Roll[row_open].cap += Ci;
       }
     }
     Fi = Ti = Mi = Vec3{};
@@ -232,8 +231,8 @@ void World::compute_pair_forces(int t, ThreadTotals& acc) {
         F[j] -= f;
         T[j] += b.torque_j(m);
         if (limit) {
-          Roll[j] += b.rolling_j(m);
-          Cap[j] += b.cap_j[m];
+          Roll[j].torque += b.rolling_j(m);
+          Roll[j].cap += b.cap_j[m];
         }
       }
       // The largest overlap ratio, divided only when it grows (rare after the first steps).
@@ -261,8 +260,7 @@ void World::compute_ghost_pairs(int t) {
   const ContactHistory* __restrict history = ghost_history_[2 * t + ghost_parity_].data();
   Vec3* __restrict F = force_sum_.data();
   Vec3* __restrict T = torque_sum_.data();
-  Vec3* __restrict Roll = rolling_sum_.data();
-  double* __restrict Cap = rolling_cap_sum_.data();
+  RollingSum* __restrict Roll = rolling_sum_.data();
   const bool limit = limiting();
   constexpr int kBatch = ContactBatch::kSize;
   ContactBatch b;
@@ -286,8 +284,8 @@ void World::compute_ghost_pairs(int t) {
       F[j] -= b.force_i(m);
       T[j] += b.torque_j(m);
       if (limit) {
-        Roll[j] += b.rolling_j(m);
-        Cap[j] += b.cap_j[m];
+        Roll[j].torque += b.rolling_j(m);
+        Roll[j].cap += b.cap_j[m];
       }
     }
   }
@@ -301,8 +299,7 @@ void World::compute_wall_forces(int w, int t, ThreadTotals& acc) {
   const Particles& p = particles_;
   Vec3* __restrict F = force_sum_.data();
   Vec3* __restrict T = torque_sum_.data();
-  Vec3* __restrict Roll = rolling_sum_.data();
-  double* __restrict Cap = rolling_cap_sum_.data();
+  RollingSum* __restrict Roll = rolling_sum_.data();
   const bool limit = limiting();
   Vec3* __restrict block_force = wall_block_force_.data() + w * wall_blocks();
   Wall& wall = walls_[w];
@@ -329,8 +326,8 @@ void World::compute_wall_forces(int w, int t, ThreadTotals& acc) {
       F[i] += f;
       T[i] += b.torque_i(m);
       if (limit) {
-        Roll[i] += b.rolling_i(m);
-        Cap[i] += b.cap_i[m];
+        Roll[i].torque += b.rolling_i(m);
+        Roll[i].cap += b.cap_i[m];
       }
       block_force[i / RowPartition::kAlign] -= f;
       *lane_history[m] = b.history(m);
@@ -423,8 +420,7 @@ void World::compute_forces(double kick_h, bool drift_next) {
   if (drift_next || static_cast<int>(thread_drift_.size()) != threads_)
     thread_drift_.assign(threads_, DriftTally{});
   if (limiting() && static_cast<int>(rolling_sum_.size()) != particles_.size()) {
-    rolling_sum_.assign(particles_.size(), Vec3{});
-    rolling_cap_sum_.assign(particles_.size(), 0.0);
+    rolling_sum_.assign(particles_.size(), RollingSum{});
   }
   const std::size_t blocks = wall_count() * static_cast<std::size_t>(wall_blocks());
   if (wall_block_force_.size() != blocks) wall_block_force_.assign(blocks, Vec3{});

@@ -338,10 +338,9 @@ void World::limit_rolling_rows(const std::pair<int, int>* runs, int run_count) {
   Particles& p = particles_;
   for (int run = 0; run < run_count; ++run)
     for (int i = runs[run].first; i < runs[run].second; ++i) {
-      torque_sum_[i] = limit_rolling_torque(torque_sum_[i], rolling_sum_[i], rolling_cap_sum_[i],
-                                            p.omega[i], p.inv_inertia[i], dt_);
-      rolling_sum_[i] = Vec3{};
-      rolling_cap_sum_[i] = 0.0;
+      torque_sum_[i] = limit_rolling_torque(torque_sum_[i], rolling_sum_[i].torque,
+                                            rolling_sum_[i].cap, p.omega[i], p.inv_inertia[i], dt_);
+      rolling_sum_[i] = RollingSum{};
     }
 }
 
@@ -403,7 +402,7 @@ std::size_t World::memory_bytes() const {
                   bytes(p.inv_inertia) + bytes(p.inv_roll_inertia) + bytes(p.material) +
                   bytes(p.frozen) + bytes(p.id);
   b += neighbours_.memory_bytes() + bytes(pair_params_) + bytes(force_sum_) + bytes(torque_sum_) +
-       bytes(rolling_sum_) + bytes(rolling_cap_sum_) + bytes(wall_block_force_);
+       bytes(rolling_sum_) + bytes(wall_block_force_);
   for (int t = 0; t < partition_.threads(); ++t)
     b += bytes(partition_.ghosts(t)) + bytes(partition_.shared_runs(t)) +
          bytes(partition_.free_runs(t));

@@ -151,8 +151,12 @@ class World {
   std::vector<Vec3> force_sum_, torque_sum_;
   // With the moment limiter: the rolling part of torque_sum_ and the sum of the contacts'
   // rolling caps, summed in the same order and cleared by the limiter (empty without it).
-  std::vector<Vec3> rolling_sum_;
-  std::vector<double> rolling_cap_sum_;
+  // Side by side, so that adding a contact's share touches one cache line, not two.
+  struct RollingSum {
+    Vec3 torque;
+    double cap = 0.0;
+  };
+  std::vector<RollingSum> rolling_sum_;
   bool limiting() const { return settings_.contact.rolling_limiter != RollingLimiter::none; }
   // The moment limiter on the summed torques of the runs' rows (rolling_limiter.hpp).
   void limit_rolling_rows(const std::pair<int, int>* runs, int run_count);
