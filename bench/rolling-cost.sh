@@ -13,7 +13,8 @@
 #
 # Two workers run at once, one per CPU (taskset), each on its own groups. runs.tsv has one row
 # per run: the whole run's wall seconds and steps, and those of the sample's phases (settle,
-# lift, final; the particle base's phases are the same work under every model). The summary
+# lift, final; the particle base's phases are the same work under every model), and whether the
+# settle and final phases came to rest (not on their time limits). The summary
 # gives per group and model the median over rounds, and each model's ratio to the first
 # model's, per run and per sample step.
 set -euo pipefail
@@ -58,7 +59,9 @@ run_group() {
     jq -r --arg r "$round" --arg c "$cpu" --arg g "$group" --arg m "$m" '
       [.phases[] | select(.name == "settle" or .name == "lift" or .name == "final")] as $s
       | [$r, $c, $g, $m, .wall_seconds, .steps, ($s | map(.wall_seconds) | add),
-         ($s | map(.steps) | add), ($s | map(.at_rest // true) | all), .angle.mean] | @tsv' \
+         ($s | map(.steps) | add),
+         ([.phases[] | select(.name == "settle" or .name == "final") | .at_rest] | all),
+         .angle.mean] | @tsv' \
       "$dir/result.json" >>"$OUT/rows-$cpu.tsv"
   done
 }
