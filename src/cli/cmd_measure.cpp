@@ -109,7 +109,7 @@ void run_measure(const MeasureArgs& a) {
               a.exclude_frozen && frozen > 0 ? ", frozen base left out" : "");
   std::printf("axis (%.4f, %.4f) m (%s), base z %.4f m (%s)\n", o.axis_x, o.axis_y, axis_origin,
               o.base_z, base_origin);
-  for (std::size_t k = 0; k < m.directions.size() && k < 8; ++k) {  // the named ones
+  for (std::size_t k = 0; k < m.directions.size() && k < kNamedDirections; ++k) {
     const DirectionProfile& p = m.directions[k];
     if (p.valid)
       std::printf("  %-5s %6.2f deg  (%d bins fitted, r %.4f..%.4f m)\n", p.name.c_str(),
@@ -181,7 +181,7 @@ void register_measure(CLI::App& app) {
       ->check(CLI::Range(1, 16))
       ->capture_default_str();
   c->add_flag("--four-directions", a->four_directions,
-              "only +x, -x, +y and -y (the study's four) instead of eight directions");
+              "only +x, -x, +y and -y (the study's four) instead of the --azimuths directions");
   c->add_flag("--exclude-frozen,!--keep-frozen", a->exclude_frozen,
               "leave out frozen (base) particles (default; --keep-frozen measures them too)");
   c->callback([a]() { run_measure(*a); });

@@ -101,7 +101,7 @@ void execute(const RunArgs& a, const Scenario& s, StagedFolder& folder,
 
   const PileMeasurement& m = r.measurement;
   std::printf("angle of repose (profile method, %s):", s.name.c_str());
-  for (std::size_t k = 0; k < m.directions.size() && k < 8; ++k) {  // the named ones
+  for (std::size_t k = 0; k < m.directions.size() && k < kNamedDirections; ++k) {
     const DirectionProfile& d = m.directions[k];
     std::printf("  %s %.2f", d.name.c_str(), d.valid ? d.angle_deg : NAN);
   }

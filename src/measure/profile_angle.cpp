@@ -209,7 +209,7 @@ PileMeasurement measure_pile(const PileSample& s, const ProfileOptions& o) {
     DirectionProfile& p = m.directions.back();
     // The named directions warn one by one, the others in one line below.
     std::vector<std::string> quiet;
-    const bool named = m.directions.size() <= 8;
+    const bool named = m.directions.size() <= kNamedDirections;
     fit_direction(p, settings, m.height, named ? m.warnings : quiet);
     if (!named) {
       ++unnamed;
@@ -241,7 +241,7 @@ PileMeasurement measure_pile(const PileSample& s, const ProfileOptions& o) {
     const DirectionProfile& p = m.directions[k];
     if (!p.valid) continue;
     angles.push_back(p.angle_deg);
-    if (k < 8) named.push_back(p.angle_deg);
+    if (k < kNamedDirections) named.push_back(p.angle_deg);
     if (k < 4) four.push_back(p.angle_deg);
     if (p.slope < 0) {
       toe_sum += -p.intercept / p.slope;

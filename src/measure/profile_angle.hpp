@@ -4,6 +4,7 @@
 // cross-check. Plain data in, plain data out.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -59,6 +60,10 @@ struct DirectionProfile {
   int bins_used = 0;                // bins in the fit
   bool valid = false;               // enough bins for a line
 };
+
+// How many of PileMeasurement::directions are named (+x, -x, +y, -y and the diagonals): they
+// come first, and the standard error and the printed table are over them.
+inline constexpr std::size_t kNamedDirections = 8;
 
 struct PileMeasurement {
   double angle_mean = 0.0;  // degrees, over the valid directions (NaN if none): the headline

@@ -42,7 +42,7 @@ TEST(SimulatePile, FormsAPileAndLosesNothing) {
     EXPECT_LT(std::hypot(x.x, x.y), 0.5) << "particle " << i << " ran away";
   }
   ASSERT_EQ(r.measurement.directions.size(), 64u);
-  for (std::size_t k = 0; k < 8; ++k)  // the named ones
+  for (std::size_t k = 0; k < kNamedDirections; ++k)
     EXPECT_TRUE(r.measurement.directions[k].valid) << r.measurement.directions[k].name;
   EXPECT_TRUE(std::isfinite(r.measurement.angle_mean));
   EXPECT_GT(r.measurement.angle_mean, 5.0);
