@@ -1,6 +1,5 @@
-// The options of `repose calibrate` and what they become: the groups to calibrate, each with
-// its scenario, target, box, runs' source and folder, and the folder's definition. Every
-// refusal of bad input happens here, before any run and before any folder is made.
+// The options of `repose calibrate` as text, and the typed spec they become
+// (jobs/calibrate_job.hpp, where every refusal of a value out of range happens).
 #pragma once
 
 #include <string>
@@ -10,7 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/photo_options.hpp"
-#include "study/group_calibration.hpp"
+#include "jobs/calibrate_job.hpp"
 
 namespace repose::cli {
 
@@ -33,17 +32,7 @@ struct CalibrateArgs {
 
 void add_calibrate_options(CLI::App* c, CalibrateArgs& a);
 
-constexpr int kDefaultBudget = 60;
-
-struct CalibrationPlan {
-  std::string out;
-  nlohmann::json definition;  // calibrate.json
-  std::vector<GroupCalibrationRequest> requests;
-};
-
-CalibrationPlan plan_calibration(const CalibrateArgs& a);
-
-// "A:B" with 0 <= A < B, for --mu-s and --mu-r.
-std::pair<double, double> parse_box_range(const std::string& flag, const std::string& text);
+// Text that is not a number is refused here, naming the option.
+CalibrateSpec calibrate_spec(const CalibrateArgs& a);
 
 }  // namespace repose::cli

@@ -6,8 +6,8 @@
 #include "bench/bench_runner.hpp"
 #include "cli/arg_parsing.hpp"
 #include "cli/commands.hpp"
-#include "cli/staged_folder.hpp"
 #include "io/atomic_file.hpp"
+#include "io/staged_folder.hpp"
 
 namespace repose::cli {
 

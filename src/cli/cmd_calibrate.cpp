@@ -3,31 +3,22 @@
 // calibrate --all [--from STUDY_SWEEPS]`, and `repose calibrate --report DIR`: the (mu_s, mu_r)
 // of the varied pair that reproduce the lab angle, from a sweep or by the adaptive design,
 // verified with fresh replicates, into DIR/calibration.json, report.md and the surface plot.
-// The folder resumes like a sweep's: its runs stay, the same command again finishes it.
-#include <chrono>
+// The folder resumes like a sweep's: its runs stay, the same command again finishes it. The
+// job is jobs/calibrate_job.hpp; this prints its lines and each group's result.
 #include <cstdio>
-#include <filesystem>
 #include <memory>
-#include <optional>
 #include <string>
 #include <vector>
 
-#include "cli/arg_parsing.hpp"
 #include "cli/calibrate_options.hpp"
 #include "cli/commands.hpp"
-#include "cli/staged_folder.hpp"
 #include "cli/stop_signals.hpp"
 #include "cli/study_commands.hpp"
 #include "dem/errors.hpp"
-#include "io/atomic_file.hpp"
-#include "io/json_file.hpp"
-#include "study/calibration_report.hpp"
-#include "study/group_calibration.hpp"
-#include "study/study_folder.hpp"
+#include "jobs/calibrate_job.hpp"
 
 namespace repose::cli {
 namespace {
-namespace fs = std::filesystem;
 
 void print_group(const GroupCalibration& g) {
   const nlohmann::json& j = g.json;
@@ -50,65 +41,39 @@ void print_group(const GroupCalibration& g) {
   for (const auto& w : j["warnings"]) std::printf("  warning: %s\n", w.get<std::string>().c_str());
 }
 
-void write_group_files(const GroupCalibration& g) {
-  write_file_atomically((fs::path(g.request.dir) / "calibration.json").string(),
-                        g.json.dump(2) + "\n");
-  for (const PlotOutcome& p :
-       write_calibration_report(g.request.dir, g.json, g.request.dir + "/calibration.json"))
-    if (!p.rendered) std::printf("warning: %s\n", p.message.c_str());
-}
-
-// --report DIR: the report again from calibration.json, no run.
-void report_command(const std::string& dir) {
-  const std::string file = (fs::path(dir) / "calibration.json").string();
-  if (!fs::exists(file))
-    throw InputError("--report " + dir + ": no calibration.json (not a calibration folder)");
-  const nlohmann::json j = read_json(file);
-  if (j.contains("groups")) {
-    for (const auto& g : j["groups"]) {
-      const std::string sub = (fs::path(dir) / g.value("group", std::string("?"))).string();
-      fs::create_directories(sub);
-      write_calibration_report(sub, g, file);
-    }
-    write_calibration_table(dir, j, file);
-  } else {
-    for (const PlotOutcome& p : write_calibration_report(dir, j, file))
-      if (!p.rendered) std::printf("warning: %s\n", p.message.c_str());
-  }
-  std::printf("wrote %s/report.md\n", dir.c_str());
-}
-
 }  // namespace
 
 void run_calibrate_command(const CalibrateArgs& a) {
-  if (!a.report.empty()) return report_command(a.report);
-  const auto start = std::chrono::steady_clock::now();
-  CalibrationPlan plan = plan_calibration(a);  // every refusal happens here, before any run
-  const StudyFolderClaim claim =
-      claim_study_folder(plan.out, "calibrate.json", plan.definition, "calibration");
+  if (!a.report.empty()) {
+    for (const std::string& w : write_calibration_report_again(a.report))
+      std::printf("warning: %s\n", w.c_str());
+    std::printf("wrote %s/report.md\n", a.report.c_str());
+    return;
+  }
+  CalibrateSpec spec = calibrate_spec(a);
+  spec.stop = &cli_stop_token();
   if (!a.quiet)
-    std::printf("repose calibrate: %zu group%s into %s\n", plan.requests.size(),
-                plan.requests.size() == 1 ? "" : "s", plan.out.c_str());
-  const std::vector<GroupCalibration> groups =
-      calibrate_groups(plan.requests, [&](const std::string& line) {
-        if (a.quiet) return;
-        std::printf("%s\n", line.c_str());
-        std::fflush(stdout);
-      });
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  for (const GroupCalibration& g : groups) {
-    fs::create_directories(g.request.dir);
-    write_group_files(g);
-  }
-  if (a.all) {
-    const nlohmann::json all = groups_json(groups, wall);
-    write_file_atomically((fs::path(plan.out) / "calibration.json").string(), all.dump(2) + "\n");
-    write_calibration_table(plan.out, all, plan.out + "/calibration.json");
-  }
-  for (const GroupCalibration& g : groups) print_group(g);
-  std::printf("wrote %s/calibration.json and report.md (%.0f s)\n", plan.out.c_str(), wall);
-  (void)claim;
+    spec.progress = [](const Progress& p) {
+      std::printf("%s\n", p.message.c_str());
+      std::fflush(stdout);
+    };
+  std::size_t folder_warnings = 0;
+  spec.on_start = [&](const CalibrationPlan& plan) {
+    folder_warnings = plan.warnings.size();
+    for (const std::string& w : plan.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
+    if (!a.quiet)
+      std::printf("repose calibrate: %zu group%s into %s\n", plan.requests.size(),
+                  plan.requests.size() == 1 ? "" : "s", plan.out.c_str());
+  };
+  print_calibration_result(calibrate_job(spec), folder_warnings);
+}
+
+void print_calibration_result(const CalibrateJobResult& r, std::size_t printed_warnings) {
+  for (std::size_t k = printed_warnings; k < r.warnings.size(); ++k)
+    std::printf("warning: %s\n", r.warnings[k].c_str());
+  for (const GroupCalibration& g : r.groups) print_group(g);
+  std::printf("wrote %s/calibration.json and report.md (%.0f s)\n", r.folder.c_str(),
+              r.wall_seconds);
 }
 
 void register_calibrate(CLI::App& app) {

@@ -10,10 +10,10 @@
 
 #include "cli/commands.hpp"
 #include "cli/photo_options.hpp"
-#include "cli/staged_folder.hpp"
 #include "io/atomic_file.hpp"
 #include "io/gnuplot_plot.hpp"
 #include "io/json_file.hpp"
+#include "io/staged_folder.hpp"
 #include "measure/image/bell_compare.hpp"
 #include "measure/image/overlay.hpp"
 #include "measure/image/photo_json.hpp"
@@ -59,9 +59,9 @@ void run_compare(const CompareArgs& a) {
     photo = read_json(a.lab.front());
     lab_source = a.lab.front();
   } else {
-    PileImageOptions options = photo_image_options(a.photo);
+    PileImageOptions options = photo_image_options(photo_spec(a.photo));
     match_run_flank_rule(run, a.photo, options);
-    set = measure_photo_files(a.lab, photo_scale(a.photo), options);
+    set = measure_photo_files(a.lab, photo_scale(photo_spec(a.photo)), options);
     photo = photo_to_json(set.views, set.files);
     lab_source =
         a.lab.front() +

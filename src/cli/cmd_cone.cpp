@@ -11,12 +11,12 @@
 
 #include "cli/arg_parsing.hpp"
 #include "cli/commands.hpp"
-#include "cli/staged_folder.hpp"
 #include "dem/errors.hpp"
 #include "io/atomic_file.hpp"
 #include "io/json_number.hpp"
 #include "io/result_files.hpp"
 #include "io/scenario_toml.hpp"
+#include "io/staged_folder.hpp"
 #include "measure/measurement_json.hpp"
 #include "scenes/draped_cone.hpp"
 

@@ -1,6 +1,6 @@
 // `repose photo IMAGE... [--mm-per-px S | --ref-width-mm W --ref-x X1,X2] [--out DIR]`: the
-// image measurement of lab photos (several pictures of one pile give one averaged result);
-// writes photo.json, contour.csv and an overlay PNG per picture, all or nothing.
+// photo job (jobs/photo_job.hpp): one pile's pictures measured into photo.json, contour.csv
+// and an overlay PNG per picture, all or nothing.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -10,10 +10,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/photo_options.hpp"
-#include "cli/staged_folder.hpp"
-#include "io/atomic_file.hpp"
-#include "measure/image/overlay.hpp"
-#include "measure/image/photo_json.hpp"
+#include "io/json_number.hpp"
 
 namespace repose::cli {
 namespace {
@@ -35,39 +32,25 @@ void print_view(const std::string& file, const PileImageMeasurement& m) {
 }
 
 void run_photo(const PhotoCommandArgs& a) {
-  const PhotoScale scale = photo_scale(a.photo);
-  const PileImageOptions options = photo_image_options(a.photo);
-  std::string out =
-      a.out.value_or((fs::path(a.images.front()).replace_extension()).string() + "-photo");
-  // Everything is measured before anything is written: bad input leaves no folder behind.
-  const PhotoSet set = measure_photo_files(a.images, scale, options);
-  StagedFolder folder(out, "--out");
-  out = folder.final_path();
-  const std::vector<std::string> overlays = overlay_file_names(set.files);
-  nlohmann::json j = photo_to_json(set.views, set.files);
-  for (std::size_t k = 0; k < set.views.size(); ++k) {
-    j["views"][k]["overlay"] = overlays[k];
-    write_file_atomically(folder.file(overlays[k]),
-                          encode_png(draw_overlay(set.images[k], set.views[k])));
-  }
-  std::vector<std::string> names;
-  for (const auto& f : set.files) names.push_back(fs::path(f).filename().string());
-  write_file_atomically(folder.file("photo.json"), j.dump(2) + "\n");
-  write_file_atomically(folder.file("contour.csv"), contour_csv(set.views, names));
-  folder.commit();
-
-  std::printf("photo: %zu picture%s\n", set.views.size(), set.views.size() == 1 ? "" : "s");
-  for (std::size_t k = 0; k < set.views.size(); ++k) print_view(names[k], set.views[k]);
+  PhotoJobSpec spec;
+  spec.images = a.images;
+  spec.photo = photo_spec(a.photo);
+  spec.out = a.out;
+  spec.default_folder = true;
+  const PhotoJobResult r = photo_job(spec);
+  const nlohmann::json& j = r.photo;
+  const std::size_t n = r.set.views.size();
+  std::printf("photo: %zu picture%s\n", n, n == 1 ? "" : "s");
+  for (std::size_t k = 0; k < n; ++k) print_view(r.names[k], r.set.views[k]);
   const auto& ang = j["angle"];
-  auto val = [](const nlohmann::json& v) { return v.is_number() ? v.get<double>() : NAN; };
   std::printf(
       "angle of repose %.2f deg (line fit over %.1f-%.1f H; left %.2f, right %.2f), bell"
       " inflection %.2f deg\n",
-      val(ang["mean"]), options.flank.band_low, options.flank.band_high, val(ang["left"]),
-      val(ang["right"]), val(ang["gaussian"]["mean"]));
+      json_or_nan(ang["mean"]), r.options.flank.band_low, r.options.flank.band_high,
+      json_or_nan(ang["left"]), json_or_nan(ang["right"]), json_or_nan(ang["gaussian"]["mean"]));
   for (const auto& w : j["warnings"]) std::printf("warning: %s\n", w.get<std::string>().c_str());
-  std::printf("wrote %s/photo.json, contour.csv and %zu overlay%s\n", out.c_str(), overlays.size(),
-              overlays.size() == 1 ? "" : "s");
+  std::printf("wrote %s/photo.json, contour.csv and %zu overlay%s\n", r.folder.c_str(), n,
+              n == 1 ? "" : "s");
 }
 
 }  // namespace

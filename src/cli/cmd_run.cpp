@@ -1,9 +1,8 @@
 // `repose run <preset|file.toml> [--set k=v]... [--out DIR] [--threads N] [--quiet]`:
-// one lifting-cylinder test, end to end; with `--replicates N [--jobs J]` the same test with N
-// seeds (cli/run_replicates.cpp). Files are written into a staging folder that is renamed to
-// DIR at the end (StagedFolder), so a failed run never leaves a half-written result. With
-// `--checkpoint-every S` the staging folder also holds the run's last checkpoint, and
-// `repose run --resume DIR` continues it there.
+// one lifting-cylinder test, end to end (the job: jobs/run_job.hpp); with `--replicates N
+// [--jobs J]` the same test with N seeds (cli/run_replicates.cpp). With `--checkpoint-every S`
+// the staging folder also holds the run's last checkpoint, and `repose run --resume DIR`
+// continues it there.
 #include <unistd.h>
 
 #include <chrono>
@@ -15,92 +14,32 @@
 
 #include "cli/commands.hpp"
 #include "cli/run_args.hpp"
-#include "cli/staged_folder.hpp"
 #include "cli/stop_signals.hpp"
 #include "dem/errors.hpp"
 #include "dem/value_range.hpp"
-#include "io/checkpoint_file.hpp"
-#include "io/json_file.hpp"
-#include "io/run_folder.hpp"
-#include "io/scenario_toml.hpp"
-#include "io/vtk_writer.hpp"
-#include "pile/protocol.hpp"
+#include "io/json_number.hpp"
+#include "jobs/run_job.hpp"
 
 namespace repose::cli {
 namespace {
 
-void print_progress(const ProgressInfo& p, bool tty) {
-  std::printf(
-      "%s%-7s t = %6.3f s  phase %5.2f / %.2f s  moving %5d  max speed %.2e m/s  "
-      "%.0f steps/s  ETA <= %.0f s%s",
-      tty ? "\r" : "", p.phase.c_str(), p.time, p.phase_time, p.phase_limit, p.moving, p.max_speed,
-      p.steps_per_second, p.eta_seconds, tty ? "   " : "\n");
-  std::fflush(stdout);
+// The progress line of one run: redrawn in place on a terminal, one per report otherwise.
+ProgressCallback progress_printer(bool quiet, bool tty) {
+  if (quiet) return {};
+  return [tty](const Progress& p) {
+    std::printf(
+        "%s%-7s t = %6.3f s  phase %5.2f / %.2f s  moving %5d  max speed %.2e m/s  "
+        "%.0f steps/s  ETA <= %.0f s%s",
+        tty ? "\r" : "", p.phase.c_str(), p.time, p.phase_time, p.phase_limit, p.moving,
+        p.max_speed, p.steps_per_second, p.eta_seconds, tty ? "   " : "\n");
+    std::fflush(stdout);
+  };
 }
 
-constexpr const char* kCheckpointName = "checkpoint.bin";
-
-// The run itself, fresh or resumed (`resume`: the checkpoint it continues from).
-void execute(const RunArgs& a, const Scenario& s, StagedFolder& folder,
-             std::optional<CheckpointSchedule> checkpoints, const CheckpointFile* resume) {
-  const std::string& out = folder.final_path();
-  const std::string& staging = folder.path();
-  const bool tty = !a.quiet && isatty(fileno(stdout));
-  RunOptions o;
-  o.threads = a.threads;
-  o.progress_interval = tty ? 0.02 : 0.25;
-  if (!a.quiet) o.progress = [tty](const ProgressInfo& p) { print_progress(p, tty); };
-  auto particles = std::make_shared<PvdSeries>(staging, "particles");
-  auto walls = std::make_shared<PvdSeries>(staging, "walls");
-  if (resume) {  // the series as the checkpoint knew them; later frames are written again
-    for (const auto& f : resume->particle_frames) particles->add(f.time, f.file, f.part);
-    for (const auto& f : resume->wall_frames) walls->add(f.time, f.file, f.part);
-    o.resume_state = &resume->state;
-  }
-  int frame = static_cast<int>(particles->entries().size());
-  if (s.output.vtk)
-    o.frame = [&](const World& w, const std::string&) {
-      write_frame(w, staging, frame++, *particles, *walls);
-    };
-  if (checkpoints) {
-    o.checkpoint_due = [&] { return checkpoints->due(); };
-    o.write_checkpoint = [&](const std::string& state) {
-      checkpoints->file().particle_frames = particles->entries();
-      checkpoints->file().wall_frames = walls->entries();
-      checkpoints->write(state);
-    };
-  }
-
-  PileResult r;
-  try {
-    r = simulate_pile(s, o);
-  } catch (const Interrupted& e) {
-    if (tty) std::printf("\n");
-    if (!checkpoints)
-      throw Interrupted(e.signal(), std::string(e.what()) +
-                                        "; nothing is kept (with --checkpoint-every SECONDS a "
-                                        "run can be resumed)");
-    folder.keep();
-    throw Interrupted(e.signal(), std::string(e.what()) + "; the checkpoint is kept in '" +
-                                      staging + "': continue with `repose run --resume " + out +
-                                      "`");
-  } catch (const StateError& e) {
-    if (tty) std::printf("\n");
-    folder.keep();  // the checkpoint stays for the build that wrote it
-    throw InputError("the checkpoint in '" + staging + "' does not fit its scenario (" + e.what() +
-                     ")");
-  } catch (...) {
-    if (tty) std::printf("\n");
-    throw;  // the staging folder goes with `folder`
-  }
-  if (tty) std::printf("\n");
-  std::vector<std::string> image_warnings;
-  const nlohmann::json result = write_run_folder(r, a.threads, staging, image_warnings);
-  std::filesystem::remove(folder.file(kCheckpointName));  // the results replace it
-  folder.commit();
-
-  const PileMeasurement& m = r.measurement;
-  std::printf("angle of repose (profile method, %s):", s.name.c_str());
+void print_result(const RunJobResult& r) {
+  const PileMeasurement& m = r.pile.measurement;
+  const PileResult& p = r.pile;
+  std::printf("angle of repose (profile method, %s):", p.scenario.name.c_str());
   for (std::size_t k = 0; k < m.directions.size() && k < kNamedDirections; ++k) {
     const DirectionProfile& d = m.directions[k];
     std::printf("  %s %.2f", d.name.c_str(), d.valid ? d.angle_deg : NAN);
@@ -112,109 +51,75 @@ void execute(const RunArgs& a, const Scenario& s, StagedFolder& folder,
       "radius %.4f m\n  %d particles (+%d base), %ld steps, %.2f s simulated, %.1f s wall, "
       "%.3g particle-steps/s\n",
       m.angle_mean, m.angle_sem, m.directions.size(), m.angle_std, m.four_mean, m.cone_angle_deg,
-      m.height, r.settled_height, m.base_radius, r.particles, r.base_particles, r.steps,
-      r.simulated_seconds, r.wall_seconds, r.particle_steps_per_second);
-  if (result["image"].contains("angle"))
+      m.height, p.settled_height, m.base_radius, p.particles, p.base_particles, p.steps,
+      p.simulated_seconds, p.wall_seconds, p.particle_steps_per_second);
+  const nlohmann::json& image = r.result["image"];
+  if (image.contains("angle"))
     std::printf("  image (silhouettes): line fit %.2f deg, bell inflection %.2f deg\n",
-                result["image"]["angle"]["mean"].is_number()
-                    ? result["image"]["angle"]["mean"].get<double>()
-                    : NAN,
-                result["image"]["angle"]["gaussian"]["mean"].is_number()
-                    ? result["image"]["angle"]["gaussian"]["mean"].get<double>()
-                    : NAN);
+                json_or_nan(image["angle"]["mean"]),
+                json_or_nan(image["angle"]["gaussian"]["mean"]));
   for (const auto& w : r.warnings) std::printf("  warning: %s\n", w.c_str());
-  for (const auto& w : image_warnings) std::printf("  warning: %s\n", w.c_str());
-  std::printf("wrote %s/result.json\n", out.c_str());
+  std::printf("wrote %s/result.json\n", r.folder.c_str());
 }
 
-void check_interval(double seconds) {
-  if (!(seconds > 0) || !std::isfinite(seconds))
-    throw InputError("--checkpoint-every " + ValueRange::number_text(seconds) +
-                     ": out of range; allowed (0, inf) wall seconds");
+// Runs the job with the terminal's progress line, ended before anything else is printed.
+template <class Spec, class Job>
+void run_printed(const RunArgs& a, Spec spec, Job job) {
+  const bool tty = !a.quiet && isatty(fileno(stdout));
+  spec.threads = a.threads;
+  spec.progress = progress_printer(a.quiet, tty);
+  spec.progress_interval = tty ? 0.02 : 0.25;
+  spec.stop = &cli_stop_token();
+  RunJobResult r;
+  try {
+    r = job(spec);
+  } catch (...) {
+    if (tty) std::printf("\n");
+    throw;
+  }
+  if (tty) std::printf("\n");
+  print_result(r);
 }
 
 void run(const RunArgs& a) {
-  if (a.checkpoint_every) check_interval(*a.checkpoint_every);
-  const ScenarioSource src = read_scenario_source(a.scenario);
-  const Scenario s = parse_scenario(src.text, src.source, a.overrides);
-  const std::string out = a.out.value_or(default_output_folder(s.name));
-  StagedFolder folder(out, "--out");
-  std::optional<CheckpointSchedule> checkpoints;
-  if (a.checkpoint_every) {
-    CheckpointFile file;
-    file.build = build_id();
-    file.scenario_text = src.text;
-    file.scenario_source = src.source;
-    file.overrides = a.overrides;
-    file.scenario_json = scenario_to_json(s).dump();
-    file.interval_seconds = *a.checkpoint_every;
-    checkpoints.emplace(std::move(file), folder.file(kCheckpointName));
-  }
+  RunSpec spec;
+  spec.scenario = read_scenario_source(a.scenario);
+  spec.overrides = a.overrides;
+  spec.out = a.out;
+  spec.default_folder = true;
+  spec.checkpoint_every = a.checkpoint_every;
   if (!a.quiet)
-    std::printf("repose run %s: %s, %d threads, output %s%s\n", a.scenario.c_str(), s.name.c_str(),
-                a.threads, folder.final_path().c_str(),
-                checkpoints
-                    ? (", a checkpoint every " + ValueRange::number_text(*a.checkpoint_every) +
-                       " s in " + folder.path())
-                          .c_str()
-                    : "");
-  execute(a, s, folder, std::move(checkpoints), nullptr);
+    spec.on_start = [&](const RunStart& s) {
+      std::printf("repose run %s: %s, %d threads, output %s%s\n", a.scenario.c_str(),
+                  s.scenario_name.c_str(), a.threads, s.folder.c_str(),
+                  s.checkpoint_every
+                      ? (", a checkpoint every " + ValueRange::number_text(*s.checkpoint_every) +
+                         " s in " + s.staging)
+                            .c_str()
+                      : "");
+    };
+  run_printed(a, std::move(spec), run_job);
 }
 
 void resume(const RunArgs& a) {
-  namespace fs = std::filesystem;
-  const std::string& out = *a.resume;
   if (a.out || a.replicates != 1)
     throw InputError(
         "--resume DIR continues the run that was given --out DIR: give neither --out "
         "nor --replicates with it");
-  if (a.checkpoint_every) check_interval(*a.checkpoint_every);
-  const fs::path dir = output_folder_path(out, "--resume");
-  if (fs::exists(dir / "result.json"))
-    throw InputError("--resume " + out + ": the run is complete (" +
-                     (dir / "result.json").string() + " exists); nothing to resume");
-  const std::vector<std::string> staging = staging_folders_with(out, kCheckpointName);
-  if (staging.empty())
-    throw InputError("--resume " + out + ": no checkpoint of that run (no staging folder ." +
-                     dir.filename().string() + ".partial-* with " + kCheckpointName + " beside '" +
-                     out + "'); only a run given --checkpoint-every SECONDS can be resumed");
-  const std::string path =
-      (fs::path(staging.front()) / kCheckpointName).lexically_normal().string();
-  const CheckpointFile file = read_checkpoint_file(path);
-  if (file.build != build_id())
-    throw InputError("the checkpoint '" + path + "' was written by another build of repose (" +
-                     file.build + ", this one is " + build_id() +
-                     "); its numbers would not continue to the last bit: resume it with the "
-                     "build that wrote it, or run the scenario again from the start");
-  const Scenario s = parse_scenario(file.scenario_text, file.scenario_source, file.overrides);
-  const nlohmann::json saved = nlohmann::json::parse(file.scenario_json);
-  if (!a.scenario.empty()) {  // given again: it must be the checkpoint's
-    const nlohmann::json given = scenario_to_json(load_scenario(a.scenario, a.overrides));
-    if (given != saved)
-      throw InputError("the checkpoint '" + path + "' is of another scenario: the one given (" +
-                       a.scenario + " with its --set options) differs from the checkpoint's (" +
-                       file.scenario_source + ") at key '" +
-                       first_json_difference(saved, given).key +
-                       "'; give --resume DIR alone to continue the checkpoint's");
-  } else if (!a.overrides.empty()) {
-    throw InputError(
-        "--set with --resume: the scenario is the checkpoint's; give it again with "
-        "its --set options only to check that it is the same");
-  }
-  StagedFolder folder(StagedFolder::Adopt{}, dir.string(),
-                      fs::path(staging.front()).lexically_normal().string());
-  CheckpointFile next = file;
-  if (a.checkpoint_every) next.interval_seconds = *a.checkpoint_every;
-  next.state.clear();
-  std::optional<CheckpointSchedule> checkpoints;
-  checkpoints.emplace(std::move(next), path);
-  const CheckpointPlace at = checkpoint_place(file.state);
+  ResumeSpec spec;
+  spec.out = *a.resume;
+  if (!a.scenario.empty()) spec.scenario = a.scenario;
+  spec.overrides = a.overrides;
+  spec.checkpoint_every = a.checkpoint_every;
   if (!a.quiet)
-    std::printf(
-        "repose run --resume %s: %s, %d threads, from t = %.4g s (step %ld) in phase "
-        "'%s', checkpoint %s\n",
-        out.c_str(), s.name.c_str(), a.threads, at.time, at.steps, at.phase.c_str(), path.c_str());
-  execute(a, s, folder, std::move(checkpoints), &file);
+    spec.on_start = [&](const RunStart& s) {
+      std::printf(
+          "repose run --resume %s: %s, %d threads, from t = %.4g s (step %ld) in phase "
+          "'%s', checkpoint %s\n",
+          spec.out.c_str(), s.scenario_name.c_str(), a.threads, s.resumed_from->time,
+          s.resumed_from->steps, s.resumed_from->phase.c_str(), s.checkpoint_file.c_str());
+    };
+  run_printed(a, std::move(spec), resume_run_job);
 }
 
 }  // namespace
@@ -259,13 +164,7 @@ void register_run(CLI::App& app) {
           "--checkpoint-every is for one run; replicates resume by rerunning a sweep "
           "(repose sweep)");
     else if (a->replicates != 1)
-      try {
-        run_replicates_command(*a);
-      } catch (const Interrupted& e) {
-        throw Interrupted(e.signal(), std::string(e.what()) +
-                                          "; nothing is kept: the replicates are written "
-                                          "together (repose sweep keeps each finished run)");
-      }
+      run_replicates_command(*a);
     else if (a->jobs)
       throw InputError("--jobs sets how many replicates run at a time: give --replicates N > 1");
     else

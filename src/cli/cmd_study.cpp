@@ -4,31 +4,21 @@
 // into DIR/sweeps/<group>/, the lifting-speed study into DIR/speed-study/, the calibration of
 // every group from its sweep into DIR/calibration/ and DIR/report.md over all of it. Each part
 // is the command of its own name run into its folder, so the same command again resumes
-// wherever the study stopped; DIR/study.json refuses another study into DIR.
+// wherever the study stopped; DIR/study.json refuses another study into DIR. The job is
+// jobs/study_job.hpp; this prints its lines and, at the end, each part's summary.
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
 
-#include "cli/arg_parsing.hpp"
 #include "cli/commands.hpp"
-#include "cli/staged_folder.hpp"
 #include "cli/stop_signals.hpp"
 #include "cli/study_commands.hpp"
-#include "dem/errors.hpp"
-#include "io/json_file.hpp"
-#include "io/scenario_toml.hpp"
-#include "study/replicates.hpp"
-#include "study/speed_study.hpp"
-#include "study/study_data.hpp"
-#include "study/study_folder.hpp"
-#include "study/study_report.hpp"
-#include "study/sweep_definition.hpp"
+#include "jobs/option_text.hpp"
+#include "jobs/study_job.hpp"
 
 namespace repose::cli {
 namespace {
-namespace fs = std::filesystem;
 
 struct StudyArgs {
   std::string out;
@@ -44,126 +34,35 @@ struct StudyArgs {
   bool quiet = false;
 };
 
-std::vector<std::string> speed_study_overrides(const StudyArgs& a) {
-  const std::string pair = varied_pair_prefix(load_scenario(study::kSpeedStudyGroup, {}));
-  std::vector<std::string> o = a.overrides;
-  o.push_back(pair + ".mu_s=" + std::to_string(study::kSpeedStudyMuS));
-  o.push_back(pair + ".mu_r=" + std::to_string(study::kSpeedStudyMuR));
-  return o;
-}
-
-CalibrateArgs calibrate_args(const StudyArgs& a, const std::string& dir) {
-  CalibrateArgs c;
-  c.all = true;
-  c.groups = a.groups;
-  c.from = (fs::path(dir) / "sweeps").string();
-  c.tolerance = a.tolerance;
-  c.replicates = a.verification_replicates;
-  c.jobs = a.jobs;
-  c.out = (fs::path(dir) / "calibration").string();
-  c.quiet = a.quiet;
-  return c;
-}
-
-// Every refusal of the parts, before the first run: each group's sweep cases, the speed
-// study's plan and the calibration's options (checked as an adaptive plan, which needs no
-// sweep on disk).
-void check_study(const StudyArgs& a, const std::string& dir) {
-  check_jobs(a.jobs);
-  // First, as it also refuses a group the study does not have.
-  CalibrateArgs c = calibrate_args(a, dir);
-  c.from.clear();
-  c.budget = "100000";
-  c.overrides = a.overrides;
-  plan_calibration(c);
-  for (const std::string& g : a.groups) {
-    const Scenario base = load_scenario(g, a.overrides);
-    const std::string pair = varied_pair_prefix(base);
-    sweep_cases(base, {parse_sweep_axis(pair + ".mu_s=" + a.mu_s, "--mu-s"),
-                       parse_sweep_axis(pair + ".mu_r=" + a.mu_r, "--mu-r")});
-    replicate_scenarios(base, a.replicates);
-  }
-  if (!a.no_speed_study) {
-    SpeedStudyOptions o;
-    o.speeds = parse_speed_list(a.speeds, "--speeds");
-    o.seeds = a.seeds;
-    plan_speed_study(load_scenario(study::kSpeedStudyGroup, speed_study_overrides(a)), o,
-                     (fs::path(dir) / "speed-study").string());
-  }
-}
-
-std::string command_line(const StudyArgs& a, const std::string& dir) {
-  std::string s = "repose study --out " + dir + " --groups ";
-  for (std::size_t k = 0; k < a.groups.size(); ++k) s += (k ? "," : "") + a.groups[k];
-  s += " --mu-s " + a.mu_s + " --mu-r " + a.mu_r + " --replicates " + std::to_string(a.replicates);
-  if (a.no_speed_study)
-    s += " --no-speed-study";
-  else
-    s += " --speeds " + a.speeds + " --seeds " + std::to_string(a.seeds);
-  s += " --tolerance " + a.tolerance + " --verification-replicates " + a.verification_replicates;
-  for (const std::string& o : a.overrides) s += " --set " + o;
-  return s;
-}
-
-void run_study_command(StudyArgs a) {
-  if (a.groups.empty())
-    for (const study::Group& g : study::groups()) a.groups.push_back(g.name);
-  const std::string dir =
-      output_folder_path(a.out.empty() ? default_output_folder("study") : a.out, "--out").string();
-  check_study(a, dir);
-  nlohmann::json definition = {{"command", "study"},
-                               {"groups", a.groups},
-                               {"mu_s", a.mu_s},
-                               {"mu_r", a.mu_r},
-                               {"replicates", a.replicates},
-                               {"speed_study", !a.no_speed_study},
-                               {"speeds", a.speeds},
-                               {"seeds", a.seeds},
-                               {"tolerance", a.tolerance},
-                               {"verification_replicates", a.verification_replicates},
-                               {"set", a.overrides}};
-  claim_study_folder(dir, "study.json", definition, "study");
-  auto step = [&](const std::string& what) {
-    std::printf("\n== repose study: %s\n", what.c_str());
+void run_study_command(const StudyArgs& a) {
+  StudySpec spec;
+  if (!a.out.empty()) spec.out = a.out;
+  spec.groups = a.groups;
+  spec.mu_s = a.mu_s;
+  spec.mu_r = a.mu_r;
+  spec.replicates = a.replicates;
+  spec.speeds = a.speeds;
+  spec.seeds = a.seeds;
+  spec.speed_study = !a.no_speed_study;
+  spec.tolerance = option_number("--tolerance", a.tolerance, "degrees");
+  spec.verification_replicates = static_cast<int>(
+      option_whole("--verification-replicates", a.verification_replicates, 2, 1000));
+  spec.overrides = a.overrides;
+  spec.jobs = a.jobs;
+  spec.stop = &cli_stop_token();
+  spec.progress = [quiet = a.quiet](const Progress& p) {
+    if (p.job == "study")
+      std::printf("\n== repose study: %s\n", p.message.c_str());
+    else if (!quiet)
+      std::printf("  %s\n", p.message.c_str());
     std::fflush(stdout);
   };
-  for (std::size_t k = 0; k < a.groups.size(); ++k) {
-    step("sweep " + std::to_string(k + 1) + " of " + std::to_string(a.groups.size()) + ", " +
-         a.groups[k]);
-    SweepArgs s;
-    s.scenario = a.groups[k];
-    s.mu_s = a.mu_s;
-    s.mu_r = a.mu_r;
-    s.replicates = a.replicates;
-    s.overrides = a.overrides;
-    s.jobs = a.jobs;
-    s.out = (fs::path(dir) / "sweeps" / a.groups[k]).string();
-    s.quiet = a.quiet;
-    run_sweep_command(s);
-  }
-  if (!a.no_speed_study) {
-    step("lifting-speed study");
-    SpeedStudyArgs s;
-    s.scenario = study::kSpeedStudyGroup;
-    s.overrides = speed_study_overrides(a);
-    s.speeds = a.speeds;
-    s.seeds = a.seeds;
-    s.jobs = a.jobs;
-    s.out = (fs::path(dir) / "speed-study").string();
-    s.quiet = a.quiet;
-    run_speed_study_command(s);
-  }
-  step("calibration of every group from its sweep");
-  run_calibrate_command(calibrate_args(a, dir));
-
-  StudyReportInput report;
-  report.dir = dir;
-  report.groups = a.groups;
-  report.calibration = read_json((fs::path(dir) / "calibration" / "calibration.json").string());
-  report.speed_study = !a.no_speed_study;
-  report.command = command_line(a, dir);
-  write_study_report(report);
-  std::printf("\nwrote %s/report.md\n", dir.c_str());
+  const StudyJobResult r = study_job(spec);
+  std::printf("\n== repose study: summary\n");
+  for (const SweepJobResult& s : r.sweeps) print_sweep_result(s, {});
+  if (r.speed_study) print_speed_study_result(*r.speed_study);
+  print_calibration_result(r.calibration);
+  std::printf("\nwrote %s\n", r.report.c_str());
 }
 
 }  // namespace

@@ -4,21 +4,26 @@
 #include <csignal>
 
 #include "dem/errors.hpp"
-#include "pile/stop_request.hpp"
 
 namespace repose::cli {
 namespace {
 
+StopToken token;  // the process's one command
+
 void on_stop_signal(int signal) {
-  if (stop_requested() != 0) {  // the second: stop now, the default way
+  if (token.requested() != 0) {  // the second: stop now, the default way
     std::signal(signal, SIG_DFL);
     std::raise(signal);
     return;
   }
-  request_stop(signal);
+  token.request(signal);
 }
 
 }  // namespace
+
+const StopToken& cli_stop_token() {
+  return token;
+}
 
 void catch_stop_signals() {
   struct sigaction sa = {};

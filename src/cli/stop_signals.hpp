@@ -8,10 +8,15 @@
 #include <functional>
 #include <string>
 
+#include "pile/stop_token.hpp"
+
 namespace repose::cli {
 
 // Installs the handlers for the rest of the process.
 void catch_stop_signals();
+
+// The command's stop token: the handlers request it; every job the command runs reads it.
+const StopToken& cli_stop_token();
 
 // Runs a command that fills its folder run by run (a sweep, a study) with the handlers
 // installed; a stop is reported with what was kept and how to go on (with

@@ -1,5 +1,5 @@
-// The study's commands as functions, so that `repose study` runs the sweeps, the
-// lifting-speed study and the calibration in one go exactly as the separate commands do.
+// The study's commands as functions, and what each prints of its job's result, which `repose
+// study` prints for each of its parts.
 #pragma once
 
 #include <optional>
@@ -7,6 +7,8 @@
 #include <vector>
 
 #include "cli/calibrate_options.hpp"
+#include "jobs/speed_study_job.hpp"
+#include "jobs/sweep_job.hpp"
 
 namespace repose::cli {
 
@@ -39,9 +41,10 @@ void run_sweep_command(const SweepArgs& a);
 void run_speed_study_command(const SpeedStudyArgs& a);
 void run_calibrate_command(const CalibrateArgs& a);
 
-// The warning of a sweep folder read back (SweepFolder::warning), if any, on stderr: the
-// commands that read a sweep folder back (sweep --collect, calibrate --from) say it once per
-// folder.
-void warn_of_sweep_folder(const SweepFolder& f);
+// What each job's command prints when the job is done (the study prints all three).
+void print_sweep_result(const SweepJobResult& r, const SweepShard& shard);
+void print_speed_study_result(const SpeedStudyJobResult& r);
+// The result's warnings from the `printed_warnings`-th on, then each group's line.
+void print_calibration_result(const CalibrateJobResult& r, std::size_t printed_warnings = 0);
 
 }  // namespace repose::cli

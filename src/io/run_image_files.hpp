@@ -12,9 +12,13 @@
 
 namespace repose {
 
-// A pile the pipeline could not measure (e.g. spread into a single layer) did not fail the
-// run: the object then holds {"error": message} (already among the run's warnings).
-nlohmann::json write_run_images(const PileResult& r, const std::string& dir,
-                                std::vector<std::string>& warnings);
+// The `image` object of the run's result.json, with the names of the files that
+// write_run_images writes. A pile the pipeline could not measure (e.g. spread into a single
+// layer) did not fail the run: the object then holds {"error": message} (already among the
+// run's warnings). The image pipeline's warnings are added to `warnings`.
+nlohmann::json run_images_json(const PileResult& r, std::vector<std::string>& warnings);
+
+// Writes the silhouette pictures into `dir`.
+void write_run_images(const PileResult& r, const std::string& dir);
 
 }  // namespace repose

@@ -9,7 +9,7 @@
 #include <sstream>
 
 #include "dem/errors.hpp"
-#include "pile/stop_request.hpp"
+#include "pile/stop_token.hpp"
 
 namespace repose {
 namespace {
@@ -160,7 +160,7 @@ PhaseReport PhaseRunner::phase(const std::string& name, double limit, bool use_r
 }
 
 void PhaseRunner::checkpoint_or_stop(const std::string& phase, const PhaseClock& clock) {
-  const int stop = stop_requested();
+  const int stop = stop_requested(o_.stop);
   if (!stop && !(o_.checkpoint_due && o_.checkpoint_due())) return;
   if (o_.write_checkpoint && snapshot) {
     PhaseClock now = clock;

@@ -2,7 +2,7 @@
 // criterion (translational motion only) or its maximum time, with progress reports and VTK
 // frames on the way, and reports each phase (steps, seconds, at rest or not) into the result.
 // Between batches of steps it writes checkpoints when they are due and stops the run when a
-// stop is requested (stop_request.hpp); a resumed phase continues from its saved clock.
+// stop is requested (RunOptions::stop); a resumed phase continues from its saved clock.
 #pragma once
 
 #include <functional>

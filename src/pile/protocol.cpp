@@ -16,7 +16,7 @@
 #include "pile/particle_base.hpp"
 #include "pile/phase_runner.hpp"
 #include "pile/sample_generation.hpp"
-#include "pile/stop_request.hpp"
+#include "pile/stop_token.hpp"
 
 namespace repose {
 namespace {

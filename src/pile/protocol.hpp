@@ -6,7 +6,7 @@
 // pile's silhouettes. Each phase ends on the rest
 // criterion (translational motion only) or its maximum time, reported as a warning.
 // A run can be checkpointed between batches of steps and resumed from the checkpoint to the
-// same last bit; a stop request (stop_request.hpp) ends it with Interrupted.
+// same last bit; a stop request (RunOptions::stop, stop_token.hpp) ends it with Interrupted.
 #pragma once
 
 #include <functional>
@@ -17,6 +17,7 @@
 #include "measure/image/run_silhouettes.hpp"
 #include "measure/profile_angle.hpp"
 #include "pile/scenario.hpp"
+#include "pile/stop_token.hpp"
 
 namespace repose {
 
@@ -56,6 +57,9 @@ struct RunOptions {
   // number of threads. A state of another base or sample (other counts or sizes) throws
   // StateError; that the rest of the scenario is the same is the caller's to check.
   const std::string* resume_state = nullptr;
+  // Read after every batch of steps: a request ends the run (after its checkpoint, if it
+  // keeps one) with Interrupted. None: the run is never stopped.
+  const StopToken* stop = nullptr;
 };
 
 // Where a checkpoint's state was taken, for messages. Throws StateError for bytes that are

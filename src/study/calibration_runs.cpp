@@ -20,15 +20,17 @@ constexpr std::uint64_t kDesignFirstSeed = 1;
 
 // Runs the jobs not yet finished, one progress line per finished run.
 SweepRunSummary run_jobs(const std::vector<SweepCase>& cases, const std::vector<SweepJob>& jobs,
-                         int parallel, const CalibrationProgress& progress, const char* what) {
-  return run_sweep(cases, jobs, parallel, [&](const SweepProgress& p) {
+                         const CalibrationSettings& settings, const CalibrationProgress& progress,
+                         const char* what) {
+  auto line_of = [&](const SweepProgress& p) {
     if (!progress) return;
     char line[256];
     std::snprintf(line, sizeof line, "  %s %s seed %llu: %s  [done %d, left %d, failed %d]", what,
                   cases[p.job->case_index].id.c_str(), static_cast<unsigned long long>(p.job->seed),
                   p.error.empty() ? "ok" : "failed", p.done, p.left, p.failed);
     progress(line + (p.error.empty() ? std::string() : ": " + p.error));
-  });
+  };
+  return run_sweep(cases, jobs, settings.jobs, line_of, 0, settings.stop);
 }
 
 Verification verification_of(const std::vector<SweepJob>& jobs, double mu_s, double mu_r,
@@ -119,7 +121,7 @@ Verification run_verification(const Scenario& base, double mu_s, double mu_r,
   std::vector<SweepJob> placed = jobs;
   for (SweepJob& j : placed)
     j.folder = (fs::path(dir) / cases[0].id / std::to_string(j.seed)).string();
-  run_jobs(cases, placed, settings.jobs, progress, "verification");
+  run_jobs(cases, placed, settings, progress, "verification");
   Verification v = verification_of(placed, mu_s, mu_r, settings.target);
   if (v.angle.n == 0)
     throw SimulationError("calibration: every run of the verification of " + cases[0].id +
@@ -180,7 +182,7 @@ CalibrationOutcome calibrate_adaptively(const Scenario& base, const CalibrationS
       const std::size_t c = case_of(i, j);
       for (int r = 0; r < (i == 20 && j == 20 ? 3 : 1); ++r) add_job(c, next_seed[c]++, batch);
     }
-  run_jobs(cases, batch, settings.jobs, progress, "design");
+  run_jobs(cases, batch, settings, progress, "design");
   if (points_with_results(calibration_data(cases, jobs)) < 4)
     throw SimulationError(
         "calibration: fewer than 4 of the first design's 9 points have a "
@@ -208,7 +210,7 @@ CalibrationOutcome calibrate_adaptively(const Scenario& base, const CalibrationS
         std::vector<SweepJob> check;
         for (int r = 0; r < settings.verification_replicates; ++r)
           add_job(c, next_check[c]++, check);
-        run_jobs(cases, check, settings.jobs, progress, "verification");
+        run_jobs(cases, check, settings, progress, "verification");
         verified.push_back(i * n + j);
         o.verification = verification_of(check, mu_s_at(i), mu_r_at(j), settings.target);
         if (progress) {
@@ -254,7 +256,7 @@ CalibrationOutcome calibrate_adaptively(const Scenario& base, const CalibrationS
       const std::size_t c = case_of(point / n, point % n);
       add_job(c, next_seed[c]++, batch);
     }
-    run_jobs(cases, batch, settings.jobs, progress, "design");
+    run_jobs(cases, batch, settings, progress, "design");
   }
   o.simulations = static_cast<int>(jobs.size());
   return o;

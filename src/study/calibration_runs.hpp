@@ -26,7 +26,8 @@ struct CalibrationSettings {
   std::optional<BellCurve> lab_bell;
   int verification_replicates = 10;
   std::uint64_t verification_first_seed = 1001;
-  int jobs = 0;    // runs at a time (0: one per core)
+  int jobs = 0;                     // runs at a time (0: one per core)
+  const StopToken* stop = nullptr;  // ends the calibration with Interrupted (its runs stay)
   int budget = 0;  // simulations the adaptive design may use, its verifications included
   // Design runs per round of the adaptive design. Part of the design, not of the machine:
   // the same command picks the same runs on any number of cores, so a calibration resumed

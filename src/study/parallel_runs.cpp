@@ -11,7 +11,7 @@
 #include "dem/errors.hpp"
 #include "io/checkpoint_file.hpp"
 #include "io/scenario_toml.hpp"
-#include "pile/stop_request.hpp"
+#include "pile/stop_token.hpp"
 
 namespace repose {
 namespace {
@@ -30,7 +30,7 @@ std::string usable_state(const std::string& path, const std::string& scenario_js
 // One run on one thread that keeps its state in `path` (see RunCheckpointPaths); `resumed`
 // says whether it continued from it.
 PileResult run_with_checkpoints(const Scenario& s, const std::string& path, double interval,
-                                bool& resumed) {
+                                const StopToken* stop, bool& resumed) {
   CheckpointFile file;
   file.build = build_id();
   file.scenario_json = scenario_to_json(s).dump();
@@ -38,6 +38,7 @@ PileResult run_with_checkpoints(const Scenario& s, const std::string& path, doub
   const std::string resume = usable_state(path, file.scenario_json);
   CheckpointSchedule checkpoints(std::move(file), path);
   RunOptions o;
+  o.stop = stop;
   o.checkpoint_due = [&] { return checkpoints.due(); };
   o.write_checkpoint = [&](const std::string& state) { checkpoints.write(state); };
   if (resume.empty()) return simulate_pile(s, o);
@@ -54,24 +55,31 @@ PileResult run_with_checkpoints(const Scenario& s, const std::string& path, doub
 
 }  // namespace
 
+int parallel_runs(int jobs) {
+  return jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
 std::vector<RunOutcome> run_in_parallel(
     const std::vector<Scenario>& scenarios, int jobs,
     const std::function<void(std::size_t, const RunOutcome&)>& on_done,
-    const RunCheckpointPaths* checkpoints) {
+    const RunCheckpointPaths* checkpoints, const StopToken* stop) {
   for (const Scenario& s : scenarios) validate_scenario(s);  // bad input fails before any run
   std::vector<RunOutcome> out(scenarios.size());
-  if (jobs <= 0) jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  jobs = parallel_runs(jobs);
   jobs = std::min<int>(jobs, std::max<std::size_t>(1, scenarios.size()));
   std::atomic<std::size_t> next{0};
   std::atomic<int> finished{0};
   std::mutex report;
   auto worker = [&] {
-    for (std::size_t k = next++; k < scenarios.size() && !stop_requested(); k = next++) {
+    for (std::size_t k = next++; k < scenarios.size() && !stop_requested(stop); k = next++) {
       RunOutcome& o = out[k];
       try {
-        o.result = checkpoints ? run_with_checkpoints(scenarios[k], checkpoints->paths[k],
-                                                      checkpoints->interval_seconds, o.resumed)
-                               : simulate_pile(scenarios[k], RunOptions{});  // one thread
+        RunOptions one_thread;
+        one_thread.stop = stop;
+        o.result = checkpoints
+                       ? run_with_checkpoints(scenarios[k], checkpoints->paths[k],
+                                              checkpoints->interval_seconds, stop, o.resumed)
+                       : simulate_pile(scenarios[k], one_thread);
         o.ok = true;
       } catch (const Interrupted&) {
         return;  // not an outcome: the run is neither done nor failed
@@ -89,7 +97,7 @@ std::vector<RunOutcome> run_in_parallel(
   std::vector<std::thread> pool;
   for (int t = 0; t < jobs; ++t) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
-  if (const int signal = stop_requested())
+  if (const int signal = stop_requested(stop))
     throw Interrupted(signal, "stopped by " + signal_name(signal) + " after " +
                                   std::to_string(finished.load()) + " of " +
                                   std::to_string(scenarios.size()) + " runs");

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "pile/protocol.hpp"
+#include "pile/stop_token.hpp"
 
 namespace repose {
 
@@ -27,13 +28,18 @@ struct RunCheckpointPaths {
   double interval_seconds = 0;
 };
 
-// Runs every scenario with up to `jobs` at a time (0: one per hardware thread). on_done is
-// called (serialised, from the worker that finished) with the task index and its outcome.
-// On a stop request (stop_request.hpp) the running runs stop, no new one starts, and it
-// throws Interrupted once the finished ones have been reported.
+// The runs at a time that `jobs` asks for: itself, or for 0 one per hardware thread. The
+// only place where the machine decides; it sets how many runs share the cores, never which
+// runs are made.
+int parallel_runs(int jobs);
+
+// Runs every scenario with up to parallel_runs(jobs) at a time. on_done is called
+// (serialised, from the worker that finished) with the task index and its outcome. On a
+// request of `stop` the running runs stop, no new one starts, and it throws Interrupted once
+// the finished ones have been reported.
 std::vector<RunOutcome> run_in_parallel(
     const std::vector<Scenario>& scenarios, int jobs,
     const std::function<void(std::size_t, const RunOutcome&)>& on_done = {},
-    const RunCheckpointPaths* checkpoints = nullptr);
+    const RunCheckpointPaths* checkpoints = nullptr, const StopToken* stop = nullptr);
 
 }  // namespace repose

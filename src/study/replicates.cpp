@@ -44,9 +44,9 @@ std::vector<Scenario> replicate_scenarios(const Scenario& s, int n, const std::s
 
 ReplicatesResult run_replicates(const Scenario& s, int n, int jobs,
                                 const std::function<void(std::size_t, const RunOutcome&)>& on_done,
-                                std::vector<RunOutcome>* outcomes) {
+                                std::vector<RunOutcome>* outcomes, const StopToken* stop) {
   const std::vector<Scenario> scenarios = replicate_scenarios(s, n);
-  std::vector<RunOutcome> done = run_in_parallel(scenarios, jobs, on_done);
+  std::vector<RunOutcome> done = run_in_parallel(scenarios, jobs, on_done, nullptr, stop);
   ReplicatesResult r;
   std::vector<double> angles, image_angles;
   for (std::size_t k = 0; k < done.size(); ++k) {

@@ -53,6 +53,6 @@ std::vector<Scenario> replicate_scenarios(const Scenario& s, int n,
 ReplicatesResult run_replicates(
     const Scenario& s, int n, int jobs,
     const std::function<void(std::size_t, const RunOutcome&)>& on_done = {},
-    std::vector<RunOutcome>* outcomes = nullptr);
+    std::vector<RunOutcome>* outcomes = nullptr, const StopToken* stop = nullptr);
 
 }  // namespace repose

@@ -178,9 +178,10 @@ SpeedStudyResult run_speed_study(
     const std::function<void(const SpeedRun&, const SweepProgress&)>& on_run,
     SweepRunSummary* summary) {
   auto speed_of = [&](const SweepJob& job) { return plan.cases[job.case_index].values[0].second; };
-  const SweepRunSummary s = run_sweep(plan.cases, plan.jobs, o.jobs, [&](const SweepProgress& p) {
+  auto report = [&](const SweepProgress& p) {
     if (on_run) on_run(speed_run_of_job(*p.job, speed_of(*p.job), p.error), p);
-  });
+  };
+  const SweepRunSummary s = run_sweep(plan.cases, plan.jobs, o.jobs, report, 0, o.stop);
   // Every run from its folder, the ones of earlier calls too: a resumed study's tables are
   // those of one uninterrupted study.
   std::vector<SpeedRun> runs;

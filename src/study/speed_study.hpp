@@ -20,9 +20,10 @@
 namespace repose {
 
 struct SpeedStudyOptions {
-  std::vector<double> speeds;  // m/s
-  int seeds = 2;               // seeds scenario.seed, +1, ..., +seeds-1 at each speed
-  int jobs = 0;                // concurrent runs (0: one per hardware thread)
+  std::vector<double> speeds;       // m/s
+  int seeds = 2;                    // seeds scenario.seed, +1, ..., +seeds-1 at each speed
+  int jobs = 0;                     // concurrent runs (0: one per hardware thread)
+  const StopToken* stop = nullptr;  // ends the study with Interrupted (finished runs stay)
   // m/s, the band of the spread: the summary's, so not part of the study's definition.
   double band_low = 0.2, band_high = 0.7;
 };

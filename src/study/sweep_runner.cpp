@@ -80,7 +80,7 @@ std::string job_checkpoint_path(const SweepJob& j) {
 
 SweepRunSummary run_sweep(const std::vector<SweepCase>& cases, const std::vector<SweepJob>& jobs,
                           int parallel, const std::function<void(const SweepProgress&)>& progress,
-                          double checkpoint_seconds) {
+                          double checkpoint_seconds, const StopToken* stop) {
   SweepRunSummary summary;
   summary.jobs = static_cast<int>(jobs.size());
   summary.job_errors.assign(jobs.size(), "");
@@ -124,9 +124,7 @@ SweepRunSummary run_sweep(const std::vector<SweepCase>& cases, const std::vector
     if (!error.empty()) ++p.failed;
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const int slots =
-        parallel > 0 ? parallel : static_cast<int>(std::thread::hardware_concurrency());
-    p.running = std::min(p.left, std::max(slots, 1));
+    p.running = std::min(p.left, parallel_runs(parallel));
     p.eta_seconds = p.done > 0 ? elapsed / p.done * p.left : 0;
     p.job = &job;
     p.error = error;
@@ -136,7 +134,8 @@ SweepRunSummary run_sweep(const std::vector<SweepCase>& cases, const std::vector
   RunCheckpointPaths checkpoints;
   checkpoints.interval_seconds = checkpoint_seconds;
   for (std::size_t k : todo) checkpoints.paths.push_back(job_checkpoint_path(jobs[k]));
-  run_in_parallel(scenarios, parallel, on_done, checkpoint_seconds > 0 ? &checkpoints : nullptr);
+  run_in_parallel(scenarios, parallel, on_done, checkpoint_seconds > 0 ? &checkpoints : nullptr,
+                  stop);
   summary.ran = static_cast<int>(todo.size());
   summary.failed = p.failed;
   return summary;

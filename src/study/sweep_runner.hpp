@@ -44,10 +44,11 @@ bool job_finished(const SweepJob& j);
 // folder (it runs again on the next resume); its error is in the summary. With
 // checkpoint_seconds > 0 each running job keeps a checkpoint beside its folder
 // (DIR/cases/<case-id>/<seed>.checkpoint, see RunCheckpointPaths), so that a job stopped or
-// killed mid-way continues from it on the next resume.
+// killed mid-way continues from it on the next resume. A request of `stop` ends it with
+// Interrupted (see run_in_parallel).
 SweepRunSummary run_sweep(const std::vector<SweepCase>& cases, const std::vector<SweepJob>& jobs,
                           int parallel, const std::function<void(const SweepProgress&)>& progress,
-                          double checkpoint_seconds = 0);
+                          double checkpoint_seconds = 0, const StopToken* stop = nullptr);
 
 // Where a job keeps its checkpoint while it runs.
 std::string job_checkpoint_path(const SweepJob& j);

@@ -29,7 +29,7 @@ expect_refused group "--groups P-X" --groups P-X
 expect_refused range "reversed" --mu-s 0.5:0.2:0.1
 expect_refused speeds "--speeds" --speeds 0.2,-0.1
 expect_refused tolerance "--tolerance" --tolerance 0
-expect_refused verification "--replicates" --verification-replicates 1
+expect_refused verification "--verification-replicates 1: allowed whole numbers in [2, 1000]" --verification-replicates 1
 
 "$repose" study "${args[@]}" --out "$dir/st" > "$dir/log"
 for f in study.json report.md sweeps/P-P/sweep-mean.csv sweeps/P-Steel/sweep-map.dat \

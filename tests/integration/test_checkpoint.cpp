@@ -11,7 +11,7 @@
 #include "dem/errors.hpp"
 #include "io/scenario_toml.hpp"
 #include "pile/protocol.hpp"
-#include "pile/stop_request.hpp"
+#include "pile/stop_token.hpp"
 
 namespace repose {
 namespace {
@@ -91,9 +91,11 @@ TEST(Checkpoint, AStopRequestWritesALastCheckpointAndThrowsInterrupted) {
   const Scenario s = small_test_on_a_base();
   std::string last;
   int batches = 0;
+  StopToken stop;
   RunOptions o;
+  o.stop = &stop;
   o.checkpoint_due = [&] {
-    if (++batches == 40) request_stop(SIGTERM);
+    if (++batches == 40) stop.request(SIGTERM);
     return false;  // only the stop writes one
   };
   o.write_checkpoint = [&](const std::string& state) { last = state; };
@@ -104,7 +106,6 @@ TEST(Checkpoint, AStopRequestWritesALastCheckpointAndThrowsInterrupted) {
     EXPECT_EQ(e.signal(), SIGTERM);
     EXPECT_NE(std::string(e.what()).find("stopped by SIGTERM"), std::string::npos) << e.what();
   }
-  clear_stop_request();
   ASSERT_FALSE(last.empty());
   RunOptions resume;
   resume.resume_state = &last;

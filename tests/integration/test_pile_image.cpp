@@ -33,7 +33,8 @@ TEST(PileImage, SilhouettesAgreeWithTheProfileMethod) {
       std::filesystem::temp_directory_path() / ("repose-pile-image-" + std::to_string(getpid()));
   std::filesystem::create_directories(dir);
   std::vector<std::string> warnings;
-  const nlohmann::json j = write_run_images(r, dir.string(), warnings);
+  const nlohmann::json j = run_images_json(r, warnings);
+  write_run_images(r, dir.string());
   ASSERT_FALSE(j.contains("error")) << j.dump();
   const double image = j["angle"]["mean"].get<double>();
   std::printf(

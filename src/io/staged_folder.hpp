@@ -21,7 +21,7 @@
 
 #include "dem/errors.hpp"
 
-namespace repose::cli {
+namespace repose {
 
 // The default output folder of a command: runs/<name>-<local time as YYYYmmdd-HHMMSS>.
 inline std::string default_output_folder(const std::string& name) {
@@ -165,4 +165,4 @@ inline std::vector<std::string> staging_folders_with(const std::string& out,
   return folders;
 }
 
-}  // namespace repose::cli
+}  // namespace repose

@@ -1,0 +1,305 @@
+// A calibration as a job (see calibrate_job.hpp).
+#include "jobs/calibrate_job.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+
+#include "dem/errors.hpp"
+#include "dem/value_range.hpp"
+#include "io/atomic_file.hpp"
+#include "io/json_file.hpp"
+#include "io/number_text.hpp"
+#include "io/scenario_toml.hpp"
+#include "io/staged_folder.hpp"
+#include "jobs/option_text.hpp"
+#include "measure/image/bell_compare.hpp"
+#include "measure/image/photo_json.hpp"
+#include "study/calibration_report.hpp"
+#include "study/study_data.hpp"
+#include "study/study_folder.hpp"
+
+namespace repose {
+namespace {
+namespace fs = std::filesystem;
+
+std::string text(double v) {
+  return ValueRange::number_text(v);
+}
+
+// A value as calibrate.json records an option: its shortest exact text, "" when not given.
+std::string recorded(const std::optional<double>& v) {
+  std::string s;
+  if (v) append_number(s, *v);
+  return s;
+}
+
+std::optional<BellCurve> lab_bell(const CalibrateSpec& a) {
+  if (a.lab.empty()) return std::nullopt;
+  if (a.all) throw InputError("--lab: a lab contour belongs to one group; not with --all");
+  if (a.lab.size() == 1 && fs::path(a.lab.front()).extension() == ".json")
+    return bell_from_photo_json(read_json(a.lab.front()), a.lab.front());
+  const PhotoSet set =
+      measure_photo_files(a.lab, photo_scale(a.photo), photo_image_options(a.photo));
+  return bell_from_photo_json(photo_to_json(set.views, set.files), a.lab.front());
+}
+
+CalibrationTarget target_of(const CalibrateSpec& a, const Scenario& base, const study::Group* g,
+                            std::string& source) {
+  CalibrationTarget t;
+  t.tolerance = a.tolerance;
+  if (a.target) {
+    t.angle = *a.target;
+    if (!(t.angle > 0 && t.angle < 90))
+      throw InputError("--target " + text(t.angle) + ": outside the allowed range (0, 90) degrees");
+    source = "user";
+  } else if (g) {
+    t.angle = g->lab_angle;
+    t.sd = g->lab_relative_std * g->lab_angle;
+    source = "study";
+  } else {
+    throw InputError("--target is needed: '" + base.name +
+                     "' is not one of the study's groups (whose lab angles are built in)");
+  }
+  if (a.target_sd) {
+    t.sd = *a.target_sd;
+    if (!(t.sd >= 0 && t.sd < 90))
+      throw InputError("--target-sd " + text(t.sd) + ": outside the allowed range [0, 90) degrees");
+  }
+  if (a.target_repeats) {
+    if (*a.target_repeats < 1 || *a.target_repeats > 100000)
+      throw InputError("--target-repeats " + std::to_string(*a.target_repeats) +
+                       ": allowed whole numbers in [1, 100000]");
+    t.repeats = *a.target_repeats;
+  }
+  return t;
+}
+
+// The sweep's two axes must be the varied pair's mu_s and mu_r; the box is theirs.
+FrictionBox box_of_sweep(const SweepFolder& f, const std::string& flag) {
+  const std::string prefix = varied_pair_prefix(f.base);
+  const SweepAxis* s = nullptr;
+  const SweepAxis* r = nullptr;
+  for (const SweepAxis& x : f.axes) {
+    if (x.key == prefix + ".mu_s") s = &x;
+    if (x.key == prefix + ".mu_r") r = &x;
+  }
+  if (f.axes.size() != 2 || !s || !r || s->to <= s->from || r->to <= r->from)
+    throw InputError(flag + " " + f.dir + ": a calibration needs a sweep over exactly " + prefix +
+                     ".mu_s and " + prefix + ".mu_r, each over a range (this sweep varies " +
+                     std::to_string(f.axes.size()) + " keys)");
+  return {s->from, s->to, r->from, r->to};
+}
+
+void check_sweep_finished(const SweepFolder& f, const std::string& flag) {
+  const CalibrationData d = calibration_data(f.cases, f.jobs);
+  std::vector<std::pair<double, double>> points;
+  for (const Observation& o : d.angle) points.emplace_back(o.mu_s, o.mu_r);
+  std::sort(points.begin(), points.end());
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+  if (points.size() < 4)
+    throw InputError(flag + " " + f.dir + ": only " + std::to_string(d.angle.size()) + " of " +
+                     std::to_string(f.jobs.size()) +
+                     " runs have finished (a surface needs 4 points); run the sweep (or collect "
+                     "its shards) first");
+}
+
+void check_box(const FrictionBox& box) {
+  auto check = [](const char* flag, double low, double high) {
+    if (!(low >= 0 && high > low && std::isfinite(high)))
+      throw InputError(std::string(flag) + " '" + text(low) + ":" + text(high) +
+                       "': allowed 0 <= FROM < TO");
+  };
+  check("--mu-s", box.mu_s_low, box.mu_s_high);
+  check("--mu-r", box.mu_r_low, box.mu_r_high);
+}
+
+}  // namespace
+
+CalibrationPlan plan_calibration(const CalibrateSpec& a) {
+  check_jobs(a.jobs);
+  if (a.all && !a.scenario.empty())
+    throw InputError("--all calibrates every group; give no GROUP_OR_SCENARIO with it");
+  if (!a.all && a.scenario.empty() && a.from.empty())
+    throw InputError("calibrate: give a GROUP_OR_SCENARIO, --from SWEEP_DIR or --all");
+  if (a.all && a.target)
+    throw InputError("--target: with --all each group has its lab angle; not both");
+  if (!a.from.empty() && a.budget)
+    throw InputError(
+        "--from and --budget: calibrate from a sweep or by the adaptive design, "
+        "not both");
+  if (!a.from.empty() && a.batch)
+    throw InputError(
+        "--batch: the adaptive design's runs per round; a calibration --from a "
+        "sweep has no design");
+  if (!(a.tolerance > 0 && a.tolerance < 90))
+    throw InputError("--tolerance " + text(a.tolerance) + ": allowed (0, 90) degrees");
+  if (a.replicates < 2 || a.replicates > 1000)
+    throw InputError("--replicates " + std::to_string(a.replicates) +
+                     ": allowed whole numbers in [2, 1000]");
+  int budget = 0;
+  const int batch = a.batch.value_or(kDefaultDesignBatch);
+  if (batch < 1 || batch > kMaxDesignBatch)
+    throw InputError("--batch " + std::to_string(batch) + ": allowed whole numbers in [1, " +
+                     std::to_string(kMaxDesignBatch) + "]");
+  if (a.from.empty()) {
+    budget = a.budget.value_or(kDefaultBudget);
+    if (budget < 0 || budget > 100000)
+      throw InputError("--budget " + std::to_string(budget) +
+                       ": allowed whole numbers in [0, 100000]");
+    const int least = minimum_adaptive_budget(a.replicates);
+    if (budget < least)
+      throw InputError("--budget " + std::to_string(budget) + ": the adaptive design needs at " +
+                       "least " + std::to_string(least) + " simulations (its first design of 11 " +
+                       "and one verification of --replicates " + std::to_string(a.replicates) +
+                       ")");
+  }
+  const std::optional<BellCurve> bell = lab_bell(a);
+  const FrictionBox box = a.box;
+  check_box(box);
+
+  if (!a.groups.empty() && !a.all)
+    throw InputError("--groups: chooses among the groups of --all; give --all with it");
+  for (const std::string& g : a.groups)
+    if (!study::find_group(g))
+      throw InputError("--groups " + g +
+                       ": not a group of the study; allowed P-P, S-S, C-C, "
+                       "P-C, P-Steel, S-Steel, C-Steel");
+  std::vector<std::string> names;
+  if (a.all) {
+    for (const study::Group& g : study::groups())
+      if (a.groups.empty() || std::find(a.groups.begin(), a.groups.end(), g.name) != a.groups.end())
+        names.push_back(g.name);
+  } else
+    names.push_back(a.scenario);
+
+  CalibrationPlan plan;
+  std::string label = a.all ? "all" : a.scenario;
+  std::optional<SweepFolder> single_sweep;
+  if (!a.all && !a.from.empty()) {
+    single_sweep = load_sweep_folder(a.from, "--from");
+    if (!single_sweep->warning.empty()) plan.warnings.push_back(single_sweep->warning);
+    const std::string swept = single_sweep->definition.value("scenario", std::string());
+    if (!a.scenario.empty() && a.scenario != swept)
+      throw InputError("--from " + a.from + ": a sweep of '" + swept + "', not of '" + a.scenario +
+                       "'");
+    names = {swept};
+    label = single_sweep->base.name;
+  }
+  plan.out = a.out ? output_folder_path(*a.out, "--out").string()
+                   : default_output_folder("calibrate-" + label);
+  nlohmann::json resolved = nlohmann::json::array();
+  for (const std::string& name : names) {
+    GroupCalibrationRequest r;
+    if (a.from.empty()) {
+      r.base = load_scenario(name, a.overrides);
+      r.settings.box = box;
+      for (double s : {box.mu_s_low, box.mu_s_high})
+        for (double m : {box.mu_r_low, box.mu_r_high}) friction_case(r.base, s, m);
+    } else {
+      if (a.all) {
+        r.sweep = load_sweep_folder((fs::path(a.from) / name).string(), "--from");
+        if (!r.sweep->warning.empty()) plan.warnings.push_back(r.sweep->warning);
+      } else {
+        r.sweep = *single_sweep;
+      }
+      if (!a.overrides.empty())
+        throw InputError(
+            "--set: a calibration from a sweep runs the sweep's scenario; give the "
+            "overrides to the sweep");
+      r.base = r.sweep->base;
+      r.settings.box = box_of_sweep(*r.sweep, "--from");
+      check_sweep_finished(*r.sweep, "--from");
+      const std::uint64_t after = r.sweep->definition.value("first_seed", std::uint64_t{1}) +
+                                  r.sweep->definition.value("replicates", std::uint64_t{1});
+      r.settings.verification_first_seed = std::max<std::uint64_t>(1001, after);
+    }
+    const study::Group* group = study::find_group(r.base.name);
+    r.settings.target = target_of(a, r.base, group, r.record.target_source);
+    r.settings.lab_bell = bell;
+    r.settings.verification_replicates = a.replicates;
+    r.settings.jobs = a.jobs;
+    r.settings.stop = a.stop;
+    r.settings.budget = budget;
+    r.settings.design_batch = batch;
+    r.record.group = r.base.name;
+    r.record.scenario = name;
+    r.dir = a.all ? (fs::path(plan.out) / r.base.name).string() : plan.out;
+    resolved.push_back(scenario_to_json(r.base));
+    plan.requests.push_back(std::move(r));
+  }
+  plan.definition = {
+      {"command", "calibrate"},
+      {"groups", names},
+      {"all", a.all},
+      {"set", a.overrides},
+      {"resolved_scenarios", resolved},
+      {"from", a.from},
+      {"budget", budget},
+      {"batch", a.from.empty() ? nlohmann::json(batch) : nlohmann::json()},
+      {"box", {box.mu_s_low, box.mu_s_high, box.mu_r_low, box.mu_r_high}},
+      {"target", recorded(a.target)},
+      {"target_sd", recorded(a.target_sd)},
+      {"target_repeats", a.target_repeats ? std::to_string(*a.target_repeats) : std::string()},
+      {"tolerance", a.tolerance},
+      {"replicates", a.replicates},
+      {"lab", a.lab}};
+  return plan;
+}
+
+CalibrateJobResult calibrate_job(const CalibrateSpec& spec) {
+  const auto start = std::chrono::steady_clock::now();
+  CalibrationPlan plan = plan_calibration(spec);  // every refusal happens here, before any run
+  claim_study_folder(plan.out, "calibrate.json", plan.definition, "calibration");
+  if (spec.on_start) spec.on_start(plan);
+  CalibrateJobResult r;
+  r.folder = plan.out;
+  r.warnings = plan.warnings;
+  Progress p;
+  p.job = "calibrate";
+  r.groups = calibrate_groups(plan.requests, [&](const std::string& line) {
+    if (!spec.progress) return;
+    p.message = line;
+    spec.progress(p);
+  });
+  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  for (const GroupCalibration& g : r.groups) {
+    fs::create_directories(g.request.dir);
+    write_file_atomically((fs::path(g.request.dir) / "calibration.json").string(),
+                          g.json.dump(2) + "\n");
+    for (const PlotOutcome& o :
+         write_calibration_report(g.request.dir, g.json, g.request.dir + "/calibration.json"))
+      if (!o.rendered) r.warnings.push_back(o.message);
+  }
+  if (spec.all) {
+    r.calibration = groups_json(r.groups, r.wall_seconds);
+    write_file_atomically((fs::path(plan.out) / "calibration.json").string(),
+                          r.calibration.dump(2) + "\n");
+    write_calibration_table(plan.out, r.calibration, plan.out + "/calibration.json");
+  } else if (!r.groups.empty()) {
+    r.calibration = r.groups.front().json;
+  }
+  return r;
+}
+
+std::vector<std::string> write_calibration_report_again(const std::string& dir) {
+  const std::string file = (fs::path(dir) / "calibration.json").string();
+  if (!fs::exists(file))
+    throw InputError("--report " + dir + ": no calibration.json (not a calibration folder)");
+  const nlohmann::json j = read_json(file);
+  std::vector<std::string> warnings;
+  if (j.contains("groups")) {
+    for (const auto& g : j["groups"]) {
+      const std::string sub = (fs::path(dir) / g.value("group", std::string("?"))).string();
+      fs::create_directories(sub);
+      write_calibration_report(sub, g, file);
+    }
+    write_calibration_table(dir, j, file);
+  } else {
+    for (const PlotOutcome& p : write_calibration_report(dir, j, file))
+      if (!p.rendered) warnings.push_back(p.message);
+  }
+  return warnings;
+}
+
+}  // namespace repose
