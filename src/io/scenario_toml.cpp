@@ -2,6 +2,7 @@
 #include "io/scenario_toml.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -13,6 +14,7 @@
 
 #include "dem/errors.hpp"
 #include "io/key_origins.hpp"
+#include "io/number_text.hpp"
 #include "pile/presets.hpp"
 #include "pile/scenario_keys.hpp"
 #include "study/study_data.hpp"
@@ -260,13 +262,17 @@ void refuse_empty(const std::string& text, const std::string& what) {
 // The table's scenario with the overrides applied, validated; an error is blamed on the origin
 // of the key it quotes (the source, or the --set that gave it).
 Scenario scenario_of_table(toml::table& root, const std::string& source,
-                           const std::vector<std::string>& overrides) {
+                           const std::vector<std::string>& overrides,
+                           ScenarioChecks checks = ScenarioChecks::all) {
   KeyOrigins origins(source);
   origins.record_file(root);
   for (const auto& o : overrides) apply_override(root, o, origins);
   try {
     Scenario s = from_table(root);
-    validate_scenario(s);
+    if (checks == ScenarioChecks::all)
+      validate_scenario(s);
+    else
+      check_scenario_keys(s);
     return s;
   } catch (const InputError& e) {
     throw InputError(origins.attribute(e.what()));
@@ -313,7 +319,7 @@ toml::table table_of_json(const nlohmann::json& j, const std::string& prefix,
 }  // namespace
 
 Scenario parse_scenario(const std::string& text, const std::string& source,
-                        const std::vector<std::string>& overrides) {
+                        const std::vector<std::string>& overrides, ScenarioChecks checks) {
   toml::table root;
   try {
     root = toml::parse(text, source);
@@ -323,7 +329,7 @@ Scenario parse_scenario(const std::string& text, const std::string& source,
       << ": TOML syntax error: " << e.description();
     throw InputError(m.str());
   }
-  return scenario_of_table(root, source, overrides);
+  return scenario_of_table(root, source, overrides, checks);
 }
 
 ScenarioSource read_scenario_source(const std::string& what) {
@@ -385,6 +391,71 @@ nlohmann::json scenario_to_json(const Scenario& s) {
         key_value(k, s));
   }
   return j;
+}
+
+namespace {
+
+bool bare_key(const std::string& k) {
+  return !k.empty() && std::all_of(k.begin(), k.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+  });
+}
+
+std::string quoted(const std::string& s) {
+  std::string q = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') q += '\\';
+    if (c == '\n') {
+      q += "\\n";
+      continue;
+    }
+    q += c;
+  }
+  return q + "\"";
+}
+
+std::string key_text(const std::string& k) {
+  return bare_key(k) ? k : quoted(k);
+}
+
+void append_table(std::string& out, const nlohmann::json& table, const std::string& path,
+                  const std::string& source) {
+  std::vector<std::pair<std::string, const nlohmann::json*>> tables;
+  for (const auto& [k, v] : table.items()) {
+    if (v.is_object()) {
+      tables.emplace_back(k, &v);
+      continue;
+    }
+    std::string value;
+    if (v.is_boolean())
+      value = v.get<bool>() ? "true" : "false";
+    else if (v.is_number_integer())
+      value = v.dump();
+    else if (v.is_number()) {
+      append_number(value, v.get<double>());
+      if (value.find_first_of(".en") == std::string::npos) value += ".0";  // a TOML float
+    } else if (v.is_string())
+      value = quoted(v.get<std::string>());
+    else
+      throw InputError(source + ": key '" + (path.empty() ? k : path + "." + k) +
+                       "': expected a number, true/false, a string or a table, got " + v.dump());
+    out += key_text(k) + " = " + value + "\n";
+  }
+  for (const auto& [k, v] : tables) {
+    const std::string sub = path.empty() ? key_text(k) : path + "." + key_text(k);
+    out += "\n[" + sub + "]\n";
+    append_table(out, *v, sub, source);
+  }
+}
+
+}  // namespace
+
+std::string toml_text_of_tables(const nlohmann::json& tables, const std::string& source) {
+  if (!tables.is_object())
+    throw InputError(source + ": a scenario is a table of tables, got " + tables.dump());
+  std::string out;
+  append_table(out, tables, "", source);
+  return out;
 }
 
 }  // namespace repose

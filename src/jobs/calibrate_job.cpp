@@ -176,6 +176,8 @@ CalibrationPlan plan_calibration(const CalibrateSpec& a) {
   CalibrationPlan plan;
   std::string label = a.all ? "all" : a.scenario;
   std::optional<SweepFolder> single_sweep;
+  if (a.source && (a.all || !a.from.empty()))
+    throw InputError("calibrate: a scenario in memory is calibrated by the adaptive design alone");
   if (!a.all && !a.from.empty()) {
     single_sweep = load_sweep_folder(a.from, "--from");
     if (!single_sweep->warning.empty()) plan.warnings.push_back(single_sweep->warning);
@@ -192,7 +194,8 @@ CalibrationPlan plan_calibration(const CalibrateSpec& a) {
   for (const std::string& name : names) {
     GroupCalibrationRequest r;
     if (a.from.empty()) {
-      r.base = load_scenario(name, a.overrides);
+      r.base = a.source ? parse_scenario(a.source->text, a.source->source, a.overrides)
+                        : load_scenario(name, a.overrides);
       r.settings.box = box;
       for (double s : {box.mu_s_low, box.mu_s_high})
         for (double m : {box.mu_r_low, box.mu_r_high}) friction_case(r.base, s, m);

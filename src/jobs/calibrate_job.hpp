@@ -13,6 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "io/scenario_toml.hpp"
 #include "jobs/photo_job.hpp"
 #include "jobs/progress.hpp"
 #include "pile/stop_token.hpp"
@@ -26,19 +27,21 @@ constexpr int kDefaultVerificationReplicates = 10;
 struct CalibrationPlan;
 
 struct CalibrateSpec {
-  std::string scenario;               // a group (preset) or a scenario .toml; "" with all or from
-  bool all = false;                   // the study's seven groups (lab angles built in)
-  std::vector<std::string> groups;    // with all: only these
-  std::optional<double> target;       // degrees in (0, 90); unset: the group's lab angle
-  std::optional<double> target_sd;    // degrees in [0, 90); unset: the group's
-  std::optional<int> target_repeats;  // [1, 100000]; unset: 10
-  double tolerance = 1.0;             // degrees in (0, 90)
-  std::string from;                   // a sweep folder (with all: one per group)
-  std::optional<int> budget;          // [minimum, 100000]; unset: kDefaultBudget
-  std::optional<int> batch;           // [1, kMaxDesignBatch]; unset: kDefaultDesignBatch
-  FrictionBox box{0.1, 0.6, 0.05, 0.55};            // the adaptive design's
-  std::vector<std::string> lab;                     // the lab pile's photo.json, or its photos
-  PhotoSpec photo;                                  // how to measure those photos
+  std::string scenario;  // a group (preset) or a scenario .toml; "" with all or from
+  // The scenario's text when it is neither (a scenario built in memory); `scenario` names it.
+  std::optional<ScenarioSource> source;
+  bool all = false;                       // the study's seven groups (lab angles built in)
+  std::vector<std::string> groups;        // with all: only these
+  std::optional<double> target;           // degrees in (0, 90); unset: the group's lab angle
+  std::optional<double> target_sd;        // degrees in [0, 90); unset: the group's
+  std::optional<int> target_repeats;      // [1, 100000]; unset: 10
+  double tolerance = 1.0;                 // degrees in (0, 90)
+  std::string from;                       // a sweep folder (with all: one per group)
+  std::optional<int> budget;              // [minimum, 100000]; unset: kDefaultBudget
+  std::optional<int> batch;               // [1, kMaxDesignBatch]; unset: kDefaultDesignBatch
+  FrictionBox box{0.1, 0.6, 0.05, 0.55};  // the adaptive design's
+  std::vector<std::string> lab;           // the lab pile's photo.json, or its photos
+  PhotoSpec photo;                        // how to measure those photos
   int replicates = kDefaultVerificationReplicates;  // of the verification, [2, 1000]
   int jobs = 0;                                     // runs at a time (0: one per core)
   std::vector<std::string> overrides;
