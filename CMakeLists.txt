@@ -45,7 +45,7 @@ repose_embed_presets(${CMAKE_CURRENT_BINARY_DIR}/generated/presets_embedded.cpp)
 # Every .cpp under src/ except the command line and the tools belongs to the library
 # (globbed so that a new small file needs no edit here).
 file(GLOB_RECURSE REPOSE_LIB_SOURCES CONFIGURE_DEPENDS src/*.cpp)
-list(FILTER REPOSE_LIB_SOURCES EXCLUDE REGEX "/src/(cli|bench|scenes)/")
+list(FILTER REPOSE_LIB_SOURCES EXCLUDE REGEX "/src/(cli|bench|scenes|python)/")
 if(REPOSE_FUZZ)
   # The SIMD contact kernel and force finish are GCC code (vector extensions, target clones)
   # that clang does not compile; the fuzzed readers never reach them, and a fuzz target that
@@ -72,6 +72,42 @@ target_link_libraries(repose_tools PUBLIC repose_lib)
 file(GLOB REPOSE_CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
 add_executable(repose ${REPOSE_CLI_SOURCES})
 target_link_libraries(repose PRIVATE repose_tools CLI11::CLI11)
+
+# The Python module `repose` (pybind11) for Debian's own interpreter, /usr/bin/python3 (another
+# python3 earlier on PATH may lack NumPy): build/python/repose/, used with
+# PYTHONPATH=build/python. Not in the sanitized or fuzz builds, whose instrumented module would
+# need the sanitizer runtime preloaded into the interpreter.
+include(CMakeDependentOption)
+cmake_dependent_option(REPOSE_PYTHON "Build the Python module" ON
+  "NOT REPOSE_SANITIZE;NOT REPOSE_FUZZ" OFF)
+if(REPOSE_PYTHON)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.6 CONFIG REQUIRED)
+  # The module is a shared object that links the library in: position-independent code, with
+  # calls inside the library bound at link time as in the executable.
+  set_target_properties(repose_lib PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(repose_lib PRIVATE -fno-semantic-interposition)
+  file(GLOB REPOSE_PYTHON_SOURCES CONFIGURE_DEPENDS src/python/*.cpp)
+  pybind11_add_module(repose_python MODULE NO_EXTRAS ${REPOSE_PYTHON_SOURCES})
+  target_link_libraries(repose_python PRIVATE repose_lib)
+  set_target_properties(repose_python PROPERTIES OUTPUT_NAME _core
+    LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/repose)
+  # The pure-Python parts beside it, copied at every build.
+  file(GLOB REPOSE_PYTHON_FILES CONFIGURE_DEPENDS python/repose/*.py)
+  set(REPOSE_PYTHON_COPIES)
+  foreach(f ${REPOSE_PYTHON_FILES})
+    get_filename_component(name ${f} NAME)
+    set(copy ${CMAKE_BINARY_DIR}/python/repose/${name})
+    add_custom_command(OUTPUT ${copy} COMMAND ${CMAKE_COMMAND} -E copy_if_different ${f} ${copy}
+      DEPENDS ${f})
+    list(APPEND REPOSE_PYTHON_COPIES ${copy})
+  endforeach()
+  add_custom_target(repose_python_files ALL DEPENDS ${REPOSE_PYTHON_COPIES})
+endif()
 
 if(REPOSE_FUZZ)
   add_subdirectory(fuzz)
@@ -193,6 +229,17 @@ if(BUILD_TESTING)
   add_test(NAME cli_bad_input
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/bad_input.sh $<TARGET_FILE:repose>)
   set_tests_properties(cli_bad_input PROPERTIES LABELS cli)
+  # The Python module: pytest on each test file of python/tests, with Debian's interpreter and
+  # the module of this build (pytest exits 5 when it collects no test, which fails here too).
+  if(REPOSE_PYTHON)
+    foreach(part module adapters examples)
+      add_test(NAME python_${part}
+        COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                ${CMAKE_CURRENT_SOURCE_DIR}/python/tests/test_${part}.py)
+      set_tests_properties(python_${part} PROPERTIES LABELS python
+        ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1;REPOSE_CLI=$<TARGET_FILE:repose>;MPLBACKEND=Agg")
+    endforeach()
+  endif()
   # docs/errors.md must be what tests/errors/catalogue.txt says, and every entry of it must
   # end as catalogued (exit code and message) when provoked.
   add_test(NAME errors_catalogue_current
