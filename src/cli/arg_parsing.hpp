@@ -1,12 +1,13 @@
 // CLI11 checks of option values, with messages that name what the option expects (the text of
-// the jobs' options is read by jobs/option_text.hpp).
+// the jobs' options is read by io/option_text.hpp).
 #pragma once
 
 #include <CLI/CLI.hpp>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <string>
+
+#include "io/option_text.hpp"
 
 namespace repose::cli {
 
@@ -18,13 +19,9 @@ inline CLI::Validator finite_in(double lo, double hi) {
   const std::string allowed = range;
   return CLI::Validator(
       [lo, hi, allowed](std::string& text) -> std::string {
-        double v = 0;
-        const char* begin = text.data() + (text.starts_with('+') ? 1 : 0);
-        const char* end = text.data() + text.size();
-        const auto [stop, ec] = std::from_chars(begin, end, v);
-        if (begin == end || ec != std::errc() || stop != end || !std::isfinite(v) || v < lo ||
-            v > hi)
-          return "'" + text + "' is not a finite number in " + allowed;
+        const std::optional<double> read = read_number(text);
+        const double v = read.value_or(NAN);
+        if (!read || v < lo || v > hi) return "'" + text + "' is not a finite number in " + allowed;
         return {};
       },
       "FINITE in " + allowed);

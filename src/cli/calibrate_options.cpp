@@ -2,7 +2,7 @@
 #include "cli/calibrate_options.hpp"
 
 #include "dem/errors.hpp"
-#include "jobs/option_text.hpp"
+#include "io/option_text.hpp"
 
 namespace repose::cli {
 

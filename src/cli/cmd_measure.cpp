@@ -7,8 +7,8 @@
 
 #include "cli/commands.hpp"
 #include "io/json_number.hpp"
+#include "io/option_text.hpp"
 #include "jobs/measure_job.hpp"
-#include "jobs/option_text.hpp"
 
 namespace repose::cli {
 namespace {

@@ -14,7 +14,7 @@
 #include "cli/commands.hpp"
 #include "cli/stop_signals.hpp"
 #include "cli/study_commands.hpp"
-#include "jobs/option_text.hpp"
+#include "io/option_text.hpp"
 #include "jobs/study_job.hpp"
 
 namespace repose::cli {

@@ -9,8 +9,8 @@
 #include "cli/stop_signals.hpp"
 #include "cli/study_commands.hpp"
 #include "dem/errors.hpp"
+#include "io/option_text.hpp"
 #include "io/scenario_toml.hpp"
-#include "jobs/option_text.hpp"
 #include "jobs/sweep_job.hpp"
 
 namespace repose::cli {

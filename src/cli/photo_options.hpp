@@ -7,7 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "jobs/option_text.hpp"
+#include "io/option_text.hpp"
 #include "jobs/photo_job.hpp"
 
 namespace repose::cli {

@@ -6,8 +6,8 @@
 #include "cli/run_args.hpp"
 #include "cli/stop_signals.hpp"
 #include "dem/errors.hpp"
+#include "io/option_text.hpp"
 #include "io/scenario_toml.hpp"
-#include "jobs/option_text.hpp"
 #include "jobs/replicates_job.hpp"
 
 namespace repose::cli {

@@ -9,10 +9,10 @@
 #include "dem/errors.hpp"
 #include "io/atomic_file.hpp"
 #include "io/json_number.hpp"
+#include "io/option_text.hpp"
 #include "io/run_folder.hpp"
 #include "io/scenario_toml.hpp"
 #include "io/staged_folder.hpp"
-#include "jobs/option_text.hpp"
 
 namespace repose {
 namespace fs = std::filesystem;

@@ -10,9 +10,9 @@
 #include "io/atomic_file.hpp"
 #include "io/json_number.hpp"
 #include "io/number_text.hpp"
+#include "io/option_text.hpp"
 #include "io/scenario_toml.hpp"
 #include "io/staged_folder.hpp"
-#include "jobs/option_text.hpp"
 #include "study/study_folder.hpp"
 
 namespace repose {

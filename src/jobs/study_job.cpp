@@ -5,10 +5,10 @@
 
 #include "io/json_file.hpp"
 #include "io/number_text.hpp"
+#include "io/option_text.hpp"
 #include "io/scenario_toml.hpp"
 #include "io/staged_folder.hpp"
 #include "jobs/calibrate_job.hpp"
-#include "jobs/option_text.hpp"
 #include "jobs/speed_study_job.hpp"
 #include "jobs/sweep_job.hpp"
 #include "study/replicates.hpp"

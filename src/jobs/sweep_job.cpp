@@ -8,8 +8,8 @@
 
 #include "dem/errors.hpp"
 #include "dem/value_range.hpp"
+#include "io/option_text.hpp"
 #include "io/staged_folder.hpp"
-#include "jobs/option_text.hpp"
 #include "study/replicates.hpp"
 #include "study/study_folder.hpp"
 #include "study/sweep_folder.hpp"

@@ -5,8 +5,8 @@
 #include <cmath>
 
 #include "dem/errors.hpp"
+#include "io/option_text.hpp"
 #include "io/run_folder.hpp"
-#include "jobs/option_text.hpp"
 #include "jobs/replicates_job.hpp"
 #include "jobs/run_job.hpp"
 #include "measure/image/bell_compare.hpp"

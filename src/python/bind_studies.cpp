@@ -5,8 +5,8 @@
 
 #include "dem/errors.hpp"
 #include "io/number_text.hpp"
+#include "io/option_text.hpp"
 #include "jobs/calibrate_job.hpp"
-#include "jobs/option_text.hpp"
 #include "jobs/speed_study_job.hpp"
 #include "jobs/study_job.hpp"
 #include "jobs/sweep_job.hpp"

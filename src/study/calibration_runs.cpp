@@ -169,8 +169,7 @@ CalibrationOutcome calibrate_adaptively(const Scenario& base, const CalibrationS
     return cases.size() - 1;
   };
   auto add_job = [&](std::size_t c, std::uint64_t seed, std::vector<SweepJob>& batch) {
-    batch.push_back(
-        {c, seed, (fs::path(dir) / "cases" / cases[c].id / std::to_string(seed)).string()});
+    batch.push_back({c, seed, sweep_job_folder(dir, cases[c], seed)});
     jobs.push_back(batch.back());
   };
   const int batch_size = settings.design_batch;

@@ -12,6 +12,7 @@
 
 #include "dem/errors.hpp"
 #include "io/json_file.hpp"
+#include "io/option_text.hpp"
 #include "io/scenario_toml.hpp"
 #include "numerics/line_fit.hpp"
 #include "numerics/mean_std.hpp"
@@ -22,10 +23,9 @@ namespace fs = std::filesystem;
 namespace {
 
 double parse_speed(const std::string& text, const std::string& flag) {
-  double v = 0;
-  const char* end = text.data() + text.size();
-  const auto [stop, ec] = std::from_chars(text.data(), end, v);
-  if (text.empty() || ec != std::errc() || stop != end || !std::isfinite(v) || v <= 0)
+  const std::optional<double> read = read_number(text);
+  const double v = read.value_or(0);
+  if (!read || v <= 0)
     throw InputError(flag + ": '" + text +
                      "' is not a speed; expected START:STOP:STEP or A,B,C with speeds in "
                      "(0, inf) m/s");

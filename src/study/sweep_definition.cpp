@@ -8,6 +8,7 @@
 
 #include "dem/errors.hpp"
 #include "io/number_text.hpp"
+#include "io/option_text.hpp"
 #include "io/scenario_toml.hpp"
 #include "pile/scenario_keys.hpp"
 
@@ -16,16 +17,9 @@ namespace {
 
 double parse_number(const std::string& text, const std::string& what, const std::string& flag,
                     const std::string& whole) {
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size() || !std::isfinite(v))
-    throw InputError(flag + " '" + whole + "': " + what + " '" + text + "' is not a number");
-  return v;
+  const std::optional<double> v = read_number(text);
+  if (!v) throw InputError(flag + " '" + whole + "': " + what + " '" + text + "' is not a number");
+  return *v;
 }
 
 std::string number_text(double v) {

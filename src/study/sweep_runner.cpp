@@ -62,14 +62,17 @@ bool job_finished(const SweepJob& j) {
   return fs::exists(fs::path(j.folder) / "result.json");
 }
 
+std::string sweep_job_folder(const std::string& dir, const SweepCase& c, std::uint64_t seed) {
+  return (fs::path(dir) / "cases" / c.id / std::to_string(seed)).string();
+}
+
 std::vector<SweepJob> sweep_jobs(const std::string& dir, const std::vector<SweepCase>& cases,
                                  int replicates, std::uint64_t first_seed) {
   std::vector<SweepJob> jobs;
   for (std::size_t c = 0; c < cases.size(); ++c)
     for (int r = 0; r < replicates; ++r) {
       const std::uint64_t seed = first_seed + static_cast<std::uint64_t>(r);
-      jobs.push_back(
-          {c, seed, (fs::path(dir) / "cases" / cases[c].id / std::to_string(seed)).string()});
+      jobs.push_back({c, seed, sweep_job_folder(dir, cases[c], seed)});
     }
   return jobs;
 }

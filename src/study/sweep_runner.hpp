@@ -33,6 +33,9 @@ struct SweepRunSummary {
   std::vector<std::string> job_errors;  // one per job: "" or why it failed
 };
 
+// Where a job of the sweep in `dir` keeps its files: dir/cases/<case-id>/<seed>.
+std::string sweep_job_folder(const std::string& dir, const SweepCase& c, std::uint64_t seed);
+
 // Every (case, seed) of the sweep, seeds first_seed ... first_seed + replicates - 1.
 std::vector<SweepJob> sweep_jobs(const std::string& dir, const std::vector<SweepCase>& cases,
                                  int replicates, std::uint64_t first_seed);

@@ -4,10 +4,16 @@
 // std::from_chars (to the last bit, no locale, no rounding of their own).
 #pragma once
 
+#include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 
 namespace repose {
+
+// A finite number written as the whole text (an optional leading '+'), else nothing: the one
+// way option text becomes a number, whichever message its reader gives.
+std::optional<double> read_number(std::string_view text);
 
 // A finite number; throws InputError "<option>: expected <expected>, got '<text>'".
 double option_number(const std::string& option, const std::string& text,

@@ -1,5 +1,5 @@
 // The reader of option text (see option_text.hpp).
-#include "jobs/option_text.hpp"
+#include "io/option_text.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -9,15 +9,20 @@
 
 namespace repose {
 
-double option_number(const std::string& option, const std::string& text,
-                     const std::string& expected) {
+std::optional<double> read_number(std::string_view text) {
   double v = 0;
   const char* begin = text.data() + (text.starts_with('+') ? 1 : 0);
   const char* end = text.data() + text.size();
   const auto [stop, ec] = std::from_chars(begin, end, v);
-  if (begin == end || ec != std::errc() || stop != end || !std::isfinite(v))
-    throw InputError(option + ": expected " + expected + ", got '" + text + "'");
+  if (begin == end || ec != std::errc() || stop != end || !std::isfinite(v)) return std::nullopt;
   return v;
+}
+
+double option_number(const std::string& option, const std::string& text,
+                     const std::string& expected) {
+  const std::optional<double> v = read_number(text);
+  if (!v) throw InputError(option + ": expected " + expected + ", got '" + text + "'");
+  return *v;
 }
 
 long option_whole(const std::string& option, const std::string& text, long low, long high) {
