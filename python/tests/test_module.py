@@ -70,6 +70,7 @@ def test_a_run_equals_the_command_lines_bit_for_bit(cli, workdir):
     assert (workdir / "py" / "profile.csv").read_bytes() == (workdir / "cli" / "profile.csv").read_bytes()
     assert without_times(r.result) == without_times(written)
     assert r.folder == "py"
+    assert r.scenario.to_dict() == written["scenario"] == small_scenario(seed=5).to_dict()
     # The arrays are final.csv's rows, in its order, to the last bit.
     rows = final_rows(workdir / "cli" / "final.csv")
     assert r.positions.shape == (len(rows), 3)

@@ -175,6 +175,17 @@ void bind_run(py::module_& m) {
       .def_property_readonly("base_radius",
                              [](const RunData& d) { return d.pile.measurement.base_radius; })
       .def_property_readonly("materials", [](const RunData& d) { return d.pile.material_names; })
+      .def_property_readonly(
+          "scenario",
+          [](const RunData& d) {
+            PyScenario s;
+            s.given = "<result>";
+            s.source = {toml_text_of_tables(scenario_to_json(d.pile.scenario), "<result>"),
+                        "<result>"};
+            s.parse();
+            return s;
+          },
+          "the scenario the run ran, every key resolved (result.json's)")
       .def_property_readonly("steps", [](const RunData& d) { return d.pile.steps; })
       .def_property_readonly("wall_seconds", [](const RunData& d) { return d.pile.wall_seconds; })
       .def_property_readonly("particle_steps_per_second",
