@@ -13,6 +13,7 @@
 #include <toml++/toml.h>
 
 #include "dem/errors.hpp"
+#include "dem/near_miss.hpp"
 #include "io/key_origins.hpp"
 #include "io/number_text.hpp"
 #include "pile/presets.hpp"
@@ -92,7 +93,13 @@ bool is_key_table(const std::string& name) {
 [[noreturn]] void unknown_key(const std::string& dotted, const std::vector<std::string>& allowed) {
   std::string list;
   for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-  throw InputError("unknown key '" + dotted + "'; allowed here: " + list);
+  const auto dot = dotted.rfind('.');
+  const std::string table = dot == std::string::npos ? "" : dotted.substr(0, dot + 1);
+  const std::string leaf = dotted.substr(table.size());
+  const std::string near = nearest_name(leaf, allowed);
+  throw InputError("unknown key '" + dotted + "'" +
+                   (near.empty() ? "" : " (did you mean '" + table + near + "'?)") +
+                   "; allowed here: " + list);
 }
 
 // Refuses every key of `t` that the key table does not have under `table` (prefix: how the
@@ -337,7 +344,10 @@ ScenarioSource read_scenario_source(const std::string& what) {
   if (!std::filesystem::exists(what)) {
     std::string names;
     for (const auto& p : presets()) names += (names.empty() ? "" : ", ") + p.name;
-    throw InputError("'" + what + "' is neither a preset (" + names + ") nor a readable file");
+    std::vector<std::string> preset_names;
+    for (const auto& p : presets()) preset_names.push_back(p.name);
+    throw InputError("'" + what + "' is neither a preset (" + names + ") nor a readable file" +
+                     did_you_mean(what, preset_names));
   }
   // A directory reads as empty and would run the defaults; so would a device or a pipe.
   if (!std::filesystem::is_regular_file(what))

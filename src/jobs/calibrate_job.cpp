@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "dem/errors.hpp"
+#include "dem/near_miss.hpp"
 #include "dem/value_range.hpp"
 #include "io/atomic_file.hpp"
 #include "io/json_file.hpp"
@@ -161,10 +162,14 @@ CalibrationPlan plan_calibration(const CalibrateSpec& a) {
   if (!a.groups.empty() && !a.all)
     throw InputError("--groups: chooses among the groups of --all; give --all with it");
   for (const std::string& g : a.groups)
-    if (!study::find_group(g))
+    if (!study::find_group(g)) {
+      std::vector<std::string> names;
+      for (const study::Group& known : study::groups()) names.push_back(known.name);
       throw InputError("--groups " + g +
                        ": not a group of the study; allowed P-P, S-S, C-C, "
-                       "P-C, P-Steel, S-Steel, C-Steel");
+                       "P-C, P-Steel, S-Steel, C-Steel" +
+                       did_you_mean(g, names));
+    }
   std::vector<std::string> names;
   if (a.all) {
     for (const study::Group& g : study::groups())
@@ -219,6 +224,12 @@ CalibrationPlan plan_calibration(const CalibrateSpec& a) {
     }
     const study::Group* group = study::find_group(r.base.name);
     r.settings.target = target_of(a, r.base, group, r.record.target_source);
+    if (a.target && !a.target_sd && plan.requests.empty())
+      plan.warnings.push_back(
+          "--target " + text(*a.target) +
+          " without --target-sd: the lab mean is taken as exact (sd 0), so the region of "
+          "consistent pairs is as narrow as the seeds' scatter allows; give --target-sd (the "
+          "standard deviation over the lab's repeats) and --target-repeats (how many)");
     r.settings.lab_bell = bell;
     r.settings.verification_replicates = a.replicates;
     r.settings.jobs = a.jobs;

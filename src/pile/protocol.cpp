@@ -221,8 +221,7 @@ class PileTest {
   }
 
   PileResult run() {
-    const int steel =
-        w_.materials().id(s_.base.kind == "steel" ? s_.base.material : s_.container.material);
+    const int steel = w_.materials().id(s_.base.plate() ? s_.base.material : s_.container.material);
     w_.add_wall(make_plane_wall("base plate", steel, {0, 0, 0}, {0, 0, 1}));
     if (s_.base.kind == "particles")
       build_base();
@@ -419,7 +418,11 @@ ContactOptions contact_options(const ContactSpec& c) {
 
 PileResult simulate_pile(const Scenario& s, const RunOptions& o) {
   validate_scenario(s);
-  return PileTest(s, o).run();
+  PileResult r = PileTest(s, o).run();
+  std::vector<std::string> warnings = scenario_warnings(s);
+  warnings.insert(warnings.end(), r.warnings.begin(), r.warnings.end());
+  r.warnings = std::move(warnings);
+  return r;
 }
 
 CheckpointPlace checkpoint_place(const std::string& state) {

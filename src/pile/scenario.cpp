@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "dem/errors.hpp"
+#include "dem/near_miss.hpp"
 #include "dem/timestep.hpp"
 #include "dem/world.hpp"
 #include "pile/container_fit.hpp"
@@ -137,7 +138,7 @@ double expected_time_step(const Scenario& s) {
   const SampleSpec& a = s.sample;
   body(a.material, a.distribution == "fixed" ? a.diameter : a.diameter_min);
   if (s.base.kind == "particles") body(s.base.material, s.base.diameter);
-  const std::string& plate = s.base.kind == "steel" ? s.base.material : s.container.material;
+  const std::string& plate = s.base.plate() ? s.base.material : s.container.material;
   in.wall_materials = {table.id(s.container.material), table.id(plate)};
   return time_step_limits(table, in).recommended;
 }
@@ -227,6 +228,73 @@ const PairSpec* Scenario::find_pair(const std::string& x, const std::string& y) 
   return nullptr;
 }
 
+namespace {
+
+std::vector<std::string> material_names(const Scenario& s) {
+  std::vector<std::string> names;
+  for (const auto& m : s.materials) names.push_back(m.name);
+  return names;
+}
+
+void require_material(const Scenario& s, const char* key, const std::string& name) {
+  if (s.find_material(name)) return;
+  throw InputError("key '" + std::string(key) + "' = \"" + name + "\" is not a defined material" +
+                   did_you_mean(name, material_names(s)));
+}
+
+// Every pair of materials that can touch in the test must have its coefficients: the sample
+// with itself, with the container's wall and with what it lies on; a particle base's layer
+// with itself (it settles before it is glued) and with the plate under it.
+void validate_pairs(const Scenario& s) {
+  struct Need {
+    std::string a, b, why;
+  };
+  const std::string& sample = s.sample.material;
+  const std::string& wall = s.container.material;
+  std::vector<Need> needs = {
+      {sample, sample, "the sample's particles touch each other"},
+      {sample, wall,
+       "the sample touches the container's wall ('container.material' = \"" + wall + "\")"}};
+  if (s.base.plate()) {
+    needs.push_back(
+        {sample, s.base.material,
+         "the sample lies on the plate ('base.material' = \"" + s.base.material + "\")"});
+  } else {
+    needs.push_back(
+        {sample, s.base.material,
+         "the sample lies on the particle base ('base.material' = \"" + s.base.material + "\")"});
+    needs.push_back({s.base.material, s.base.material, "the base's particles settle together"});
+    needs.push_back({s.base.material, wall,
+                     "the base's particles settle on the plate under them, of the container's "
+                     "material ('container.material' = \"" +
+                         wall + "\")"});
+  }
+  for (const Need& n : needs) {
+    if (s.find_pair(n.a, n.b)) continue;
+    const std::string pair = "pairs." + n.a + "-" + n.b;
+    throw InputError(pair + " is needed but not defined: " + n.why + "; give its table [" + pair +
+                     "] with restitution, mu_s and mu_r (`repose keys pairs.A-B.mu_s` has their "
+                     "ranges)");
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> scenario_warnings(const Scenario& s) {
+  std::vector<std::string> out;
+  for (const auto& p : s.pairs)
+    for (const auto& [name, value] : {std::pair<const char*, double>{"mu_s", p.coefficients.mu_s},
+                                      {"mu_r", p.coefficients.mu_r}}) {
+      if (!(value > kMaxPlausibleFriction)) continue;
+      std::ostringstream m;
+      m << "pairs." << p.a << "-" << p.b << "." << name << " = " << value
+        << " is above 1, beyond what bulk materials show (static friction 0.1-1, rolling "
+           "friction 0-0.6): check the value";
+      out.push_back(m.str());
+    }
+  return out;
+}
+
 // The per-key ranges and choices come from the key table (check_scenario_keys); what follows
 // are the checks that involve more than one key, the materials defined, or the sample.
 void validate_scenario(const Scenario& s) {
@@ -237,14 +305,15 @@ void validate_scenario(const Scenario& s) {
       throw InputError("material name '" + m.name +
                        "' must not be empty nor contain '-' or '.' (pairs are named a-b)");
   for (const auto& p : s.pairs)
-    if (!s.find_material(p.a) || !s.find_material(p.b))
-      throw InputError("key 'pairs." + p.a + "-" + p.b + "' names an undefined material");
+    for (const std::string* m : {&p.a, &p.b})
+      if (!s.find_material(*m))
+        throw InputError("key 'pairs." + p.a + "-" + p.b + "' names an undefined material, '" + *m +
+                         "'" + did_you_mean(*m, material_names(s)));
   check_scenario_keys(s);
 
   const SampleSpec& a = s.sample;
   const Material* sample_material = s.find_material(a.material);
-  if (!sample_material)
-    throw InputError("key 'sample.material' = \"" + a.material + "\" is not a defined material");
+  if (!sample_material) require_material(s, "sample.material", a.material);
   if (a.distribution != "fixed") {
     require(a.diameter_max >= a.diameter_min, "sample.diameter_max", a.diameter_max,
             "[sample.diameter_min, inf) m");
@@ -253,8 +322,7 @@ void validate_scenario(const Scenario& s) {
   if (a.count == 0) validate_mass(a, sample_material->density);
 
   const ContainerSpec& c = s.container;
-  if (!s.find_material(c.material))
-    throw InputError("key 'container.material' = \"" + c.material + "\" is not a defined material");
+  require_material(s, "container.material", c.material);
   const double dmax = a.distribution == "fixed" ? a.diameter : a.diameter_max;
   if (c.is_funnel()) {
     // A funnel's outlet narrower than about 4 to 6 particles arches and jams.
@@ -269,8 +337,8 @@ void validate_scenario(const Scenario& s) {
   validate_container_fit(s, dmax, sample_material->density);
 
   const BaseSpec& b = s.base;
-  if (!s.find_material(b.material))
-    throw InputError("key 'base.material' = \"" + b.material + "\" is not a defined material");
+  require_material(s, "base.material", b.material);
+  validate_pairs(s);
   if (b.kind == "particles") {
     validate_particle_base(s, sample_solid_volume(a, sample_material->density), dmax);
   }

@@ -73,11 +73,15 @@ struct ContainerSpec {
 };
 
 struct BaseSpec {
-  std::string kind = "steel";      // "steel": a plate; "particles": a glued particle layer
+  // "plate": a flat plate of `material` ("steel", its first name, is the same and the presets'
+  // spelling); "particles": a glued particle layer on the plate.
+  std::string kind = "steel";
   std::string material = "steel";  // the plate's material, or the layer's particle material
   double diameter = 0.010;         // m, layer particles
   double layer_thickness = 0.0;    // m; 0 = one particle diameter
   double radius = 0.0;  // m, layer extent from the axis; 0 = estimated footprint + margin
+
+  bool plate() const { return kind != "particles"; }
 };
 
 struct ProtocolSpec {
@@ -146,6 +150,15 @@ constexpr double kMaxSampleDiameter = 1.0;
 
 // Throws InputError naming the key (e.g. "sample.count") and the allowed range.
 void validate_scenario(const Scenario& s);
+
+// Friction coefficients above this are allowed but beyond what bulk materials show (static
+// friction of pellets, sinter, coke, glass, sand and metals lies within 0.1-1, rolling friction
+// within 0-0.6): most likely a typing slip, or a calibration that left its box.
+constexpr double kMaxPlausibleFriction = 1.0;
+
+// What a valid scenario may still get wrong, one message each: friction coefficients above
+// kMaxPlausibleFriction. A run carries them among its warnings.
+std::vector<std::string> scenario_warnings(const Scenario& s);
 
 // Mean volume of one sample particle (m^3), exact for fixed and uniform sizes, the mean's for
 // normal ones (close enough to size the sample); the sample's solid volume (m^3) from its

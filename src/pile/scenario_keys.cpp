@@ -249,8 +249,9 @@ std::vector<ScenarioKey> make_keys() {
              "height of the funnel's lower edge above the base",
              "0: standing on the base, outlet closed", funnel),
 
-      choice("base.kind", {"steel", "particles"}, &in<&S::base, &B::kind>,
-             "steel: a flat plate at z = 0; particles: a glued particle layer on the plate"),
+      choice("base.kind", {"plate", "steel", "particles"}, &in<&S::base, &B::kind>,
+             "plate: a flat plate of base.material at z = 0 (steel: the same, its first name); "
+             "particles: a glued particle layer on the plate"),
       material_name("base.material", &in<&S::base, &B::material>,
                     "the plate's material, or the layer's particle material"),
       number("base.diameter", "m", positive_range(1.0), &in<&S::base, &B::diameter>,

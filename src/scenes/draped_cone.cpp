@@ -218,7 +218,7 @@ DrapedConeResult simulate_draped_cone(const Scenario& s, const DrapedConeOptions
   ws.domain_max = {reach, reach, g.apex + 1.0};
   World w(s.material_table(), ws);
   const int plate =
-      w.materials().id(s.base.kind == "steel" ? s.base.material : s.container.material);
+      w.materials().id(s.base.plate() ? s.base.material : s.container.material);
   w.add_wall(make_plane_wall("base plate", plate, {0, 0, 0}, {0, 0, 1}));
   const int mat = w.materials().id(s.sample.material);
 

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "dem/errors.hpp"
 #include "io/particle_table_reader.hpp"
 #include "io/result_files.hpp"
 #include "io/scenario_toml.hpp"
@@ -30,6 +31,56 @@ Scenario small_pile(double mu_s, double mu_r, std::vector<std::string> extra = {
                                 "pairs.pellet-steel.mu_r=" + std::to_string(mu_r)};
   o.insert(o.end(), extra.begin(), extra.end());
   return load_scenario("P-Steel", o);
+}
+
+// A plate of any material is base.kind = "plate"; "steel", its first name, is the same test.
+TEST(SimulatePile, APlateIsTheSameTestWhateverItsKindIsCalled) {
+  const std::vector<std::string> tiny = {
+      "sample.count=60",           "protocol.rest_detection=false",
+      "protocol.settle_time=0.05", "protocol.lift_distance=0.05",
+      "protocol.final_time=0.05",  "output.vtk=false"};
+  std::vector<std::string> plate = tiny;
+  plate.push_back("base.kind=plate");
+  EXPECT_EQ(final_csv(simulate_pile(load_scenario("P-Steel", plate))),
+            final_csv(simulate_pile(load_scenario("P-Steel", tiny))));
+}
+
+// Friction beyond what bulk materials show runs, with a warning naming the pair and the key.
+TEST(SimulatePile, WarnsOfFrictionAboveOne) {
+  const PileResult r =
+      simulate_pile(small_pile(1.5, 0.1,
+                               {"protocol.rest_detection=false", "protocol.settle_time=0.05",
+                                "protocol.lift_distance=0.05", "protocol.final_time=0.05"}));
+  int found = 0;
+  for (const std::string& w : r.warnings)
+    found += w.find("mu_s = 1.5 is above 1") != std::string::npos;
+  EXPECT_EQ(found, 2) << "pellet-pellet and pellet-steel";
+  const PileResult fine =
+      simulate_pile(small_pile(0.5, 0.1,
+                               {"protocol.rest_detection=false", "protocol.settle_time=0.05",
+                                "protocol.lift_distance=0.05", "protocol.final_time=0.05"}));
+  for (const std::string& w : fine.warnings) EXPECT_EQ(w.find("is above 1"), std::string::npos);
+}
+
+// Every pair that can touch is needed before anything runs, with the reason.
+TEST(SimulatePile, RefusesAMissingPairNamingWhyItIsNeeded) {
+  const std::string beads =
+      "name = \"beads\"\n[materials.glass]\ndensity = 2500.0\nyoungs_modulus = 6e10\n"
+      "poisson_ratio = 0.23\n[pairs.glass-glass]\nrestitution = 0.9\nmu_s = 0.3\nmu_r = 0.05\n"
+      "[pairs.glass-steel]\nrestitution = 0.6\nmu_s = 0.4\nmu_r = 0.05\n[sample]\n"
+      "material = \"glass\"\ndiameter = 0.005\ncount = 300\n";
+  EXPECT_NO_THROW(parse_scenario(beads, "beads.toml"));
+  try {
+    parse_scenario(
+        beads, "beads.toml",
+        {"base.kind=particles", "base.material=\"glass\"", "container.material=\"pellet\""});
+    ADD_FAILURE() << "a missing pair was let through";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("pairs.glass-pellet is needed but not defined: the "
+                                         "sample touches the container's wall"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(SimulatePile, FormsAPileAndLosesNothing) {
