@@ -80,7 +80,9 @@ MeasureJobResult measure_job(const MeasureJobSpec& a) {
   if (a.axis) {
     std::tie(o.axis_x, o.axis_y) = *a.axis;
   } else {
-    const AxisXY c = centroid_xy(pile);
+    // The centroid of the pile itself: a particle that rolled away does not pull it.
+    const AxisXY all = centroid_xy(pile);
+    const AxisXY c = centroid_xy(without_strays(pile, all.x, all.y));
     o.axis_x = c.x;
     o.axis_y = c.y;
     r.axis_origin = "centroid of the pile";

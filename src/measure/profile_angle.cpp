@@ -185,11 +185,7 @@ double surface_fit_angle(const PileSample& s, const ProfileOptions& o, double d,
   return f.angle_deg;
 }
 
-}  // namespace
-
-PileMeasurement measure_pile(const PileSample& s, const ProfileOptions& o) {
-  check_options(o);
-  check_sample(s);
+PileMeasurement measure_particles(const PileSample& s, const ProfileOptions& o) {
   PileMeasurement m;
   double top = -std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < s.centre.size(); ++i)
@@ -260,6 +256,63 @@ PileMeasurement measure_pile(const PileSample& s, const ProfileOptions& o) {
   if (n == 1) m.warnings.push_back("only one valid direction: no standard deviation");
 
   m.cone_angle_deg = surface_fit_angle(s, o, m.mean_diameter, m.height, settings, m.warnings);
+  return m;
+}
+
+}  // namespace
+
+std::vector<std::size_t> stray_particles(const PileSample& s, double axis_x, double axis_y) {
+  const std::size_t n = s.centre.size();
+  if (n < 2) return {};
+  std::vector<std::pair<double, std::size_t>> by_r(n);
+  for (std::size_t i = 0; i < n; ++i)
+    by_r[i] = {std::hypot(s.centre[i].x - axis_x, s.centre[i].y - axis_y), i};
+  std::sort(by_r.begin(), by_r.end());
+  const double gap = kStrayGapD * mean_diameter(s);
+  const auto most = static_cast<std::size_t>(kMaxStrayFraction * static_cast<double>(n));
+  // The first wide empty ring with few enough particles outside it.
+  for (std::size_t k = n - std::min(most, n - 1); k < n; ++k)
+    if (by_r[k].first - by_r[k - 1].first > gap) {
+      std::vector<std::size_t> out;
+      for (std::size_t j = k; j < n; ++j) out.push_back(by_r[j].second);
+      return out;
+    }
+  return {};
+}
+
+PileSample without_strays(const PileSample& s, double axis_x, double axis_y) {
+  const std::vector<std::size_t> stray = stray_particles(s, axis_x, axis_y);
+  if (stray.empty()) return s;
+  std::vector<bool> out(s.centre.size(), false);
+  for (std::size_t i : stray) out[i] = true;
+  PileSample pile;
+  for (std::size_t i = 0; i < s.centre.size(); ++i)
+    if (!out[i]) {
+      pile.centre.push_back(s.centre[i]);
+      pile.radius.push_back(s.radius[i]);
+    }
+  return pile;
+}
+
+PileMeasurement measure_pile(const PileSample& s, const ProfileOptions& o) {
+  check_options(o);
+  check_sample(s);
+  const std::vector<std::size_t> stray = stray_particles(s, o.axis_x, o.axis_y);
+  if (stray.empty()) return measure_particles(s, o);
+  const PileSample pile = without_strays(s, o.axis_x, o.axis_y);
+  auto r_of = [&](const Vec3& c) { return std::hypot(c.x - o.axis_x, c.y - o.axis_y); };
+  double nearest = INFINITY, reach = 0;
+  for (std::size_t i : stray) nearest = std::min(nearest, r_of(s.centre[i]));
+  for (const Vec3& c : pile.centre) reach = std::max(reach, r_of(c));
+  PileMeasurement m = measure_particles(pile, o);
+  m.left_out = static_cast<int>(stray.size());
+  char line[320];
+  std::snprintf(line, sizeof line,
+                "%d particle%s far outside the pile left out of the measurement: the nearest "
+                "%g m from the axis, beyond an empty ring of more than %g mean diameters "
+                "around the pile's %g m",
+                m.left_out, m.left_out == 1 ? "" : "s", nearest, kStrayGapD, reach);
+  m.warnings.insert(m.warnings.begin(), line);
   return m;
 }
 

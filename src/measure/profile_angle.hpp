@@ -78,10 +78,25 @@ struct PileMeasurement {
   double base_radius = 0.0;     // m, mean toe radius (where the fitted lines reach h = 0)
   double cone_angle_deg = 0.0;  // degrees, whole-surface fit, apex on the axis (NaN if no fit)
   double mean_diameter = 0.0;   // m, d
+  int left_out = 0;             // particles far outside the pile, not measured (stray_particles)
   std::vector<std::string> warnings;
 };
 
-// Throws InputError for an empty sample, bad particle values, bad options, or H <= 0.
+// A particle that rolled away is not pile: beyond the first empty ring at least this many
+// mean diameters wide (in the particles' distances from the axis), the particles outside it
+// are left out, when they are at most kMaxStrayFraction of all. A pile whose toe thins out
+// leaves gaps of a diameter or two; a pile in two heaps is measured whole.
+inline constexpr double kStrayGapD = 5.0;
+inline constexpr double kMaxStrayFraction = 0.05;
+
+// The indices of the sample's stray particles (about the axis at axis_x, axis_y), in no order.
+std::vector<std::size_t> stray_particles(const PileSample& sample, double axis_x, double axis_y);
+
+// The sample without its stray particles (the same sample when it has none).
+PileSample without_strays(const PileSample& sample, double axis_x, double axis_y);
+
+// The stray particles are left out (PileMeasurement::left_out, with a warning), the rest
+// measured. Throws InputError for an empty sample, bad particle values, bad options, or H <= 0.
 PileMeasurement measure_pile(const PileSample& sample, const ProfileOptions& options);
 
 }  // namespace repose

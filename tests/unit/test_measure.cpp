@@ -61,6 +61,41 @@ const DirectionProfile& direction(const PileMeasurement& m, const std::string& n
 
 using testing::expect_input_error;
 
+TEST(Measure, AParticleFarOutsideThePileIsLeftOutAndSaidSo) {
+  // A cone of 0.1 m and one sphere that rolled to 0.85 m: the sphere is left out, the angle
+  // and the toe are the cone's alone, bit for bit, and a warning says so.
+  const PileSample cone = column_cone(30);
+  PileSample with_stray = cone;
+  with_stray.centre.push_back({0.85, 0.0, kD / 2});
+  with_stray.radius.push_back(kD / 2);
+  const PileMeasurement alone = measure_pile(cone, ProfileOptions{});
+  const PileMeasurement m = measure_pile(with_stray, ProfileOptions{});
+  EXPECT_EQ(alone.left_out, 0);
+  EXPECT_EQ(m.left_out, 1);
+  EXPECT_EQ(m.angle_mean, alone.angle_mean);
+  EXPECT_EQ(m.base_radius, alone.base_radius);
+  EXPECT_LT(m.base_radius, 0.2);
+  ASSERT_FALSE(m.warnings.empty());
+  EXPECT_NE(m.warnings.front().find("1 particle far outside the pile left out"), std::string::npos)
+      << m.warnings.front();
+  EXPECT_NE(m.warnings.front().find("0.85 m from the axis"), std::string::npos);
+  EXPECT_EQ(stray_particles(with_stray, 0, 0), std::vector<std::size_t>{cone.centre.size()});
+  // A second heap as large as the first is no stray: nothing is left out.
+  PileSample two = cone;
+  for (std::size_t i = 0; i < cone.centre.size(); ++i) {
+    two.centre.push_back({cone.centre[i].x + 0.6, cone.centre[i].y, cone.centre[i].z});
+    two.radius.push_back(cone.radius[i]);
+  }
+  EXPECT_TRUE(stray_particles(two, 0, 0).empty());
+  // The toe's own thinning (gaps of a diameter or two) is pile.
+  PileSample toe = cone;
+  for (int k = 1; k <= 3; ++k) {
+    toe.centre.push_back({kBaseRadius + 2.5 * k * kD, 0.0, kD / 2});
+    toe.radius.push_back(kD / 2);
+  }
+  EXPECT_TRUE(stray_particles(toe, 0, 0).empty());
+}
+
 TEST(Measure, AnalyticConesGiveTheirAngleInEveryDirection) {
   for (double alpha : {20.0, 25.0, 30.0, 35.0}) {
     SCOPED_TRACE("alpha = " + std::to_string(alpha));
@@ -172,7 +207,7 @@ TEST(Measure, JsonHasTheStableFieldNames) {
   EXPECT_EQ(all.size(), 64u);  // the named ones and 56 between them, named by their angle
   for (const auto& k : named) EXPECT_EQ(all.count(k), 1u) << k;
   EXPECT_EQ(all.count("5.625"), 1u);
-  EXPECT_EQ(keys(j["pile"]), (Keys{"height", "base_radius"}));
+  EXPECT_EQ(keys(j["pile"]), (Keys{"height", "base_radius", "left_out"}));
   EXPECT_EQ(
       keys(j["method"]),
       (Keys{"axis_x", "axis_y", "base_z", "flank", "toe_height", "top_margin", "window_residual",

@@ -8,8 +8,10 @@
 
 namespace repose {
 
-std::vector<SilhouetteView> measure_silhouettes(const PileSample& pile,
+std::vector<SilhouetteView> measure_silhouettes(const PileSample& all,
                                                 const SilhouetteSetOptions& o) {
+  // As the profile method, without the particles far outside the pile.
+  const PileSample pile = without_strays(all, o.axis_x, o.axis_y);
   const double d_mm = mean_diameter(pile, 1e3);
   FlankSettings flank;
   flank.method = o.method;

@@ -33,7 +33,8 @@ struct SilhouetteSetOptions {
 // base and height band (the render's own default scale).
 SilhouetteSetOptions silhouette_options_for(const ProfileOptions& profile);
 
-// Throws InputError for an empty sample or a pile the pipeline cannot measure.
+// The pile without its stray particles (as measure_pile). Throws InputError for an empty
+// sample or a pile the pipeline cannot measure.
 std::vector<SilhouetteView> measure_silhouettes(const PileSample& pile,
                                                 const SilhouetteSetOptions& options);
 
