@@ -47,12 +47,14 @@ void KeyOrigins::record_set(const std::vector<std::string>& path, const std::str
 
 std::string KeyOrigins::attribute(const std::string& msg) const {
   std::vector<std::string> found;
-  for (auto open = msg.find('\''); open != std::string::npos;) {
-    const auto close = msg.find('\'', open + 1);
+  // A suggested name ("did you mean 'protocol'?") is not where the value came from.
+  const std::string blamed = msg.substr(0, msg.find(" (did you mean "));
+  for (auto open = blamed.find('\''); open != std::string::npos;) {
+    const auto close = blamed.find('\'', open + 1);
     if (close == std::string::npos) break;
-    const std::string o = of(msg.substr(open + 1, close - open - 1));
+    const std::string o = of(blamed.substr(open + 1, close - open - 1));
     if (!o.empty() && std::find(found.begin(), found.end(), o) == found.end()) found.push_back(o);
-    open = msg.find('\'', close + 1);
+    open = blamed.find('\'', close + 1);
   }
   if (found.empty()) return source_ + ": " + msg;
   std::string who;

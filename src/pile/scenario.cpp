@@ -32,6 +32,21 @@ void require(bool ok, const std::string& key, double value, const std::string& a
   throw InputError(m.str());
 }
 
+// "[0.048, 10] m (at least 3 times the largest sample diameter, 0.016 m)": the lower limit
+// of a container's width as the number it is for this sample.
+std::string at_least_times(int times, double dmax) {
+  std::ostringstream m;
+  m << "[" << times * dmax << ", 10] m (at least " << times
+    << " times the largest sample diameter, " << dmax << " m)";
+  return m.str();
+}
+
+std::string open_from(double low, const char* key) {
+  std::ostringstream m;
+  m << "(" << low << ", 10] m (wider than " << key << ")";
+  return m.str();
+}
+
 // The name becomes the output folder runs/<name>-<timestamp>: it must stay one plain folder
 // name (no path separators, no leading dot so never "." or "..") of a length any file
 // system takes.
@@ -327,12 +342,12 @@ void validate_scenario(const Scenario& s) {
   if (c.is_funnel()) {
     // A funnel's outlet narrower than about 4 to 6 particles arches and jams.
     require(c.outlet_diameter >= 3.0 * dmax, "container.outlet_diameter", c.outlet_diameter,
-            "[3 x the largest sample diameter, 10] m");
+            at_least_times(3, dmax));
     require(c.top_diameter > c.outlet_diameter, "container.top_diameter", c.top_diameter,
-            "(container.outlet_diameter, 10] m");
+            open_from(c.outlet_diameter, "container.outlet_diameter"));
   } else {
     require(c.inner_diameter >= 2.0 * dmax, "container.inner_diameter", c.inner_diameter,
-            "[2 x the largest sample diameter, 10] m");
+            at_least_times(2, dmax));
   }
   validate_container_fit(s, dmax, sample_material->density);
 

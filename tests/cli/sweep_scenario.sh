@@ -36,7 +36,7 @@ grep -qF "sweep.json differs in 'resolved_scenario' at key 'contact.rolling': \"
 
 # From another directory: the calibration verifies with the sweep's scenario, no warning.
 cd "$dir"
-"$repose" calibrate --from work/s --target 15 --replicates 2 --jobs 2 --quiet --out cal \
+"$repose" calibrate --from work/s --target 15 --target-sd 0.5 --replicates 2 --jobs 2 --quiet --out cal \
   > "$dir/out" 2> "$dir/err" || fail "calibrate --from the sweep failed"
 ! grep -q warning "$dir/err" || fail "a warning for a sweep that records its scenario"
 jq -e '.resolved_scenarios[0].contact.rolling == "edem_rvd" and
@@ -59,7 +59,7 @@ cd "$dir/work"
 [ "$(grep -c "^warning: old/sweep.json predates the record of the resolved scenario: its scenario 'mine.toml'" \
   "$dir/err")" -eq 1 ] || fail "no single warning for the older folder"
 ! grep -q predates "$dir/out" || fail "the warning went to stdout"
-"$repose" calibrate --from old --target 15 --replicates 2 --jobs 2 --quiet --out "$dir/cal-old" \
+"$repose" calibrate --from old --target 15 --target-sd 0.5 --replicates 2 --jobs 2 --quiet --out "$dir/cal-old" \
   > "$dir/out" 2> "$dir/err" || fail "calibrate --from an older folder"
 [ "$(grep -c "predates the record" "$dir/err")" -eq 1 ] || fail "calibrate: not one warning"
 jq -e '.resolved_scenarios[0].contact.rolling == "cdt"' "$dir/cal-old/calibrate.json" \

@@ -115,10 +115,12 @@ TEST(Scenario, ContainerErrorsNameTheKeyAndRange) {
       "[container]\nkind = \"funnel\"\ntop_diameter = 0.25\noutlet_diameter = 0.06\n"
       "cone_height = 0.15\n";
   std::string m = error_of(funnel, {"container.outlet_diameter=0.02"});
-  EXPECT_TRUE(has(m, "container.outlet_diameter") && has(m, "3 x the largest sample diameter"))
+  EXPECT_TRUE(has(m, "container.outlet_diameter") && has(m, "3 times the largest sample diameter"))
       << m;
   m = error_of(funnel, {"container.top_diameter=0.05"});
-  EXPECT_TRUE(has(m, "container.top_diameter") && has(m, "(container.outlet_diameter, 10] m")) << m;
+  EXPECT_TRUE(has(m, "container.top_diameter") &&
+              has(m, "(0.06, 10] m (wider than container.outlet_diameter)"))
+      << m;
   m = error_of(funnel, {"container.cone_height=0"});
   EXPECT_TRUE(has(m, "container.cone_height") && has(m, "(0, 10] m")) << m;
   m = error_of(funnel, {"container.outlet_gap=-0.01"});
@@ -236,11 +238,11 @@ TEST(Scenario, ContainerAndBaseSizesHaveLabRanges) {
   EXPECT_TRUE(mentions(m, "'container.inner_diameter'") && mentions(m, "10] m")) << m;
   m = preset_error({"container.height=20"});
   EXPECT_TRUE(mentions(m, "'container.height'") && mentions(m, "10] m")) << m;
-  m = preset_error({"base.kind=particles", "base.diameter=1e-9"});
+  m = preset_error({"base.kind=particles", "base.material=pellet", "base.diameter=1e-9"});
   EXPECT_TRUE(mentions(m, "'base.diameter'") && mentions(m, "2000000") &&
               mentions(m, "--set base.diameter=1e-9"))
       << m;
-  m = preset_error({"base.kind=particles", "base.radius=0.001"});
+  m = preset_error({"base.kind=particles", "base.material=pellet", "base.radius=0.001"});
   EXPECT_TRUE(mentions(m, "'base.radius'") && mentions(m, "base.diameter") &&
               mentions(m, "--set base.radius=0.001"))
       << m;
@@ -282,6 +284,7 @@ TEST(Scenario, JsonFormReadsBackToTheSameScenario) {
       "name = \"odd\"\nseed = 9007199254740993\ntime_step = \"auto\"\n"
       "[materials.glass]\ndensity = 2500.0\nyoungs_modulus = 6.3e10\npoisson_ratio = 0.23\n"
       "[pairs.glass-steel]\nrestitution = 0.7\nmu_s = 0.3\nmu_r = 0.01\n"
+      "[pairs.glass-glass]\nrestitution = 0.9\nmu_s = 0.4\nmu_r = 0.02\n"
       "[contact]\nrolling = \"edem_rvd\"\n"
       "[sample]\nmaterial = \"glass\"\ncount = 300\ndistribution = \"normal\"\n"
       "[container]\nkind = \"funnel\"\ntop_diameter = 0.25\noutlet_diameter = 0.06\n"
