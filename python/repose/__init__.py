@@ -196,19 +196,26 @@ class CalibrationResult:
 def calibrate(scenario: Scenario | str | None = None, *, all: bool = False,
               groups: Optional[Iterable[str]] = None, target: Optional[float] = None,
               target_sd: Optional[float] = None, target_repeats: Optional[int] = None,
-              tolerance: float = 1.0, from_sweep: Optional[str] = None,
+              tolerance: float = 1.0, pair: str = "", rule_a: Optional[bool] = None,
+              lab_lift_speed: Optional[float] = None,
+              from_sweep: Optional[str] = None,
               budget: Optional[int] = None, batch: Optional[int] = None,
               mu_s: Sequence[float] = (0.1, 0.6), mu_r: Sequence[float] = (0.05, 0.55),
               lab: Optional[str | Sequence[str]] = None, replicates: int = 10, jobs: int = 0,
               out: Optional[str] = None, progress: ProgressCallback = None) -> CalibrationResult:
     """The (mu_s, mu_r) of the varied pair that reproduce the lab angle, as ``repose
     calibrate``: from a sweep folder (``from_sweep``) or by the adaptive design (``budget``
-    runs, ``batch`` per round), verified with ``replicates`` fresh seeds."""
+    runs, ``batch`` per round), verified with ``replicates`` fresh seeds. ``pair`` ("A-B")
+    chooses the calibrated pair (default: the sample against the base); ``rule_a`` applies
+    the study's rule (a), mu_s > mu_r (default: for the study's groups only);
+    ``lab_lift_speed`` (m/s) is the speed the lab angle was measured at."""
     if isinstance(scenario, os.PathLike):
         scenario = os.fspath(scenario)
     d = _core.calibrate(scenario, all=all, groups=list(groups) if groups else None,
                         target=target, target_sd=target_sd, target_repeats=target_repeats,
-                        tolerance=tolerance, from_sweep=from_sweep, budget=budget, batch=batch,
+                        tolerance=tolerance, pair=pair, rule_a=rule_a,
+                        lab_lift_speed=lab_lift_speed, from_sweep=from_sweep,
+                        budget=budget, batch=batch,
                         mu_s=mu_s, mu_r=mu_r, lab=lab, replicates=replicates, jobs=jobs,
                         out=out, progress=progress)
     return CalibrationResult(**d)

@@ -144,6 +144,14 @@ def test_a_bad_key_value_or_file_raises_the_command_lines_message(cli, workdir):
     with pytest.raises(repose.InputError):
         sc.set("sample.count", -3)
     assert sc.overrides == [] and sc.get("sample.count") == 2000
+    # A calibration's pair and rule refused as on the command line, nothing created.
+    for options, kwargs in [(["--pair", "pellet-coke"], {"pair": "pellet-coke"}),
+                            (["--lab-lift-speed", "0"], {"lab_lift_speed": 0.0})]:
+        p = run_cli(cli, "calibrate", "P-Steel", *options, "--out", "cal-cli", expect=2)
+        with pytest.raises(repose.InputError) as e:
+            repose.calibrate("P-Steel", out="cal-py", **kwargs)
+        assert str(e.value) == cli_message(p)
+        assert not (workdir / "cal-py").exists()
 
 
 def test_scenarios_from_text_and_dicts_read_back_the_same():

@@ -17,6 +17,15 @@ void add_calibrate_options(CLI::App* c, CalibrateArgs& a) {
                 "standard deviation of the lab's repeats in degrees (default: the group's)");
   c->add_option("--target-repeats", a.target_repeats, "how many repeats the lab mean is of (10)");
   c->add_option("--tolerance", a.tolerance, "degrees, > 0")->capture_default_str();
+  c->add_option("--pair", a.pair,
+                "the pair calibrated, A-B of two materials, one the sample's (default: the "
+                "sample against the base), e.g. glass-glass");
+  c->add_option("--lab-lift-speed", a.lab_lift_speed,
+                "m/s, the lift speed the lab angle was measured at (default: the study's 0.4 "
+                "for its groups); a scenario lifting at another speed is warned of");
+  c->add_option("--rule-a", a.rule_a,
+                "on or off: the study's rule (a), mu_s > mu_r, on the candidates (default: on "
+                "for the study's groups, off for other scenarios)");
   c->add_option("--from", a.from,
                 "a sweep folder of the varied pair's mu_s and mu_r (with --all: a folder of "
                 "one sweep per group, DIR/<group>/)");
@@ -62,6 +71,10 @@ CalibrateSpec calibrate_spec(const CalibrateArgs& a) {
         static_cast<int>(option_whole("--target-repeats", a.target_repeats, 1, 100000));
   c.tolerance = option_number("--tolerance", a.tolerance, "degrees");
   c.from = a.from;
+  c.pair = a.pair;
+  if (!a.lab_lift_speed.empty())
+    c.lab_lift_speed = option_number("--lab-lift-speed", a.lab_lift_speed, "a speed in m/s");
+  if (!a.rule_a.empty()) c.rule_a = option_on_off("--rule-a", a.rule_a);
   c.replicates = static_cast<int>(option_whole("--replicates", a.replicates, 2, 1000));
   if (!a.batch.empty())
     c.batch = static_cast<int>(option_whole("--batch", a.batch, 1, kMaxDesignBatch));

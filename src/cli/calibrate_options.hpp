@@ -24,6 +24,8 @@ struct CalibrateArgs {
   std::vector<std::string> photos;                   // --photo: photos only
   PhotoArgs photo;
   std::string replicates = "10";  // of the verification
+  std::string pair, rule_a;       // "A-B"; "on" or "off"
+  std::string lab_lift_speed;     // m/s
   int jobs = 0;
   std::vector<std::string> overrides;
   std::string out, report;

@@ -25,7 +25,9 @@ void print_group(const GroupCalibration& g) {
   std::printf("%s: target %.2f +- %.2f deg", j["group"].get<std::string>().c_str(),
               j["target"]["angle"].get<double>(), j["target"]["tolerance"].get<double>());
   if (!j["chosen"].is_object()) {
-    std::printf(": no candidate passes the rules\n");
+    std::printf(": %s\n", j["region"].empty()
+                              ? "no pair of the box is consistent with the target (report.md)"
+                              : "no candidate passes the rules");
     return;
   }
   std::printf(", chosen mu_s %.3f mu_r %.3f", j["chosen"]["mu_s"].get<double>(),
@@ -38,6 +40,8 @@ void print_group(const GroupCalibration& g) {
                 v["within_tolerance"].get<bool>() ? "within the tolerance" : "NOT within");
   std::printf("; %d simulations; region %zu of %zu grid points\n", j["simulations"].get<int>(),
               j["region"].size(), j["surface"]["mu_s"].size() * j["surface"]["mu_r"].size());
+  const nlohmann::json& band = j["identifiability"].value("band", nlohmann::json());
+  if (band.is_object()) std::printf("  %s\n", band.value("words", std::string()).c_str());
   for (const auto& w : j["warnings"]) std::printf("  warning: %s\n", w.get<std::string>().c_str());
 }
 
@@ -61,9 +65,13 @@ void run_calibrate_command(const CalibrateArgs& a) {
   spec.on_start = [&](const CalibrationPlan& plan) {
     folder_warnings = plan.warnings.size();
     for (const std::string& w : plan.warnings) std::fprintf(stderr, "warning: %s\n", w.c_str());
-    if (!a.quiet)
-      std::printf("repose calibrate: %zu group%s into %s\n", plan.requests.size(),
-                  plan.requests.size() == 1 ? "" : "s", plan.out.c_str());
+    if (a.quiet) return;
+    if (plan.requests.size() == 1)
+      std::printf("repose calibrate: %s, %s, into %s\n",
+                  plan.requests.front().record.scenario.c_str(),
+                  plan.requests.front().settings.pair.c_str(), plan.out.c_str());
+    else
+      std::printf("repose calibrate: %zu groups into %s\n", plan.requests.size(), plan.out.c_str());
   };
   print_calibration_result(calibrate_job(spec), folder_warnings);
 }

@@ -42,6 +42,12 @@ std::pair<double, double> option_pair(const std::string& option, const std::stri
           option_number(option, text.substr(at + 1), expected)};
 }
 
+bool option_on_off(const std::string& option, const std::string& text) {
+  if (text == "on") return true;
+  if (text == "off") return false;
+  throw InputError(option + ": expected on or off, got '" + text + "'");
+}
+
 std::pair<double, double> option_box_range(const std::string& option, const std::string& text) {
   if (text.find(':') == std::string::npos)
     throw InputError(option + " '" + text + "': expected FROM:TO, e.g. 0.1:0.6");

@@ -26,6 +26,9 @@ long option_whole(const std::string& option, const std::string& text, long low, 
 std::pair<double, double> option_pair(const std::string& option, const std::string& text,
                                       char separator, const std::string& expected);
 
+// "on" or "off"; throws InputError naming the option and the two.
+bool option_on_off(const std::string& option, const std::string& text);
+
 // "FROM:TO" with 0 <= FROM < TO, the box of a calibration's design.
 std::pair<double, double> option_box_range(const std::string& option, const std::string& text);
 

@@ -76,9 +76,43 @@ CalibrationTarget target_of(const CalibrateSpec& a, const Scenario& base, const 
   return t;
 }
 
-// The sweep's two axes must be the varied pair's mu_s and mu_r; the box is theirs.
-FrictionBox box_of_sweep(const SweepFolder& f, const std::string& flag) {
-  const std::string prefix = varied_pair_prefix(f.base);
+// The pair `given` ("A-B", either order) as the scenario's key prefix "pairs.A-B"; "" is the
+// sample against the base. It must be a pair the sample touches in this test.
+std::string calibrated_pair(const Scenario& base, const std::string& given) {
+  if (given.empty()) return varied_pair_prefix(base);
+  // The sample touches itself, the base (a plate or a glued layer) and the container.
+  const std::string& sample = base.sample.material;
+  auto present = [&](const std::string& m) {
+    return m == sample || m == base.base.material || m == base.container.material;
+  };
+  auto touches = [&](const PairSpec& p) {
+    return (p.a == sample && present(p.b)) || (p.b == sample && present(p.a));
+  };
+  std::vector<std::string> touching;
+  for (const PairSpec& p : base.pairs)
+    if (touches(p)) touching.push_back(p.a + "-" + p.b);
+  std::string allowed;
+  for (const std::string& t : touching) allowed += (allowed.empty() ? "" : ", ") + t;
+  const std::size_t dash = given.find('-');
+  const PairSpec* p = dash == std::string::npos
+                          ? nullptr
+                          : base.find_pair(given.substr(0, dash), given.substr(dash + 1));
+  if (!p)
+    throw InputError("--pair " + given + ": not a pair of the scenario '" + base.name +
+                     "'; allowed " + allowed + did_you_mean(given, touching));
+  if (!touches(*p))
+    throw InputError("--pair " + given + ": the sample (" + sample +
+                     ") does not touch it in this test; allowed " + allowed);
+  return "pairs." + p->a + "-" + p->b;
+}
+
+// The sweep's two axes must be one pair's mu_s and mu_r (the pair `given`, when given); the
+// box is theirs and the pair is the calibrated one.
+FrictionBox box_of_sweep(const SweepFolder& f, const std::string& flag, const std::string& given,
+                         std::string& pair) {
+  const std::string prefix = f.axes.empty() || f.axes[0].key.rfind("pairs.", 0) != 0
+                                 ? varied_pair_prefix(f.base)
+                                 : f.axes[0].key.substr(0, f.axes[0].key.rfind('.'));
   const SweepAxis* s = nullptr;
   const SweepAxis* r = nullptr;
   for (const SweepAxis& x : f.axes) {
@@ -86,14 +120,18 @@ FrictionBox box_of_sweep(const SweepFolder& f, const std::string& flag) {
     if (x.key == prefix + ".mu_r") r = &x;
   }
   if (f.axes.size() != 2 || !s || !r || s->to <= s->from || r->to <= r->from)
-    throw InputError(flag + " " + f.dir + ": a calibration needs a sweep over exactly " + prefix +
-                     ".mu_s and " + prefix + ".mu_r, each over a range (this sweep varies " +
-                     std::to_string(f.axes.size()) + " keys)");
+    throw InputError(flag + " " + f.dir + ": a calibration needs a sweep over exactly one pair's " +
+                     "mu_s and mu_r, each over a range, e.g. " + prefix + ".mu_s and " + prefix +
+                     ".mu_r (this sweep varies " + std::to_string(f.axes.size()) + " keys)");
+  pair = prefix;
+  if (!given.empty() && calibrated_pair(f.base, given) != prefix)
+    throw InputError("--pair " + given + ": the sweep " + f.dir + " varies " + prefix.substr(6) +
+                     "; calibrate that pair, or sweep this one");
   return {s->from, s->to, r->from, r->to};
 }
 
-void check_sweep_finished(const SweepFolder& f, const std::string& flag) {
-  const CalibrationData d = calibration_data(f.cases, f.jobs);
+void check_sweep_finished(const SweepFolder& f, const std::string& flag, const std::string& pair) {
+  const CalibrationData d = calibration_data(f.cases, f.jobs, pair);
   std::vector<std::pair<double, double>> points;
   for (const Observation& o : d.angle) points.emplace_back(o.mu_s, o.mu_r);
   std::sort(points.begin(), points.end());
@@ -125,6 +163,8 @@ CalibrationPlan plan_calibration(const CalibrateSpec& a) {
     throw InputError("calibrate: give a GROUP_OR_SCENARIO, --from SWEEP_DIR or --all");
   if (a.all && a.target)
     throw InputError("--target: with --all each group has its lab angle; not both");
+  if (a.all && !a.pair.empty())
+    throw InputError("--pair: with --all each group calibrates its own pair; not both");
   if (!a.from.empty() && a.budget)
     throw InputError(
         "--from and --budget: calibrate from a sweep or by the adaptive design, "
@@ -133,6 +173,9 @@ CalibrationPlan plan_calibration(const CalibrateSpec& a) {
     throw InputError(
         "--batch: the adaptive design's runs per round; a calibration --from a "
         "sweep has no design");
+  if (a.lab_lift_speed && !(*a.lab_lift_speed > 0 && *a.lab_lift_speed <= 10))
+    throw InputError("--lab-lift-speed " + text(*a.lab_lift_speed) +
+                     ": outside the allowed range (0, 10] m/s");
   if (!(a.tolerance > 0 && a.tolerance < 90))
     throw InputError("--tolerance " + text(a.tolerance) + ": allowed (0, 90) degrees");
   if (a.replicates < 2 || a.replicates > 1000)
@@ -202,8 +245,9 @@ CalibrationPlan plan_calibration(const CalibrateSpec& a) {
       r.base = a.source ? parse_scenario(a.source->text, a.source->source, a.overrides)
                         : load_scenario(name, a.overrides);
       r.settings.box = box;
+      r.settings.pair = calibrated_pair(r.base, a.pair);
       for (double s : {box.mu_s_low, box.mu_s_high})
-        for (double m : {box.mu_r_low, box.mu_r_high}) friction_case(r.base, s, m);
+        for (double m : {box.mu_r_low, box.mu_r_high}) friction_case(r.base, r.settings.pair, s, m);
     } else {
       if (a.all) {
         r.sweep = load_sweep_folder((fs::path(a.from) / name).string(), "--from");
@@ -216,8 +260,8 @@ CalibrationPlan plan_calibration(const CalibrateSpec& a) {
             "--set: a calibration from a sweep runs the sweep's scenario; give the "
             "overrides to the sweep");
       r.base = r.sweep->base;
-      r.settings.box = box_of_sweep(*r.sweep, "--from");
-      check_sweep_finished(*r.sweep, "--from");
+      r.settings.box = box_of_sweep(*r.sweep, "--from", a.pair, r.settings.pair);
+      check_sweep_finished(*r.sweep, "--from", r.settings.pair);
       const std::uint64_t after = r.sweep->definition.value("first_seed", std::uint64_t{1}) +
                                   r.sweep->definition.value("replicates", std::uint64_t{1});
       r.settings.verification_first_seed = std::max<std::uint64_t>(1001, after);
@@ -230,7 +274,24 @@ CalibrationPlan plan_calibration(const CalibrateSpec& a) {
           " without --target-sd: the lab mean is taken as exact (sd 0), so the region of "
           "consistent pairs is as narrow as the seeds' scatter allows; give --target-sd (the "
           "standard deviation over the lab's repeats) and --target-repeats (how many)");
+    {
+      const std::optional<double> lab_speed =
+          a.lab_lift_speed ? a.lab_lift_speed
+                           : (group ? std::optional<double>(study::kLiftSpeed) : std::nullopt);
+      if (lab_speed && std::abs(r.base.protocol.lift_speed - *lab_speed) > 1e-9 * *lab_speed)
+        plan.warnings.push_back(
+            r.base.name + ": the scenario lifts at " + text(r.base.protocol.lift_speed) +
+            " m/s (protocol.lift_speed), the lab angle was measured at " + text(*lab_speed) +
+            " m/s" + (a.lab_lift_speed ? " (--lab-lift-speed)" : " (the study's)") +
+            ": the angle depends on the lift speed, so the pair found is not the lab's; give "
+            "--set protocol.lift_speed=" +
+            text(*lab_speed));
+    }
     r.settings.lab_bell = bell;
+    r.settings.rule_a = a.rule_a.value_or(group != nullptr);
+    r.record.varied_pair = r.settings.pair;
+    r.record.budget = budget;
+    r.record.lift_speed = r.base.protocol.lift_speed;
     r.settings.verification_replicates = a.replicates;
     r.settings.jobs = a.jobs;
     r.settings.stop = a.stop;
@@ -258,13 +319,26 @@ CalibrationPlan plan_calibration(const CalibrateSpec& a) {
       {"tolerance", a.tolerance},
       {"replicates", a.replicates},
       {"lab", a.lab}};
+  // Recorded only when they are not the defaults, so that a folder made before they existed
+  // resumes.
+  if (!plan.requests.empty() &&
+      plan.requests.front().settings.pair != varied_pair_prefix(plan.requests.front().base))
+    plan.definition["pair"] = plan.requests.front().settings.pair;
+  if (a.rule_a) plan.definition["rule_a"] = *a.rule_a;
+  if (a.lab_lift_speed) plan.definition["lab_lift_speed"] = *a.lab_lift_speed;
   return plan;
 }
 
 CalibrateJobResult calibrate_job(const CalibrateSpec& spec) {
   const auto start = std::chrono::steady_clock::now();
   CalibrationPlan plan = plan_calibration(spec);  // every refusal happens here, before any run
-  claim_study_folder(plan.out, "calibrate.json", plan.definition, "calibration");
+  // A larger budget or more verification replicates go on from every run the folder has.
+  const StudyFolderClaim claim =
+      claim_study_folder(plan.out, "calibrate.json", plan.definition, "calibration", "--out",
+                         {"budget", "replicates"});
+  for (const std::string& f : claim.grown)
+    plan.warnings.push_back("--out " + plan.out + ": the calibration goes on with its '" + f +
+                            "' raised to " + plan.definition[f].dump() + ", from the runs it has");
   if (spec.on_start) spec.on_start(plan);
   CalibrateJobResult r;
   r.folder = plan.out;

@@ -30,12 +30,17 @@ struct CalibrateSpec {
   std::string scenario;  // a group (preset) or a scenario .toml; "" with all or from
   // The scenario's text when it is neither (a scenario built in memory); `scenario` names it.
   std::optional<ScenarioSource> source;
-  bool all = false;                       // the study's seven groups (lab angles built in)
-  std::vector<std::string> groups;        // with all: only these
-  std::optional<double> target;           // degrees in (0, 90); unset: the group's lab angle
-  std::optional<double> target_sd;        // degrees in [0, 90); unset: the group's
-  std::optional<int> target_repeats;      // [1, 100000]; unset: 10
-  double tolerance = 1.0;                 // degrees in (0, 90)
+  bool all = false;                   // the study's seven groups (lab angles built in)
+  std::vector<std::string> groups;    // with all: only these
+  std::optional<double> target;       // degrees in (0, 90); unset: the group's lab angle
+  std::optional<double> target_sd;    // degrees in [0, 90); unset: the group's
+  std::optional<int> target_repeats;  // [1, 100000]; unset: 10
+  double tolerance = 1.0;             // degrees in (0, 90)
+  // The lift speed the lab angle was measured at, m/s in (0, 10]; unset: the study's for its
+  // groups, unknown otherwise. A scenario that lifts at another speed is warned of.
+  std::optional<double> lab_lift_speed;
+  std::string pair;                       // "A-B", a pair the sample touches; "": sample-base
+  std::optional<bool> rule_a;             // the study's rule (a); unset: for its groups only
   std::string from;                       // a sweep folder (with all: one per group)
   std::optional<int> budget;              // [minimum, 100000]; unset: kDefaultBudget
   std::optional<int> batch;               // [1, kMaxDesignBatch]; unset: kDefaultDesignBatch

@@ -28,6 +28,14 @@ void collect_into(SweepJobResult& r, const std::vector<std::string>& job_errors,
       write_sweep_tables(r.folder, r.cases, r.jobs, job_errors);
   for (const PlotOutcome& p : write_sweep_plots(r.folder, title, r.axes, r.cases, statistics))
     if (!p.rendered) r.warnings.push_back(p.message);
+  int single = 0;
+  for (const AngleStatistic& a : statistics) single += a.n == 1;
+  if (single > 0)
+    r.warnings.push_back(
+        std::to_string(single) + " of " + std::to_string(statistics.size()) +
+        " cases have one finished run: their sem, seed_std, ci95_low and ci95_high in "
+        "sweep-mean.csv are empty, since a seed-to-seed spread needs two seeds (--replicates 2 "
+        "or more; one run scatters by 1-1.5 deg between seeds)");
   for (const SweepJob& j : r.jobs)
     if (!fs::exists(fs::path(j.folder) / "result.json") && r.missing++ < 5)
       r.missing_list += (r.missing_list.empty() ? "" : ", ") + r.cases[j.case_index].id + " seed " +
@@ -113,7 +121,13 @@ SweepJobResult sweep_job(const SweepSpec& spec) {
     char counts[160];
     std::snprintf(counts, sizeof counts, "  [done %d, running %d, left %d, failed %d, ETA %.0f s]",
                   s.done, s.running, s.left, s.failed, s.eta_seconds);
-    p.message = r.cases[s.job->case_index].id + " seed " + std::to_string(s.job->seed) + ": " +
+    // The case by its code and the values it runs, "c0004 (mu_s 0.3, mu_r 0.15)".
+    const SweepCase& c = r.cases[s.job->case_index];
+    std::string values;
+    for (const auto& [key, v] : c.values)
+      values += (values.empty() ? "" : ", ") + key.substr(key.rfind('.') + 1) + " " +
+                ValueRange::number_text(v);
+    p.message = c.id + " (" + values + ") seed " + std::to_string(s.job->seed) + ": " +
                 (s.error.empty() ? (s.resumed ? "ok (continued from its checkpoint)" : "ok")
                                  : "failed: " + s.error) +
                 counts;

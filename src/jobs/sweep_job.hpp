@@ -51,7 +51,7 @@ struct SweepJobResult {
   int missing = 0;                    // runs without a result when collected
   std::string missing_list;           // the first few of them, for a message
   std::string folder_warning;         // of a folder read back (SweepFolder::warning)
-  std::vector<std::string> warnings;  // the plots'
+  std::vector<std::string> warnings;  // the plots', and cases without an interval
 };
 
 // Throws InputError for bad input (nothing created), SimulationError when every run failed

@@ -109,10 +109,12 @@ void bind_studies(py::module_& m) {
       "calibrate",
       [](const py::object& scenario, bool all, const py::object& groups,
          const std::optional<double>& target, const std::optional<double>& target_sd,
-         const std::optional<int>& target_repeats, double tolerance, const py::object& from_sweep,
-         const std::optional<int>& budget, const std::optional<int>& batch, const py::object& mu_s,
-         const py::object& mu_r, const py::object& lab, int replicates, int jobs,
-         const py::object& out, const py::object& progress) {
+         const std::optional<int>& target_repeats, double tolerance, const std::string& pair,
+         const std::optional<bool>& rule_a, const std::optional<double>& lab_lift_speed,
+         const py::object& from_sweep, const std::optional<int>& budget,
+         const std::optional<int>& batch, const py::object& mu_s, const py::object& mu_r,
+         const py::object& lab, int replicates, int jobs, const py::object& out,
+         const py::object& progress) {
         CalibrateSpec spec;
         if (py::isinstance<PyScenario>(scenario)) {
           const PyScenario& s = scenario.cast<const PyScenario&>();
@@ -128,6 +130,9 @@ void bind_studies(py::module_& m) {
         spec.target_sd = target_sd;
         spec.target_repeats = target_repeats;
         spec.tolerance = tolerance;
+        spec.pair = pair;
+        spec.rule_a = rule_a;
+        spec.lab_lift_speed = lab_lift_speed;
         if (!from_sweep.is_none()) spec.from = py::str(from_sweep);
         spec.budget = budget;
         spec.batch = batch;
@@ -161,7 +166,8 @@ void bind_studies(py::module_& m) {
       py::arg("scenario") = py::none(), py::kw_only(), py::arg("all") = false,
       py::arg("groups") = py::none(), py::arg("target") = py::none(),
       py::arg("target_sd") = py::none(), py::arg("target_repeats") = py::none(),
-      py::arg("tolerance") = 1.0, py::arg("from_sweep") = py::none(),
+      py::arg("tolerance") = 1.0, py::arg("pair") = "", py::arg("rule_a") = py::none(),
+      py::arg("lab_lift_speed") = py::none(), py::arg("from_sweep") = py::none(),
       py::arg("budget") = py::none(), py::arg("batch") = py::none(),
       py::arg("mu_s") = py::make_tuple(0.1, 0.6), py::arg("mu_r") = py::make_tuple(0.05, 0.55),
       py::arg("lab") = py::none(), py::arg("replicates") = kDefaultVerificationReplicates,

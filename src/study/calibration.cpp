@@ -51,7 +51,7 @@ int first_passing(const std::vector<Candidate>& candidates) {
 
 CalibrationAnalysis analyse_calibration(const CalibrationData& data, const FrictionBox& box,
                                         const CalibrationTarget& target,
-                                        const std::optional<BellCurve>& lab_bell) {
+                                        const std::optional<BellCurve>& lab_bell, bool rule_a) {
   CalibrationAnalysis a;
   a.box = box;
   a.target = target;
@@ -100,13 +100,42 @@ CalibrationAnalysis analyse_calibration(const CalibrationData& data, const Frict
       c.angle = angle.predict(c.mu_s, c.mu_r);
       if (!consistent_with_target(c.angle, target)) continue;
       c.probability = probability_within(c.angle, target);
-      c.rule_a = c.mu_s > c.mu_r;
+      if (rule_a) c.rule_a = c.mu_s > c.mu_r;
       if (lab_bell) c.rule_c = bell_consistent(c.mu_s, c.mu_r, &c);
       a.candidates.push_back(c);
     }
   rank(a.candidates, target);
   a.chosen = first_passing(a.candidates);
   return a;
+}
+
+void refit_surface(CalibrationAnalysis& a, const CalibrationData& data) {
+  const CalibrationAnalysis fresh = analyse_calibration(data, a.box, a.target, a.lab_bell, false);
+  a.surface = fresh.surface;
+  a.fit = fresh.fit;
+  a.data = fresh.data;
+  a.iso = fresh.iso;
+  a.iso_low = fresh.iso_low;
+  a.iso_high = fresh.iso_high;
+  a.region = fresh.region;
+}
+
+CalibrationData merged_data(const CalibrationData& a, const CalibrationData& b) {
+  CalibrationData m = a;
+  auto add = [](std::vector<Observation>& to, const std::vector<Observation>& from) {
+    const std::size_t held = to.size();
+    for (const Observation& o : from) {
+      const auto end = to.begin() + static_cast<std::ptrdiff_t>(held);
+      if (std::find_if(to.begin(), end, [&](const Observation& x) {
+            return x.mu_s == o.mu_s && x.mu_r == o.mu_r && x.value == o.value;
+          }) == end)
+        to.push_back(o);
+    }
+  };
+  add(m.angle, b.angle);
+  add(m.bell_a, b.bell_a);
+  add(m.bell_c, b.bell_c);
+  return m;
 }
 
 bool apply_particle_steel_rule(CalibrationAnalysis& particle, CalibrationAnalysis& steel) {

@@ -24,12 +24,14 @@ struct Candidate {
   double mu_s = 0, mu_r = 0;
   GaussianProcessPrediction angle;
   double probability = 0;      // that its angle lies within the tolerance of the target
-  bool rule_a = false;         // mu_s > mu_r
+  std::optional<bool> rule_a;  // mu_s > mu_r; unset when the rule is not applied
   std::optional<bool> rule_b;  // unset until checked against the partner group
   std::optional<bool> rule_c;  // unset without a lab contour
   GaussianProcessPrediction bell_a, bell_c;  // mm, with a lab contour
   double bell_rms = NAN;                     // mm, RMS difference to the lab bell
-  bool passes() const { return rule_a && rule_b.value_or(true) && rule_c.value_or(true); }
+  bool passes() const {
+    return rule_a.value_or(true) && rule_b.value_or(true) && rule_c.value_or(true);
+  }
 };
 
 struct SurfaceSummary {
@@ -59,10 +61,20 @@ constexpr int kSurfaceGrid = 41, kCandidateGrid = 21;
 // that a sweep's 72 outweigh it and the adaptive design's first two do not.
 constexpr NoisePrior kAngleNoisePrior{0.8, 4};
 
-// Throws InputError when the data cannot carry a surface (fewer than 4 points).
+// Throws InputError when the data cannot carry a surface (fewer than 4 points). Rule (a) is
+// checked on every candidate when `rule_a` (the study's groups), left unset otherwise.
 CalibrationAnalysis analyse_calibration(const CalibrationData& data, const FrictionBox& box,
                                         const CalibrationTarget& target,
-                                        const std::optional<BellCurve>& lab_bell);
+                                        const std::optional<BellCurve>& lab_bell,
+                                        bool rule_a = true);
+
+// The surface, its summary, the points, the iso-angle curves and the region fitted again to
+// `data` (the runs the choice was made on and its verification's); the candidates and the
+// choice stay as they were chosen.
+void refit_surface(CalibrationAnalysis& analysis, const CalibrationData& data);
+
+// Every observation of `a` and those of `b` that `a` lacks (a run read twice is one run).
+CalibrationData merged_data(const CalibrationData& a, const CalibrationData& b);
 
 // Rule (b) for a pile material: its particle-particle group and its particle-steel group.
 // Chooses in both the pair of passing candidates with the smallest sum of ranks whose

@@ -4,7 +4,7 @@
 #include <algorithm>
 
 #include "io/json_number.hpp"
-#include "study/sweep_definition.hpp"
+#include "study/band_summary.hpp"
 
 namespace repose {
 namespace {
@@ -22,14 +22,16 @@ json optional_bool(const std::optional<bool>& b) {
 }
 
 json candidate_json(const Candidate& c) {
-  json j = {
-      {"mu_s", c.mu_s},
-      {"mu_r", c.mu_r},
-      {"angle", c.angle.mean},
-      {"angle_sd", c.angle.sd},
-      {"probability", c.probability},
-      {"rules", {{"a", c.rule_a}, {"b", optional_bool(c.rule_b)}, {"c", optional_bool(c.rule_c)}}},
-      {"passes", c.passes()}};
+  json j = {{"mu_s", c.mu_s},
+            {"mu_r", c.mu_r},
+            {"angle", c.angle.mean},
+            {"angle_sd", c.angle.sd},
+            {"probability", c.probability},
+            {"rules",
+             {{"a", optional_bool(c.rule_a)},
+              {"b", optional_bool(c.rule_b)},
+              {"c", optional_bool(c.rule_c)}}},
+            {"passes", c.passes()}};
   if (c.rule_c) {
     j["bell"] = {{"a_mm", c.bell_a.mean},
                  {"a_sd_mm", c.bell_a.sd},
@@ -59,20 +61,46 @@ json verification_json(const Verification& v, const CalibrationTarget& t) {
   return j;
 }
 
+json band_json(const BandSummary& b, const FrictionBox& box, const std::string& pair) {
+  auto span = [](const CoefficientSpan& c) {
+    return json{{"range", {c.low, c.high}},
+                {"box_fraction", c.box_fraction},
+                {"width_at_fixed_other", c.at_fixed_other},
+                {"determined", c.determined}};
+  };
+  return {{"points", b.points},
+          {"direction", {b.direction_mu_s, b.direction_mu_r}},
+          {"slope", json_number(b.slope)},
+          {"ends", {{b.end_low.mu_s, b.end_low.mu_r}, {b.end_high.mu_s, b.end_high.mu_r}}},
+          {"length", b.length},
+          {"width", b.width},
+          {"mu_s", span(b.mu_s)},
+          {"mu_r", span(b.mu_r)},
+          {"words", band_in_words(b, box, pair)}};
+}
+
 }  // namespace
 
-json calibration_to_json(const CalibrationOutcome& o, const Scenario& base,
-                         const CalibrationRecord& record) {
+std::string pair_name(const std::string& prefix) {
+  std::string name = prefix.rfind("pairs.", 0) == 0 ? prefix.substr(6) : prefix;
+  const std::size_t dash = name.find('-');
+  if (dash != std::string::npos) name.replace(dash, 1, "–");
+  return name;
+}
+
+json calibration_to_json(const CalibrationOutcome& o, const CalibrationRecord& record) {
   const CalibrationAnalysis& a = o.analysis;
   json j;
   j["group"] = record.group;
   j["scenario"] = record.scenario;
-  j["varied_pair"] = varied_pair_prefix(base);
+  j["varied_pair"] = record.varied_pair;
   j["mode"] = record.mode;
+  if (record.budget > 0) j["budget"] = record.budget;
   j["source"] = record.source;
   j["target"] = {{"angle", a.target.angle},         {"sd", a.target.sd},
                  {"repeats", a.target.repeats},     {"uncertainty", a.target.uncertainty()},
                  {"tolerance", a.target.tolerance}, {"source", record.target_source}};
+  if (record.lift_speed > 0) j["target"]["lift_speed"] = record.lift_speed;
   j["box"] = {{"mu_s", {a.box.mu_s_low, a.box.mu_s_high}},
               {"mu_r", {a.box.mu_r_low, a.box.mu_r_high}}};
   json mean = json::array(), sd = json::array();
@@ -116,6 +144,8 @@ json calibration_to_json(const CalibrationOutcome& o, const Scenario& base,
       {"region_points", a.region.size()},
       {"grid_points", a.surface.at.size()},
       {"extent", extent},
+      {"band", band_json(summarise_band(a.region, a.box, kSurfaceGrid), a.box,
+                         pair_name(record.varied_pair))},
       {"observables", a.lab_bell ? json({"angle", "bell a", "bell c"}) : json({"angle"})}};
   if (a.lab_bell)
     j["lab_bell"] = {{"a_mm", a.lab_bell->a},
@@ -133,6 +163,7 @@ json calibration_to_json(const CalibrationOutcome& o, const Scenario& base,
     j["chosen"] = {{"mu_s", o.verification->mu_s}, {"mu_r", o.verification->mu_r}};
   j["verification"] = o.verification ? verification_json(*o.verification, a.target) : json(nullptr);
   j["simulations"] = o.simulations;
+  if (!o.ended.empty()) j["ended"] = o.ended;
   j["wall_seconds"] = record.wall_seconds;
   j["warnings"] = o.warnings;
   return j;

@@ -18,10 +18,15 @@ struct CalibrationRecord {
   std::string mode;           // "sweep" (from a sweep folder) or "adaptive"
   std::string source;         // the sweep folder, or the calibration's own cases
   std::string target_source;  // "study" (the lab's figures) or "user"
+  std::string varied_pair;    // its key prefix, "pairs.pellet-steel"
+  int budget = 0;             // of the adaptive design (0 from a sweep)
+  double lift_speed = 0;      // m/s, the scenario's (the lab's, when the two agree)
   double wall_seconds = 0;
 };
 
-nlohmann::json calibration_to_json(const CalibrationOutcome& o, const Scenario& base,
-                                   const CalibrationRecord& record);
+// "pellet–steel" of "pairs.pellet-steel": the pair as a reader names it.
+std::string pair_name(const std::string& prefix);
+
+nlohmann::json calibration_to_json(const CalibrationOutcome& o, const CalibrationRecord& record);
 
 }  // namespace repose

@@ -1,6 +1,7 @@
 // The calibration's report (see calibration_report.hpp).
 #include "study/calibration_report.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -9,6 +10,7 @@
 #include "io/atomic_file.hpp"
 #include "measure/image/bell_compare.hpp"
 #include "measure/image/flank_angles.hpp"
+#include "study/calibration_json.hpp"
 
 namespace repose {
 namespace {
@@ -48,6 +50,140 @@ std::string verification_text(const json& v) {
   if (!v.is_object()) return "none";
   return fixed(v["mean"], 2) + "° [" + fixed(v["ci95"][0], 2) + ", " + fixed(v["ci95"][1], 2) +
          "] (95 %, n = " + std::to_string(v.value("n", 0)) + ")";
+}
+
+// The band's numbers: each coefficient's range and width at a fixed other, the direction,
+// the ends, and the bounding box beside them.
+std::string band_table(const json& b, const json& extent) {
+  auto span = [&](const char* k) {
+    const json& c = b[k];
+    return "| " + std::string(k[3] == 's' ? "μs" : "μr") + " | " + fixed(c["range"][0], 3) + "–" +
+           fixed(c["range"][1], 3) + " | " + fixed(json(100 * c.value("box_fraction", 0.0)), 0) +
+           " % | " + fixed(c["width_at_fixed_other"], 3) + " | " +
+           (c.value("determined", false) ? "yes" : "no") + " | " + fixed(extent[k][0], 3) + "–" +
+           fixed(extent[k][1], 3) + " |\n";
+  };
+  std::string t =
+      "| | 5–95 % of the band | of the box | width at a fixed other | determined | all points |\n"
+      "|---|---|---|---|---|---|\n" +
+      span("mu_s") + span("mu_r");
+  t += "\nAlong the band (its principal direction in box widths): from (μs " +
+       fixed(b["ends"][0][0], 3) + ", μr " + fixed(b["ends"][0][1], 3) + ") to (μs " +
+       fixed(b["ends"][1][0], 3) + ", μr " + fixed(b["ends"][1][1], 3) + "), dμr/dμs " +
+       fixed(b["slope"], 2) + "; " + fixed(b["length"], 2) + " box widths long, " +
+       fixed(b["width"], 2) + " wide.\n";
+  return t;
+}
+
+// How to add replicates to the verification in the same folder: from a sweep, --replicates
+// alone; by the adaptive design, the budget grown by as many, so that the design makes the
+// same choices from the runs it has and only the new replicates run.
+std::string more_replicates_command(const json& c, int replicates, int n) {
+  std::string t = "The same command with --replicates " + std::to_string(replicates);
+  if (c.value("mode", std::string()) == "adaptive" && c.contains("budget"))
+    t += " --budget " + std::to_string(c.value("budget", 0) + replicates - n) +
+         " (the budget grown by as many, so that the design makes the same choices)";
+  return t + " into the same folder runs only the new replicates.";
+}
+
+// "the box's angles are 2.01–9.66° (the highest at μs 0.600, μr 0.550), the target 24.50 ±
+// 1.00° lies above them": from the surface's mean on its grid.
+std::string surface_range_text(const json& c) {
+  const json& surface = c["surface"];
+  double low = INFINITY, high = -INFINITY;
+  std::size_t hi = 0, hk = 0;
+  for (std::size_t i = 0; i < surface["mean"].size(); ++i)
+    for (std::size_t k = 0; k < surface["mean"][i].size(); ++k) {
+      const double m = surface["mean"][i][k].get<double>();
+      low = std::min(low, m);
+      if (m > high) high = m, hi = i, hk = k;
+    }
+  const double t = c["target"].value("angle", 0.0);
+  if (!std::isfinite(low)) return "the surface has no grid";
+  return "the box's angles are " + fixed(json(low), 2) + "–" + fixed(json(high), 2) +
+         "° (the highest at μs " + fixed(surface["mu_s"][hi], 3) + ", μr " +
+         fixed(surface["mu_r"][hk], 3) + "), the target " + fixed(c["target"]["angle"], 2) + " ± " +
+         fixed(c["target"]["tolerance"], 2) + "° lies " + (t > high ? "above" : "below") + " them";
+}
+
+std::string runs_text(int n) {
+  return std::to_string(n) + (n == 1 ? " run" : " runs");
+}
+
+// The answer in a paragraph: the chosen pair, its verified angle with the interval, and what
+// the band leaves of the two coefficients.
+std::string answer_text(const json& c) {
+  const json& chosen = c["chosen"];
+  const json& v = c["verification"];
+  const json& id = c["identifiability"];
+  const std::string name = pair_name(c.value("varied_pair", std::string("pair")));
+  std::string a;
+  if (!chosen.is_object() && c["region"].empty())
+    a = "**Answer.** No pair of " + name +
+        " in the box reproduces the lab: " + surface_range_text(c) + ".";
+  else if (!chosen.is_object())
+    a = "**Answer.** No pair was chosen: no candidate of the region passes the rules.";
+  else
+    a = "**Answer.** μs " + fixed(chosen["mu_s"], 3) + ", μr " + fixed(chosen["mu_r"], 3) +
+        " for " + name +
+        (v.is_object() ? ": verified at " + verification_text(v) + " against the lab's " +
+                             fixed(c["target"]["angle"], 2) + "° ± " +
+                             fixed(c["target"]["tolerance"], 2) + "°, " +
+                             (v.value("within_tolerance", false) ? "within the tolerance."
+                                                                 : "not within the tolerance.")
+                       : ", not verified.");
+  if (id.is_object() && id.contains("band") && !c["region"].empty())
+    a += " " + id["band"].value("words", std::string());
+  return a;
+}
+
+// When the verification misses: what to run next, in numbers. Its mean within the tolerance
+// but its interval not: more replicates (the half-width shrinks as 1/sqrt(n)); its mean
+// outside: the surface was wrong there, more budget (the verification's runs now join it);
+// a band that leaves both coefficients open: a second observable.
+std::string next_step_text(const json& c) {
+  if (!c["chosen"].is_object() && c["region"].empty())
+    return "Widen the box toward the target (--mu-s, --mu-r) if the pair's values can go "
+           "there, or calibrate another pair (--pair): with the other pairs at their values "
+           "this one cannot move the angle to the target (a pile that slides or rolls on its "
+           "base is held by the base's pair).";
+  const json& v = c["verification"];
+  if (!v.is_object() || v.value("within_tolerance", false) || !v["mean"].is_number()) return "";
+  const double tol = c["target"].value("tolerance", 1.0);
+  const double d = std::abs(v.value("difference", 0.0));
+  const int n = v.value("n", 0);
+  const bool adaptive = c.value("mode", std::string()) == "adaptive";
+  std::string t;
+  if (d < tol && n >= 2 && v["ci95"][1].is_number()) {
+    const double half = v["ci95"][1].get<double>() - v["mean"].get<double>();
+    const int more = static_cast<int>(std::ceil(n * std::pow(half / (tol - d), 2)));
+    t = "The verified mean is " + fixed(json(d), 2) +
+        "° from the target, inside the tolerance, "
+        "but its 95 % interval (± " +
+        fixed(json(half), 2) + "° over " + std::to_string(n) + " replicates) is not: about " +
+        std::to_string(std::min(more, 1000)) +
+        " replicates would bring it inside if the mean stays. " +
+        more_replicates_command(c, std::min(more, 1000), n);
+  } else {
+    t = "The verified mean is " + fixed(json(d), 2) +
+        "° from the target, beyond the tolerance: "
+        "the surface was wrong at the chosen pair, and more replicates will not help. ";
+    if (adaptive) {
+      const int budget = c.value("budget", c.value("simulations", 0));
+      t += "The same command with a larger budget (--budget " + std::to_string(budget + 30) +
+           ") into the same folder goes on from its " + runs_text(c.value("simulations", 0)) +
+           " (the verification's now among them) and chooses again.";
+    } else {
+      t += "An adaptive calibration (--budget, no --from) places runs along the band, where this "
+           "sweep has few.";
+    }
+  }
+  const json& band = c["identifiability"].value("band", json());
+  if (band.is_object() && !band["mu_s"].value("determined", false) &&
+      !band["mu_r"].value("determined", false))
+    t += " The band leaves both coefficients open: a second observable (a lab contour with "
+         "--lab, or the angle at another lift speed or base) pins the pair down.";
+  return t;
 }
 
 }  // namespace
@@ -97,12 +233,12 @@ std::vector<PlotOutcome> write_calibration_report(const std::string& dir, const 
     if (!text.empty()) plot += ", \\\n     '" + name + "' using 1:2 " + style;
   };
   layer("region.dat", pairs_file(region),
-        "with points pt 7 ps 0.25 lc rgb '#ffffff' title 'candidate region (95 %)'");
+        "with points pt 1 ps 0.7 lc rgb '#60000000' title 'consistent pairs (95 %)'");
   layer("iso-low.dat", pairs_file(iso.at("low")),
-        "with points pt 7 ps 0.35 lc rgb '#555555' title " +
+        "with points pt 7 ps 0.5 lc rgb '#404040' title " +
             gnuplot_quote(fixed(json(angle - tol), 2) + "°"));
   layer("iso-high.dat", pairs_file(iso.at("high")),
-        "with points pt 7 ps 0.35 lc rgb '#999999' title " +
+        "with points pt 7 ps 0.5 lc rgb '#8c8c8c' title " +
             gnuplot_quote(fixed(json(angle + tol), 2) + "°"));
   layer("iso-target.dat", pairs_file(iso.at("target")),
         "with points pt 7 ps 0.6 lc rgb '#000000' title " +
@@ -112,15 +248,17 @@ std::vector<PlotOutcome> write_calibration_report(const std::string& dir, const 
         chosen.is_object() ? fixed(chosen["mu_s"], 6) + " " + fixed(chosen["mu_r"], 6) + "\n" : "",
         "with points pt 3 ps 3 lw 3 lc rgb '#ff00ff' title 'chosen'");
   const std::string pair = c.value("varied_pair", std::string("pair"));
+  const std::string name = pair_name(pair);
   const std::string title =
-      c.value("group", std::string("")) + ": angle of repose over (" + "mu_s, mu_r) of " + pair;
+      c.value("group", std::string("")) + ": angle of repose over (μs, μr) of " + name;
+  const std::string axes = "set xlabel " + gnuplot_quote("μs " + name) +
+                           " noenhanced\nset ylabel " + gnuplot_quote("μr " + name) +
+                           " noenhanced\n";
   std::vector<PlotOutcome> plots;
   plots.push_back(render_gnuplot(
       d, "surface",
-      "set encoding utf8\nset title " + gnuplot_quote(title) + " noenhanced\nset xlabel " +
-          gnuplot_quote(pair + ".mu_s") + " noenhanced\nset ylabel " +
-          gnuplot_quote(pair + ".mu_r") +
-          " noenhanced\nset cblabel 'angle of repose (deg)'\nset palette rgbformulae 33,13,10\n"
+      "set encoding utf8\nset title " + gnuplot_quote(title) + " noenhanced\n" + axes +
+          "set cblabel 'angle of repose (°)'\nset palette rgbformulae 33,13,10\n"
           "set autoscale xfix\nset autoscale yfix\nset key outside right bottom noenhanced\n" +
           plot + "\n",
       shown_dir.empty() ? d : fs::path(shown_dir), 1000, 650));
@@ -129,10 +267,9 @@ std::vector<PlotOutcome> write_calibration_report(const std::string& dir, const 
       d, "surface-sd",
       "set encoding utf8\nset title " +
           gnuplot_quote(c.value("group", std::string("")) +
-                        ": standard deviation of the fitted surface (deg)") +
-          " noenhanced\nset xlabel " + gnuplot_quote(pair + ".mu_s") + " noenhanced\nset ylabel " +
-          gnuplot_quote(pair + ".mu_r") +
-          " noenhanced\nset cblabel 'sd (deg)'\nset palette rgbformulae 7,5,15\n"
+                        ": standard deviation of the fitted surface (°)") +
+          " noenhanced\n" + axes +
+          "set cblabel 'sd (°)'\nset palette rgbformulae 7,5,15\n"
           "set autoscale xfix\nset autoscale yfix\nset key outside right bottom noenhanced\n"
           "plot 'surface.dat' using 1:2:4 with image notitle, 'runs.dat' using 1:2 with points "
           "pt 6 ps 1.3 lw 1.5 lc rgb '#000000' title 'runs'\n",
@@ -142,28 +279,33 @@ std::vector<PlotOutcome> write_calibration_report(const std::string& dir, const 
   const json& v = c["verification"];
   const json& id = c["identifiability"];
   std::string md = "# Calibration: " + c.value("group", std::string("?")) + "\n\n";
-  md += "The varied pair is `" + pair + "`; the box is μs " + fixed(c["box"]["mu_s"][0], 3) + "–" +
-        fixed(c["box"]["mu_s"][1], 3) + ", μr " + fixed(c["box"]["mu_r"][0], 3) + "–" +
-        fixed(c["box"]["mu_r"][1], 3) + ".\n\n| | |\n|---|---|\n";
+  md += answer_text(c) + "\n\n";
+  md += "The varied pair is " + name + " (`" + pair + "`); the box is μs " +
+        fixed(c["box"]["mu_s"][0], 3) + "–" + fixed(c["box"]["mu_s"][1], 3) + ", μr " +
+        fixed(c["box"]["mu_r"][0], 3) + "–" + fixed(c["box"]["mu_r"][1], 3) +
+        ".\n\n| | |\n|---|---|\n";
   md += "| target | " + fixed(target["angle"], 2) + "° ± " + fixed(target["tolerance"], 2) +
         "° (lab sd " + fixed(target["sd"], 2) + "° over " +
         std::to_string(target.value("repeats", 0)) + " repeats: the mean is known to " +
         fixed(target["uncertainty"], 2) + "°; " + target.value("source", std::string("")) + ") |\n";
   md += "| surface | Gaussian process through " + std::to_string(surface.value("points", 0)) +
         " points (" + std::to_string(surface.value("observations", 0)) +
-        " runs); seed-to-seed sd " + fixed(surface["seed_sd"], 2) + "° (" +
-        std::to_string(surface.value("noise_dof", 0)) + " degrees of freedom) |\n";
+        (v.is_object() ? " runs, the verification's included" : " runs") + "); seed-to-seed sd " +
+        fixed(surface["seed_sd"], 2) + "° (" + std::to_string(surface.value("noise_dof", 0)) +
+        " degrees of freedom) |\n";
   if (chosen.is_object())
     md += "| chosen | μs " + fixed(chosen["mu_s"], 3) + ", μr " + fixed(chosen["mu_r"], 3) +
           (chosen.contains("angle")
                ? "; predicted " + fixed(chosen["angle"], 2) + " ± " + fixed(chosen["angle_sd"], 2) +
-                     "°, within the tolerance "
-                     "with probability " +
+                     "° before its verification, within the tolerance with probability " +
                      fixed(chosen["probability"], 2)
                : std::string()) +
           " |\n| rules | " + rules_text(chosen) + " |\n";
   else
-    md += "| chosen | none: no candidate passes the rules |\n";
+    md += std::string("| chosen | none: ") +
+          (region.empty() ? "no pair of the box is consistent with the target"
+                          : "no candidate passes the rules") +
+          " |\n";
   md += "| verification | " + verification_text(v) +
         (v.is_object()
              ? "; difference " + fixed(v["difference"], 2) + "°; " +
@@ -171,26 +313,33 @@ std::vector<PlotOutcome> write_calibration_report(const std::string& dir, const 
                                                        : "its interval is not within the tolerance")
              : std::string()) +
         " |\n";
-  md += "| simulations | " + std::to_string(c.value("simulations", 0)) + " (" +
-        c.value("mode", std::string("")) + "), " + fixed(c["wall_seconds"], 0) + " s wall |\n\n";
+  md +=
+      "| simulations | " + std::to_string(c.value("simulations", 0)) + " (" +
+      c.value("mode", std::string("")) +
+      (c.contains("budget") ? ", budget " + std::to_string(c.value("budget", 0)) : std::string()) +
+      "), " + fixed(c["wall_seconds"], 0) + " s wall |\n";
+  if (c.contains("ended")) md += "| stopped | " + c.value("ended", std::string()) + " |\n";
+  md += "\n";
+  const std::string step = next_step_text(c);
+  if (!step.empty()) md += "**Next step.** " + step + "\n\n";
   md +=
       "![surface](surface.png)\n\nThe surface's standard deviation, where the runs leave it "
       "unsure: [surface-sd.png](surface-sd.png).\n\n## Identifiability\n\n";
-  if (id.is_object() && id["extent"].is_object())
-    md += "One angle cannot fix two coefficients: " + std::to_string(id.value("region_points", 0)) +
-          " of the " + std::to_string(id.value("grid_points", 0)) +
-          " grid points are consistent with the target at 95 % (μs " +
-          fixed(id["extent"]["mu_s"][0], 3) + "–" + fixed(id["extent"]["mu_s"][1], 3) + ", μr " +
-          fixed(id["extent"]["mu_r"][0], 3) + "–" + fixed(id["extent"]["mu_r"][1], 3) +
-          "). The chosen pair is one point of that band" +
-          (c.contains("lab_bell") ? ", the one whose bell is closest to the lab's contour."
-                                  : "; a lab contour (--lab) narrows it by the bell's height and "
-                                    "width.") +
+  if (id.is_object() && id["extent"].is_object()) {
+    md += std::to_string(id.value("region_points", 0)) + " of the " +
+          std::to_string(id.value("grid_points", 0)) +
+          " grid points are consistent with the target at 95 %.";
+    if (id.contains("band")) md += "\n\n" + band_table(id["band"], id["extent"]);
+    md += "\nThe chosen pair is one point of that band" +
+          std::string(c.contains("lab_bell")
+                          ? ", the one whose bell is closest to the lab's contour."
+                          : "; a lab contour (--lab) narrows it by the bell's height and width.") +
           "\n\n";
-  else
+  } else {
     md +=
         "No grid point is consistent with the target: the target lies outside the box's "
         "angles or the surface is too uncertain there.\n\n";
+  }
   md +=
       "## Candidates (best first, at most 10)\n\n| μs | μr | angle (°) | sd (°) | P(within) | "
       "rules |\n|---|---|---|---|---|---|\n";

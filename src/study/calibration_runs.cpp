@@ -17,17 +17,36 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr std::uint64_t kDesignFirstSeed = 1;
+// Rounds in a row with no pair consistent with the target before the design gives up.
+constexpr int kEmptyRegionRounds = 3;
 
-// Runs the jobs not yet finished, one progress line per finished run.
+// Where a batch of runs stands in the calibration: the runs before it and the budget
+// (0: no budget, a verification of a sweep's choice).
+struct RunCount {
+  int before = 0, budget = 0;
+};
+
+// Runs the jobs not yet finished, one progress line per finished run: its place in the
+// budget, what it is for, the pair it ran and its seed.
 SweepRunSummary run_jobs(const std::vector<SweepCase>& cases, const std::vector<SweepJob>& jobs,
                          const CalibrationSettings& settings, const CalibrationProgress& progress,
-                         const char* what) {
+                         const char* what, RunCount count = {}) {
   auto line_of = [&](const SweepProgress& p) {
     if (!progress) return;
-    char line[256];
-    std::snprintf(line, sizeof line, "  %s %s seed %llu: %s  [done %d, left %d, failed %d]", what,
-                  cases[p.job->case_index].id.c_str(), static_cast<unsigned long long>(p.job->seed),
-                  p.error.empty() ? "ok" : "failed", p.done, p.left, p.failed);
+    // The runs of the batch already on disk are not reported: they come first. (`done`
+    // counts the failed ones too; `left` the running ones.)
+    const int skipped = static_cast<int>(jobs.size()) - (p.done + p.left);
+    const int n = count.before + skipped + p.done;
+    char place[64];
+    if (count.budget > 0)
+      std::snprintf(place, sizeof place, "run %d of %d", n, count.budget);
+    else
+      std::snprintf(place, sizeof place, "run %d of %zu", skipped + p.done, jobs.size());
+    const SweepCase& c = cases[p.job->case_index];
+    char line[320];
+    std::snprintf(line, sizeof line, "  %s: %s mu_s %.4f mu_r %.4f seed %llu: %s", place, what,
+                  c.values.at(0).second, c.values.at(1).second,
+                  static_cast<unsigned long long>(p.job->seed), p.error.empty() ? "ok" : "failed");
     progress(line + (p.error.empty() ? std::string() : ": " + p.error));
   };
   return run_sweep(cases, jobs, settings.jobs, line_of, 0, settings.stop);
@@ -63,6 +82,13 @@ Verification verification_of(const std::vector<SweepJob>& jobs, double mu_s, dou
   }
   v.within_tolerance = v.angle.n >= 2 && v.angle.ci95_low >= target.angle - target.tolerance &&
                        v.angle.ci95_high <= target.angle + target.tolerance;
+  for (const SweepJob& j : jobs) {
+    const SweepJobFigures f = read_sweep_job(j);
+    if (!f.finished || !std::isfinite(f.angle)) continue;
+    v.data.angle.push_back({mu_s, mu_r, f.angle});
+    if (std::isfinite(f.bell_a)) v.data.bell_a.push_back({mu_s, mu_r, f.bell_a});
+    if (std::isfinite(f.bell_c)) v.data.bell_c.push_back({mu_s, mu_r, f.bell_c});
+  }
   return v;
 }
 
@@ -76,8 +102,7 @@ int points_with_results(const CalibrationData& d) {
 
 }  // namespace
 
-SweepCase friction_case(const Scenario& base, double mu_s, double mu_r) {
-  const std::string prefix = varied_pair_prefix(base);
+SweepCase friction_case(const Scenario& base, const std::string& prefix, double mu_s, double mu_r) {
   SweepCase c;
   c.scenario = base;
   c.values = {{prefix + ".mu_s", mu_s}, {prefix + ".mu_r", mu_r}};
@@ -95,13 +120,12 @@ SweepCase friction_case(const Scenario& base, double mu_s, double mu_r) {
 }
 
 CalibrationData calibration_data(const std::vector<SweepCase>& cases,
-                                 const std::vector<SweepJob>& jobs) {
+                                 const std::vector<SweepJob>& jobs, const std::string& prefix) {
   CalibrationData d;
   for (const SweepJob& j : jobs) {
     const SweepJobFigures f = read_sweep_job(j);
     if (!f.finished || !std::isfinite(f.angle)) continue;
     const Scenario& s = cases[j.case_index].scenario;
-    const std::string prefix = varied_pair_prefix(s);
     const double mu_s = scenario_number(s, prefix + ".mu_s");
     const double mu_r = scenario_number(s, prefix + ".mu_r");
     d.angle.push_back({mu_s, mu_r, f.angle});
@@ -114,7 +138,7 @@ CalibrationData calibration_data(const std::vector<SweepCase>& cases,
 Verification run_verification(const Scenario& base, double mu_s, double mu_r,
                               const CalibrationSettings& settings, const std::string& dir,
                               const CalibrationProgress& progress) {
-  const std::vector<SweepCase> cases = {friction_case(base, mu_s, mu_r)};
+  const std::vector<SweepCase> cases = {friction_case(base, settings.pair, mu_s, mu_r)};
   const std::vector<SweepJob> jobs =
       sweep_jobs(dir, cases, settings.verification_replicates, settings.verification_first_seed);
   // sweep_jobs puts them in dir/cases/<id>/<seed>: a verification keeps dir/<id>/<seed>.
@@ -133,12 +157,14 @@ CalibrationOutcome analyse_sweep_runs(const std::vector<SweepCase>& cases,
                                       const std::vector<SweepJob>& jobs,
                                       const CalibrationSettings& settings) {
   CalibrationOutcome o;
-  const CalibrationData data = calibration_data(cases, jobs);
+  const CalibrationData data = calibration_data(cases, jobs, settings.pair);
   const int missing = static_cast<int>(jobs.size() - data.angle.size());
   if (missing > 0)
     o.warnings.push_back(std::to_string(missing) + " of " + std::to_string(jobs.size()) +
                          " runs of the sweep have no result and are left out of the fit");
-  o.analysis = analyse_calibration(data, settings.box, settings.target, settings.lab_bell);
+  o.analysis =
+      analyse_calibration(data, settings.box, settings.target, settings.lab_bell, settings.rule_a);
+  o.runs = data;
   o.simulations = static_cast<int>(jobs.size());
   return o;
 }
@@ -162,7 +188,7 @@ CalibrationOutcome calibrate_adaptively(const Scenario& base, const CalibrationS
   auto case_of = [&](int i, int j) {
     const auto at = std::find(case_lattice.begin(), case_lattice.end(), i * n + j);
     if (at != case_lattice.end()) return static_cast<std::size_t>(at - case_lattice.begin());
-    cases.push_back(friction_case(base, mu_s_at(i), mu_r_at(j)));
+    cases.push_back(friction_case(base, settings.pair, mu_s_at(i), mu_r_at(j)));
     case_lattice.push_back(i * n + j);
     next_seed.push_back(kDesignFirstSeed);
     next_check.push_back(settings.verification_first_seed);
@@ -181,8 +207,8 @@ CalibrationOutcome calibrate_adaptively(const Scenario& base, const CalibrationS
       const std::size_t c = case_of(i, j);
       for (int r = 0; r < (i == 20 && j == 20 ? 3 : 1); ++r) add_job(c, next_seed[c]++, batch);
     }
-  run_jobs(cases, batch, settings, progress, "design");
-  if (points_with_results(calibration_data(cases, jobs)) < 4)
+  run_jobs(cases, batch, settings, progress, "design", {0, settings.budget});
+  if (points_with_results(calibration_data(cases, jobs, settings.pair)) < 4)
     throw SimulationError(
         "calibration: fewer than 4 of the first design's 9 points have a "
         "result (" +
@@ -190,9 +216,14 @@ CalibrationOutcome calibrate_adaptively(const Scenario& base, const CalibrationS
 
   CalibrationOutcome o;
   std::vector<int> verified;  // lattice points already verified
+  const int replicates = settings.verification_replicates;
+  auto used = [&] { return static_cast<int>(jobs.size()); };
+  auto runs_text = [](int n) { return std::to_string(n) + (n == 1 ? " run" : " runs"); };
+  int empty_rounds = 0;  // rounds in a row whose region held no grid point
   while (true) {
-    const CalibrationData data = calibration_data(cases, jobs);
-    o.analysis = analyse_calibration(data, box, settings.target, settings.lab_bell);
+    const CalibrationData data = calibration_data(cases, jobs, settings.pair);
+    o.analysis =
+        analyse_calibration(data, box, settings.target, settings.lab_bell, settings.rule_a);
     const int left = settings.budget - static_cast<int>(jobs.size());
     const Candidate* choice = o.analysis.choice();
     if (choice) {
@@ -207,9 +238,9 @@ CalibrationOutcome calibrate_adaptively(const Scenario& base, const CalibrationS
       if (left >= settings.verification_replicates && new_point && (sure || last_chance)) {
         const std::size_t c = case_of(i, j);
         std::vector<SweepJob> check;
-        for (int r = 0; r < settings.verification_replicates; ++r)
-          add_job(c, next_check[c]++, check);
-        run_jobs(cases, check, settings, progress, "verification");
+        const int before = used();
+        for (int r = 0; r < replicates; ++r) add_job(c, next_check[c]++, check);
+        run_jobs(cases, check, settings, progress, "verification", {before, settings.budget});
         verified.push_back(i * n + j);
         o.verification = verification_of(check, mu_s_at(i), mu_r_at(j), settings.target);
         if (progress) {
@@ -224,14 +255,41 @@ CalibrationOutcome calibrate_adaptively(const Scenario& base, const CalibrationS
         }
         // Without room left for a design run and another verification the choice stays the
         // verified pair: an unverified choice is not what this returns.
-        const bool room_for_another = left - 2 * settings.verification_replicates >= 1;
-        if (o.verification->within_tolerance || last_chance || !room_for_another) break;
+        const bool room_for_another = left - 2 * replicates >= 1;
+        if (o.verification->within_tolerance)
+          o.ended = "the verification came within the tolerance after " + runs_text(used()) +
+                    " of the budget of " + std::to_string(settings.budget);
+        else if (last_chance || !room_for_another)
+          o.ended = "the budget left after this verification (" +
+                    runs_text(settings.budget - used()) +
+                    ") holds no design run beside another verification of " + runs_text(replicates);
+        if (!o.ended.empty()) break;
         continue;
       }
     }
+    // A target no pair of the box reaches, two rounds running: the box's angles, not the
+    // surface's uncertainty, keep it out, and more runs would only sharpen the answer "no".
+    empty_rounds = o.analysis.region.empty() ? empty_rounds + 1 : 0;
+    if (empty_rounds >= kEmptyRegionRounds) {
+      double low = INFINITY, high = -INFINITY;
+      for (const GaussianProcessPrediction& p : o.analysis.surface.at)
+        low = std::min(low, p.mean), high = std::max(high, p.mean);
+      char line[200];
+      std::snprintf(line, sizeof line,
+                    "no pair of the box is consistent with the target after %d rounds: the "
+                    "box's angles are %.2f-%.2f deg, the target %.2f +- %.2f deg",
+                    kEmptyRegionRounds, low, high, settings.target.angle,
+                    settings.target.tolerance);
+      o.ended = line;
+      break;
+    }
     // Room for design runs that still leaves a verification in the budget.
-    const int room = std::min(batch_size, left - settings.verification_replicates);
-    if (room < 1) break;
+    const int room = std::min(batch_size, left - replicates);
+    if (room < 1) {
+      o.ended = "the budget left (" + runs_text(left) + ") holds no design run beside a " +
+                "verification of " + runs_text(replicates);
+      break;
+    }
     // The next batch: where the band is least certain, 1.96 sd - |mean - target| largest,
     // picks at least 4 lattice steps apart.
     std::vector<std::pair<double, int>> score;
@@ -244,6 +302,7 @@ CalibrationOutcome calibrate_adaptively(const Scenario& base, const CalibrationS
       return a.first != b.first ? a.first > b.first : a.second < b.second;
     });
     batch.clear();
+    const int before_batch = used();
     std::vector<int> picked;
     for (const auto& [value, point] : score) {
       if (static_cast<int>(picked.size()) >= room) break;
@@ -255,9 +314,11 @@ CalibrationOutcome calibrate_adaptively(const Scenario& base, const CalibrationS
       const std::size_t c = case_of(point / n, point % n);
       add_job(c, next_seed[c]++, batch);
     }
-    run_jobs(cases, batch, settings, progress, "design");
+    run_jobs(cases, batch, settings, progress, "design", {before_batch, settings.budget});
   }
-  o.simulations = static_cast<int>(jobs.size());
+  o.runs = calibration_data(cases, jobs, settings.pair);
+  o.simulations = used();
+  if (progress) progress("  stopped: " + o.ended);
   return o;
 }
 

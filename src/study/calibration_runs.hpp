@@ -21,9 +21,13 @@ inline constexpr int kDefaultDesignBatch = 2;
 inline constexpr int kMaxDesignBatch = 64;
 
 struct CalibrationSettings {
+  // The varied pair's key prefix, "pairs.glass-glass": its mu_s and mu_r are what the
+  // calibration sets (by default the sample against the base, varied_pair_prefix).
+  std::string pair;
   CalibrationTarget target;
   FrictionBox box;
   std::optional<BellCurve> lab_bell;
+  bool rule_a = true;  // the study's rule (a), mu_s > mu_r: its groups' by default
   int verification_replicates = 10;
   std::uint64_t verification_first_seed = 1001;
   int jobs = 0;                     // runs at a time (0: one per core)
@@ -35,12 +39,13 @@ struct CalibrationSettings {
   int design_batch = kDefaultDesignBatch;
 };
 
-// The scenario with the varied pair's mu_s and mu_r set, checked; id "s0.3000-r0.1500".
-SweepCase friction_case(const Scenario& base, double mu_s, double mu_r);
+// The scenario with the pair's (key prefix "pairs.A-B") mu_s and mu_r set, checked; id
+// "s0.3000-r0.1500".
+SweepCase friction_case(const Scenario& base, const std::string& pair, double mu_s, double mu_r);
 
-// One observation per finished job (mu_s, mu_r read from the case's scenario).
+// One observation per finished job (the pair's mu_s, mu_r read from the case's scenario).
 CalibrationData calibration_data(const std::vector<SweepCase>& cases,
-                                 const std::vector<SweepJob>& jobs);
+                                 const std::vector<SweepJob>& jobs, const std::string& pair);
 
 struct Verification {
   double mu_s = 0, mu_r = 0;
@@ -49,6 +54,7 @@ struct Verification {
   std::optional<BellCurve> bell;     // the mean bell over them (when they have silhouettes)
   int failed = 0;
   bool within_tolerance = false;  // the mean's 95 % interval inside target -+ tolerance
+  CalibrationData data;           // its finished runs, as observations of the surface
 };
 
 using CalibrationProgress = std::function<void(const std::string&)>;
@@ -62,7 +68,9 @@ Verification run_verification(const Scenario& base, double mu_s, double mu_r,
 struct CalibrationOutcome {
   CalibrationAnalysis analysis;
   std::optional<Verification> verification;
-  int simulations = 0;  // runs used (finished or failed), the verification's included
+  CalibrationData runs;  // every finished run, the verifications' included
+  int simulations = 0;   // runs used (finished or failed), the verification's included
+  std::string ended;     // why the adaptive design stopped where it did ("" from a sweep)
   std::vector<std::string> warnings;
 };
 
@@ -79,7 +87,8 @@ int minimum_adaptive_budget(int verification_replicates);
 // then batches of design_batch cases where 1.96 sd - |mean - target| is largest (a replicate
 // when that is a case already run), a verification once the choice's sd is below a quarter of
 // the tolerance, and again after any that misses; stops when a verification passes or the
-// budget is spent. Runs into dir/cases/<case-id>/<seed>/.
+// budget is spent. Runs into dir/cases/<case-id>/<seed>/. Each progress line counts the run
+// against the budget and names the pair it ran.
 CalibrationOutcome calibrate_adaptively(const Scenario& base, const CalibrationSettings& settings,
                                         const std::string& dir,
                                         const CalibrationProgress& progress);

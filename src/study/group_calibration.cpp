@@ -72,7 +72,11 @@ std::vector<GroupCalibration> calibrate_groups(const std::vector<GroupCalibratio
       g.outcome.verification =
           run_verification(g.request.base, c->mu_s, c->mu_r, g.request.settings, dir, progress);
       g.outcome.simulations += g.request.settings.verification_replicates;
+      g.outcome.runs = merged_data(g.outcome.runs, g.outcome.verification->data);
     }
+    // The verification's runs join the surface (the candidates stay as chosen).
+    if (g.outcome.verification && !g.outcome.runs.angle.empty())
+      refit_surface(g.outcome.analysis, g.outcome.runs);
     if (!c) g.outcome.warnings.push_back("no candidate passes the rules: nothing to verify");
     const std::optional<Verification>& final_check = g.outcome.verification;
     if (c && final_check && !final_check->within_tolerance)
@@ -82,7 +86,7 @@ std::vector<GroupCalibration> calibrate_groups(const std::vector<GroupCalibratio
                             "tolerance");
     seconds[k] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     g.request.record.wall_seconds = seconds[k];
-    g.json = calibration_to_json(g.outcome, g.request.base, g.request.record);
+    g.json = calibration_to_json(g.outcome, g.request.record);
     if (g.rule_b) g.json["rule_b"] = {{"partner", g.rule_b_partner}, {"passed", *g.rule_b}};
   }
   return groups;

@@ -31,11 +31,26 @@ std::string first_difference(const nlohmann::json& held, const nlohmann::json& d
 
 StudyFolderClaim claim_study_folder(const std::string& dir, const std::string& definition_file,
                                     const nlohmann::json& definition, const std::string& what,
-                                    const std::string& flag) {
+                                    const std::string& flag,
+                                    const std::vector<std::string>& may_grow) {
   StudyFolderClaim claim;
   claim.definition = fs::path(dir) / definition_file;
   if (fs::exists(claim.definition)) {
     const nlohmann::json held = read_json(claim.definition.string());
+    // The fields that may grow, taken as the folder's when they grew; the rest must be equal.
+    nlohmann::json grown = held;
+    if (held.is_object())
+      for (const std::string& f : may_grow)
+        if (held.contains(f) && definition.contains(f) && held[f].is_number() &&
+            definition[f].is_number() && definition[f].get<double>() > held[f].get<double>()) {
+          grown[f] = definition[f];
+          claim.grown.push_back(f);
+        }
+    if (!claim.grown.empty() && grown == definition) {
+      write_file_atomically(claim.definition.string(), definition.dump(2) + "\n");
+      return claim;
+    }
+    claim.grown.clear();
     if (held != definition)
       throw InputError(flag + " " + dir + ": holds a different " + what + " (" + definition_file +
                        " differs in " + first_difference(held, definition) +

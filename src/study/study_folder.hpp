@@ -16,6 +16,7 @@ struct StudyFolderClaim {
   std::filesystem::path definition;            // DIR/<definition file>
   bool wrote_definition = false;               // the folder was new to the study
   std::vector<std::filesystem::path> created;  // DIR and the parents it lacked, innermost first
+  std::vector<std::string> grown;              // the may_grow fields that were larger now
 };
 
 // DIR/`definition_file` (e.g. "sweep.json"): written when absent, into a new or empty folder
@@ -25,9 +26,14 @@ struct StudyFolderClaim {
 // such as the resolved scenario its first key, e.g. 'resolved_scenario' at key
 // 'contact.rolling', with the folder's value and this one's, and calling the folder's study
 // "a different `what`") or that is not empty and holds no definition.
+//
+// Fields named in `may_grow` (numbers, e.g. a calibration's budget) may be larger than the
+// folder's: the definition is then rewritten with them and the study goes on from every run
+// it has. A smaller value is refused as any other difference.
 StudyFolderClaim claim_study_folder(const std::string& dir, const std::string& definition_file,
                                     const nlohmann::json& definition, const std::string& what,
-                                    const std::string& flag = "--out");
+                                    const std::string& flag = "--out",
+                                    const std::vector<std::string>& may_grow = {});
 
 // Undoes a claim whose study wrote nothing else: the definition if the claim wrote it, then
 // each folder it created while that folder is empty. Never throws.

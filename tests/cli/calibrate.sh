@@ -5,7 +5,7 @@
 # report; the same command again runs nothing more; another calibration into the folder is
 # refused; --report writes the report again from the folder alone; with a lab photo.json the
 # bell rule is checked; the adaptive design keeps to its budget and picks the same runs
-# whatever --jobs is.
+# whatever --jobs is; a larger budget into the same folder goes on from its runs.
 # Usage: calibrate.sh REPOSE SOURCE_DIR
 set -euo pipefail
 repose=$1
@@ -129,4 +129,24 @@ listing() { (cd "$1/cases" && find . -name result.json | sort); }
 cmp -s <(jq -S 'walk(if type == "object" then del(.wall_seconds, .source) else . end)' "$dir/adaptive/calibration.json") \
   <(jq -S 'walk(if type == "object" then del(.wall_seconds, .source) else . end)' "$dir/adaptive-one-job/calibration.json") ||
   fail "adaptive: --jobs 1 chose differently from --jobs 2"
+# A larger budget (or more verification replicates) into the same folder goes on from every
+# run it has: the runs already made stay as they were, and only new ones are added.
+(cd "$dir/adaptive/cases" && find . -name result.json -exec md5sum {} + | sort) > "$dir/before.md5"
+"$repose" calibrate P-Steel --target 15 --budget 21 --replicates 4 "${tiny[@]}" --jobs 2 \
+  --out "$dir/adaptive" > "$dir/log" 2> "$dir/err"
+grep -q "goes on with its 'budget' raised to 21, from the runs it has" "$dir/err" || fail "no word of the raised budget"
+(cd "$dir/adaptive/cases" && find . -name result.json -exec md5sum {} + | sort) > "$dir/after.md5"
+[ -z "$(comm -23 "$dir/before.md5" "$dir/after.md5")" ] || fail "a run of the first call changed or went"
+grown=$(wc -l < "$dir/after.md5")
+jq -e --argjson runs "$grown" '.simulations == $runs and .simulations <= 21 and .verification.n == 4' \
+  "$dir/adaptive/calibration.json" > /dev/null || fail "the grown calibration: $grown runs on disk"
+jq -e '.budget == 21 and .replicates == 4' "$dir/adaptive/calibrate.json" > /dev/null ||
+  fail "calibrate.json does not hold the raised budget"
+# A smaller one is another calibration.
+set +e
+"$repose" calibrate P-Steel --target 15 --budget 18 --replicates 4 "${tiny[@]}" \
+  --out "$dir/adaptive" > /dev/null 2> "$dir/err"
+rc=$?
+set -e
+[ "$rc" -eq 2 ] && grep -q "differs in 'budget'" "$dir/err" || fail "a smaller budget was taken ($rc)"
 echo "calibrate: ok"

@@ -33,11 +33,12 @@ TEST(CalibrationRun, SweepFitChoiceAndVerificationOfASmallPile) {
   ASSERT_EQ(ran.failed, 0);
 
   CalibrationSettings settings;
+  settings.pair = pair;
   settings.box = {0.2, 0.5, 0.1, 0.4};
   settings.verification_replicates = 2;
   settings.jobs = 2;
   // The target: the sweep's own mean over its four points, so the band crosses the box.
-  const CalibrationData data = calibration_data(cases, jobs);
+  const CalibrationData data = calibration_data(cases, jobs, pair);
   ASSERT_EQ(data.angle.size(), 8u);
   double mean = 0;
   for (const Observation& o : data.angle) mean += o.value / data.angle.size();
@@ -49,7 +50,7 @@ TEST(CalibrationRun, SweepFitChoiceAndVerificationOfASmallPile) {
   EXPECT_EQ(o.analysis.fit.noise_dof, 4);  // four points of two replicates each
   ASSERT_NE(o.analysis.choice(), nullptr);
   const Candidate& c = *o.analysis.choice();
-  EXPECT_TRUE(c.rule_a);
+  EXPECT_EQ(c.rule_a, std::optional<bool>(true));
   EXPECT_GT(c.mu_s, c.mu_r);
   EXPECT_NEAR(c.angle.mean, mean, 1.0 + 1.96 * c.angle.sd);
   EXPECT_FALSE(o.analysis.region.empty());

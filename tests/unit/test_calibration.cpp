@@ -85,7 +85,7 @@ TEST(CandidateRegion, NoisyCurvedSurfaceKeepsTheTrueCurveInsideItsRegion) {
     EXPECT_EQ(far_found, 0) << "seed " << seed;
     // The choice passes rule (a) and its true angle is within the tolerance.
     ASSERT_NE(a.choice(), nullptr);
-    EXPECT_TRUE(a.choice()->rule_a);
+    EXPECT_EQ(a.choice()->rule_a, std::optional<bool>(true));
     EXPECT_GT(a.choice()->mu_s, a.choice()->mu_r);
     EXPECT_LT(std::abs(curved(a.choice()->mu_s, a.choice()->mu_r) - target), tolerance);
     // Candidates come best first.
@@ -106,14 +106,51 @@ TEST(CalibrationRules, RuleAFailsWhereRollingExceedsSlidingFriction) {
   const CalibrationAnalysis a = analyse_calibration(sample(plane, 0, 1, 1), FrictionBox{},
                                                     {10 + 30 * 0.1 + 20 * 0.55, 0.0, 10, 0.3}, {});
   ASSERT_FALSE(a.candidates.empty());
-  for (const Candidate& c : a.candidates) EXPECT_EQ(c.rule_a, c.mu_s > c.mu_r);
+  for (const Candidate& c : a.candidates) EXPECT_EQ(c.rule_a, std::optional(c.mu_s > c.mu_r));
   int failing = 0;
   for (const Candidate& c : a.candidates) {
-    if (c.rule_a) continue;
+    if (c.rule_a.value()) continue;
     ++failing;
     EXPECT_FALSE(c.passes());
   }
   EXPECT_GT(failing, 0);
+}
+
+TEST(CalibrationRules, RuleAOffLeavesEveryCandidateFreeOfIt) {
+  // The same target without the study's rule (a): nothing is checked, a candidate is chosen.
+  const CalibrationAnalysis a = analyse_calibration(
+      sample(plane, 0, 1, 1), FrictionBox{}, {10 + 30 * 0.1 + 20 * 0.55, 0.0, 10, 0.3}, {}, false);
+  ASSERT_FALSE(a.candidates.empty());
+  for (const Candidate& c : a.candidates) EXPECT_FALSE(c.rule_a.has_value());
+  ASSERT_NE(a.choice(), nullptr);
+  EXPECT_EQ(a.chosen, 0);
+}
+
+TEST(CalibrationRefit, VerificationRunsJoinTheSurfaceAndTheChoiceStays) {
+  // A plane sampled coarsely, then ten runs at one point: the refitted surface goes through
+  // more observations and is surer there, while the candidates and the choice are kept.
+  const CalibrationData first = sample(plane, 0.7, 3, 1);
+  CalibrationAnalysis a = analyse_calibration(first, FrictionBox{}, {25.0, 0.5, 10, 1.0}, {});
+  ASSERT_NE(a.choice(), nullptr);
+  const Candidate chosen = *a.choice();
+  CalibrationData check;
+  for (int k = 0; k < 10; ++k)
+    check.angle.push_back({chosen.mu_s, chosen.mu_r, plane(chosen.mu_s, chosen.mu_r) + 0.1 * k});
+  const CalibrationData all = merged_data(first, check);
+  EXPECT_EQ(all.angle.size(), first.angle.size() + 10);
+  EXPECT_EQ(merged_data(all, check).angle.size(), all.angle.size());  // a run read twice is one
+  const GaussianProcessPrediction before =
+      ResponseSurface(first.angle, FrictionBox{}, "the angle", kAngleNoisePrior)
+          .predict(chosen.mu_s, chosen.mu_r);
+  refit_surface(a, all);
+  EXPECT_EQ(a.fit.observations, static_cast<int>(all.angle.size()));
+  const GaussianProcessPrediction after =
+      ResponseSurface(all.angle, FrictionBox{}, "the angle", kAngleNoisePrior)
+          .predict(chosen.mu_s, chosen.mu_r);
+  EXPECT_LT(after.sd, before.sd);
+  ASSERT_NE(a.choice(), nullptr);
+  EXPECT_EQ(a.choice()->mu_s, chosen.mu_s);
+  EXPECT_EQ(a.choice()->mu_r, chosen.mu_r);
 }
 
 TEST(CalibrationRules, ParticleSteelRulePicksPairsWithLargerParticleCoefficients) {

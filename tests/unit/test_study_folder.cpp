@@ -44,6 +44,37 @@ TEST_F(StudyFolder, ANewFolderGetsTheDefinitionAndTheSameOneResumes) {
   EXPECT_TRUE(again.created.empty());
 }
 
+TEST_F(StudyFolder, AFieldThatMayGrowIsTakenLargerAndRefusedSmaller) {
+  const std::string dir = (root_ / "grow").string();
+  claim_study_folder(dir, "calibrate.json", definition_, "calibration", "--out", {"seeds"});
+  nlohmann::json more = definition_;
+  more["seeds"] = 5;
+  const StudyFolderClaim grown =
+      claim_study_folder(dir, "calibrate.json", more, "calibration", "--out", {"seeds"});
+  EXPECT_EQ(grown.grown, std::vector<std::string>{"seeds"});
+  EXPECT_FALSE(grown.wrote_definition);
+  EXPECT_EQ(read_json(dir + "/calibrate.json"), more);  // the folder now holds the larger one
+  // The same again: nothing grew.
+  EXPECT_TRUE(claim_study_folder(dir, "calibrate.json", more, "calibration", "--out", {"seeds"})
+                  .grown.empty());
+  // Smaller, or grown together with another difference, or not named as growing: refused.
+  nlohmann::json fewer = definition_;
+  expect_input_error(
+      [&] { claim_study_folder(dir, "calibrate.json", fewer, "calibration", "--out", {"seeds"}); },
+      {"differs in 'seeds'"});
+  nlohmann::json both = more;
+  both["seeds"] = 9;
+  both["speeds"] = {0.3, 0.5};
+  expect_input_error(
+      [&] { claim_study_folder(dir, "calibrate.json", both, "calibration", "--out", {"seeds"}); },
+      {"differs in"});
+  both = more;
+  both["seeds"] = 9;
+  expect_input_error([&] { claim_study_folder(dir, "calibrate.json", both, "calibration"); },
+                     {"differs in 'seeds'"});
+  EXPECT_EQ(read_json(dir + "/calibrate.json"), more);  // left as it was
+}
+
 TEST_F(StudyFolder, ADifferentDefinitionIsRefusedNamingTheField) {
   const std::string dir = (root_ / "s").string();
   claim_study_folder(dir, "sweep.json", definition_, "speed study");
