@@ -188,6 +188,10 @@ if(BUILD_TESTING)
   add_test(NAME cli_study
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/study.sh $<TARGET_FILE:repose>)
   set_tests_properties(cli_study PROPERTIES LABELS cli)
+  # examples/own-material: its scenario, its calibration and the pair it writes, on a small pile.
+  add_test(NAME cli_own_material
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/own_material.sh $<TARGET_FILE:repose>
+            ${CMAKE_CURRENT_SOURCE_DIR})
   add_test(NAME cli_cone
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tests/cli/cone.sh $<TARGET_FILE:repose>)
   set_tests_properties(cli_cone PROPERTIES LABELS cli)
@@ -213,7 +217,8 @@ if(BUILD_TESTING)
   # sanitizers, over code the kept pile tests already run; make test-sanitize leaves them out.
   # (cli_checkpoint's state code runs sanitized in the Checkpoint integration tests.)
   set_tests_properties(cli_speed_study cli_replicates cli_sweep cli_sweep_resume
-    cli_sweep_scenario cli_calibrate cli_study cli_checkpoint PROPERTIES LABELS "cli;slow")
+    cli_sweep_scenario cli_calibrate cli_study cli_checkpoint cli_own_material
+    PROPERTIES LABELS "cli;slow")
   # docs/verification.md must be what the verification tests measure now.
   add_test(NAME verification_table_current
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/verification-table.sh --check)

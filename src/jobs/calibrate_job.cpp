@@ -103,7 +103,9 @@ std::string calibrated_pair(const Scenario& base, const std::string& given) {
   if (!touches(*p))
     throw InputError("--pair " + given + ": the sample (" + sample +
                      ") does not touch it in this test; allowed " + allowed);
-  return "pairs." + p->a + "-" + p->b;
+  // The sample's material first, as varied_pair_prefix names the default pair (the keys
+  // take either order).
+  return "pairs." + sample + "-" + (p->a == sample ? p->b : p->a);
 }
 
 // The sweep's two axes must be one pair's mu_s and mu_r (the pair `given`, when given); the
@@ -123,8 +125,9 @@ FrictionBox box_of_sweep(const SweepFolder& f, const std::string& flag, const st
     throw InputError(flag + " " + f.dir + ": a calibration needs a sweep over exactly one pair's " +
                      "mu_s and mu_r, each over a range, e.g. " + prefix + ".mu_s and " + prefix +
                      ".mu_r (this sweep varies " + std::to_string(f.axes.size()) + " keys)");
-  pair = prefix;
-  if (!given.empty() && calibrated_pair(f.base, given) != prefix)
+  // The swept pair, checked as --pair would be and named as calibrated_pair names it.
+  pair = calibrated_pair(f.base, prefix.substr(6));
+  if (!given.empty() && calibrated_pair(f.base, given) != pair)
     throw InputError("--pair " + given + ": the sweep " + f.dir + " varies " + prefix.substr(6) +
                      "; calibrate that pair, or sweep this one");
   return {s->from, s->to, r->from, r->to};
@@ -319,8 +322,8 @@ CalibrationPlan plan_calibration(const CalibrateSpec& a) {
       {"tolerance", a.tolerance},
       {"replicates", a.replicates},
       {"lab", a.lab}};
-  // Recorded only when they are not the defaults, so that a folder made before they existed
-  // resumes.
+  // Recorded only when they are not the defaults: the definition of a calibration without
+  // them is the same with and without these fields.
   if (!plan.requests.empty() &&
       plan.requests.front().settings.pair != varied_pair_prefix(plan.requests.front().base))
     plan.definition["pair"] = plan.requests.front().settings.pair;

@@ -82,7 +82,7 @@ struct PileMeasurement {
   std::vector<std::string> warnings;
 };
 
-// A particle that rolled away is not pile: beyond the first empty ring at least this many
+// A particle that rolled away is not pile: beyond the first empty ring more than this many
 // mean diameters wide (in the particles' distances from the axis), the particles outside it
 // are left out, when they are at most kMaxStrayFraction of all. A pile whose toe thins out
 // leaves gaps of a diameter or two; a pile in two heaps is measured whole.

@@ -76,13 +76,15 @@ std::string band_table(const json& b, const json& extent) {
 }
 
 // How to add replicates to the verification in the same folder: from a sweep, --replicates
-// alone; by the adaptive design, the budget grown by as many, so that the design makes the
-// same choices from the runs it has and only the new replicates run.
-std::string more_replicates_command(const json& c, int replicates, int n) {
+// alone; by the adaptive design, with the budget grown by as many, so that the design can
+// make the same choices from the runs it has (it does when the budget left decided none of
+// them) and only the new replicates run.
+std::string more_replicates_command(const json& c, int replicates, int requested) {
   std::string t = "The same command with --replicates " + std::to_string(replicates);
   if (c.value("mode", std::string()) == "adaptive" && c.contains("budget"))
-    t += " --budget " + std::to_string(c.value("budget", 0) + replicates - n) +
-         " (the budget grown by as many, so that the design makes the same choices)";
+    return t + " --budget " + std::to_string(c.value("budget", 0) + replicates - requested) +
+           " (the budget grown by as many) into the same folder goes on from the runs it has; "
+           "when the design makes the same choices, only the new replicates run.";
   return t + " into the same folder runs only the new replicates.";
 }
 
@@ -91,19 +93,25 @@ std::string more_replicates_command(const json& c, int replicates, int n) {
 std::string surface_range_text(const json& c) {
   const json& surface = c["surface"];
   double low = INFINITY, high = -INFINITY;
-  std::size_t hi = 0, hk = 0;
+  std::size_t hi = 0, hk = 0, li = 0, lk = 0;
   for (std::size_t i = 0; i < surface["mean"].size(); ++i)
     for (std::size_t k = 0; k < surface["mean"][i].size(); ++k) {
       const double m = surface["mean"][i][k].get<double>();
-      low = std::min(low, m);
+      if (m < low) low = m, li = i, lk = k;
       if (m > high) high = m, hi = i, hk = k;
     }
   const double t = c["target"].value("angle", 0.0);
   if (!std::isfinite(low)) return "the surface has no grid";
-  return "the box's angles are " + fixed(json(low), 2) + "–" + fixed(json(high), 2) +
-         "° (the highest at μs " + fixed(surface["mu_s"][hi], 3) + ", μr " +
-         fixed(surface["mu_r"][hk], 3) + "), the target " + fixed(c["target"]["angle"], 2) + " ± " +
-         fixed(c["target"]["tolerance"], 2) + "° lies " + (t > high ? "above" : "below") + " them";
+  const bool above = t > high, below = t < low;
+  const std::size_t i = below ? li : hi, k = below ? lk : hk;
+  return "the box's angles are " + fixed(json(low), 2) + "–" + fixed(json(high), 2) + "° (the " +
+         (below ? "lowest" : "highest") + " at μs " + fixed(surface["mu_s"][i], 3) + ", μr " +
+         fixed(surface["mu_r"][k], 3) + "), the target " + fixed(c["target"]["angle"], 2) + " ± " +
+         fixed(c["target"]["tolerance"], 2) + "° lies " +
+         (above   ? "above them"
+          : below ? "below them"
+                  : "within them, but the surface is too steep there for any grid point to be "
+                    "consistent within the tolerance");
 }
 
 std::string runs_text(int n) {
@@ -137,10 +145,11 @@ std::string answer_text(const json& c) {
   return a;
 }
 
-// When the verification misses: what to run next, in numbers. Its mean within the tolerance
-// but its interval not: more replicates (the half-width shrinks as 1/sqrt(n)); its mean
-// outside: the surface was wrong there, more budget (the verification's runs now join it);
-// a band that leaves both coefficients open: a second observable.
+// When the verification misses: what to run next, in numbers. Replicates that failed: the
+// same command retries them. Its mean within the tolerance but its interval not: more
+// replicates (the half-width shrinks as 1/sqrt(n)). Its mean outside: the surface was wrong
+// there, more budget (the verification's runs are in the surface). A band that leaves both
+// coefficients open: a second observable.
 std::string next_step_text(const json& c) {
   if (!c["chosen"].is_object() && c["region"].empty())
     return "Widen the box toward the target (--mu-s, --mu-r) if the pair's values can go "
@@ -153,8 +162,12 @@ std::string next_step_text(const json& c) {
   const double d = std::abs(v.value("difference", 0.0));
   const int n = v.value("n", 0);
   const bool adaptive = c.value("mode", std::string()) == "adaptive";
+  const int failed = v.value("failed", 0);
   std::string t;
-  if (d < tol && n >= 2 && v["ci95"][1].is_number()) {
+  if (n < 2 || !v["ci95"][1].is_number()) {
+    t = "Only " + runs_text(n) + " of the verification finished (" + std::to_string(failed) +
+        " failed): too few for an interval. The same command again retries the failed ones.";
+  } else if (d < tol) {
     const double half = v["ci95"][1].get<double>() - v["mean"].get<double>();
     const int more = static_cast<int>(std::ceil(n * std::pow(half / (tol - d), 2)));
     t = "The verified mean is " + fixed(json(d), 2) +
@@ -163,16 +176,17 @@ std::string next_step_text(const json& c) {
         fixed(json(half), 2) + "° over " + std::to_string(n) + " replicates) is not: about " +
         std::to_string(std::min(more, 1000)) +
         " replicates would bring it inside if the mean stays. " +
-        more_replicates_command(c, std::min(more, 1000), n);
+        more_replicates_command(c, std::min(more, 1000), n + failed);
   } else {
     t = "The verified mean is " + fixed(json(d), 2) +
         "° from the target, beyond the tolerance: "
         "the surface was wrong at the chosen pair, and more replicates will not help. ";
     if (adaptive) {
       const int budget = c.value("budget", c.value("simulations", 0));
-      t += "The same command with a larger budget (--budget " + std::to_string(budget + 30) +
-           ") into the same folder goes on from its " + runs_text(c.value("simulations", 0)) +
-           " (the verification's now among them) and chooses again.";
+      t += "The same command with a larger budget (say --budget " + std::to_string(budget + 30) +
+           ") into the same folder goes on from the runs it has (of its " +
+           runs_text(c.value("simulations", 0)) +
+           ", those its design chooses again) and chooses with the larger budget.";
     } else {
       t += "An adaptive calibration (--budget, no --from) places runs along the band, where this "
            "sweep has few.";

@@ -267,8 +267,8 @@ CalibrationOutcome calibrate_adaptively(const Scenario& base, const CalibrationS
         continue;
       }
     }
-    // A target no pair of the box reaches, two rounds running: the box's angles, not the
-    // surface's uncertainty, keep it out, and more runs would only sharpen the answer "no".
+    // A target no pair of the box reaches, kEmptyRegionRounds rounds running: the box's angles, not
+    // the surface's uncertainty, keep it out, and more runs would only sharpen the answer "no".
     empty_rounds = o.analysis.region.empty() ? empty_rounds + 1 : 0;
     if (empty_rounds >= kEmptyRegionRounds) {
       double low = INFINITY, high = -INFINITY;

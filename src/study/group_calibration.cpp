@@ -77,7 +77,11 @@ std::vector<GroupCalibration> calibrate_groups(const std::vector<GroupCalibratio
     // The verification's runs join the surface (the candidates stay as chosen).
     if (g.outcome.verification && !g.outcome.runs.angle.empty())
       refit_surface(g.outcome.analysis, g.outcome.runs);
-    if (!c) g.outcome.warnings.push_back("no candidate passes the rules: nothing to verify");
+    if (!c)
+      g.outcome.warnings.push_back(g.outcome.analysis.region.empty()
+                                       ? "no pair of the box is consistent with the target: "
+                                         "nothing to verify"
+                                       : "no candidate passes the rules: nothing to verify");
     const std::optional<Verification>& final_check = g.outcome.verification;
     if (c && final_check && !final_check->within_tolerance)
       g.outcome.warnings.push_back(

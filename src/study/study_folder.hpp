@@ -16,7 +16,7 @@ struct StudyFolderClaim {
   std::filesystem::path definition;            // DIR/<definition file>
   bool wrote_definition = false;               // the folder was new to the study
   std::vector<std::filesystem::path> created;  // DIR and the parents it lacked, innermost first
-  std::vector<std::string> grown;              // the may_grow fields that were larger now
+  std::vector<std::string> grown;              // the may_grow fields given larger than held
 };
 
 // DIR/`definition_file` (e.g. "sweep.json"): written when absent, into a new or empty folder
