@@ -10,6 +10,7 @@
 #include "io/number_text.hpp"
 #include "measure/image/flank_angles.hpp"
 #include "pile/scenario_keys.hpp"
+#include "study/job_figures.hpp"
 #include "study/sweep_folder.hpp"
 
 namespace repose {
@@ -61,7 +62,7 @@ Verification verification_of(const std::vector<SweepJob>& jobs, double mu_s, dou
   BellCurve bell;
   int bells = 0;
   for (const SweepJob& j : jobs) {
-    const SweepJobFigures f = read_sweep_job(j);
+    const JobFigures f = read_job_figures(j.folder);
     if (!f.finished || !std::isfinite(f.angle)) {
       ++v.failed;
       continue;
@@ -83,7 +84,7 @@ Verification verification_of(const std::vector<SweepJob>& jobs, double mu_s, dou
   v.within_tolerance = v.angle.n >= 2 && v.angle.ci95_low >= target.angle - target.tolerance &&
                        v.angle.ci95_high <= target.angle + target.tolerance;
   for (const SweepJob& j : jobs) {
-    const SweepJobFigures f = read_sweep_job(j);
+    const JobFigures f = read_job_figures(j.folder);
     if (!f.finished || !std::isfinite(f.angle)) continue;
     v.data.angle.push_back({mu_s, mu_r, f.angle});
     if (std::isfinite(f.bell_a)) v.data.bell_a.push_back({mu_s, mu_r, f.bell_a});
@@ -123,7 +124,7 @@ CalibrationData calibration_data(const std::vector<SweepCase>& cases,
                                  const std::vector<SweepJob>& jobs, const std::string& prefix) {
   CalibrationData d;
   for (const SweepJob& j : jobs) {
-    const SweepJobFigures f = read_sweep_job(j);
+    const JobFigures f = read_job_figures(j.folder);
     if (!f.finished || !std::isfinite(f.angle)) continue;
     const Scenario& s = cases[j.case_index].scenario;
     const double mu_s = scenario_number(s, prefix + ".mu_s");

@@ -16,6 +16,7 @@
 #include "io/scenario_toml.hpp"
 #include "numerics/line_fit.hpp"
 #include "numerics/mean_std.hpp"
+#include "study/job_figures.hpp"
 
 namespace repose {
 namespace fs = std::filesystem;
@@ -106,20 +107,17 @@ SpeedRun speed_run_of_job(const SweepJob& job, double speed, const std::string& 
   run.seed = job.seed;
   run.folder = job.folder;
   run.angle_mean = run.angle_std = NAN;
-  if (!job_finished(job)) {
+  const JobFigures f = read_job_figures(job.folder);
+  if (!f.finished) {
     run.error = error.empty() ? "not run" : error;
     return run;
   }
-  const nlohmann::json r = read_json((fs::path(job.folder) / "result.json").string());
   run.ok = true;
-  run.angle_mean = json_number_at(r, {"angle", "mean"});
-  run.angle_std = json_number_at(r, {"angle", "std"});
-  run.image_angle_mean = json_number_at(r, {"image", "angle", "mean"});  // NaN without silhouettes
-  const double wall = json_number_at(r, {"wall_seconds"});
-  run.wall_seconds = std::isfinite(wall) ? wall : 0;
-  if (r.contains("warnings") && r["warnings"].is_array())
-    for (const auto& w : r["warnings"])
-      if (w.is_string()) run.warnings.push_back(w.get<std::string>());
+  run.angle_mean = f.angle;
+  run.angle_std = f.angle_std;
+  run.image_angle_mean = f.image_angle;  // NaN without silhouettes
+  run.wall_seconds = std::isfinite(f.wall_seconds) ? f.wall_seconds : 0;
+  run.warnings = f.warnings;
   return run;
 }
 

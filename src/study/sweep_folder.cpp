@@ -6,7 +6,6 @@
 #include "dem/errors.hpp"
 #include "io/json_file.hpp"
 #include "io/scenario_toml.hpp"
-#include "measure/image/bell_compare.hpp"
 #include "pile/presets.hpp"
 
 namespace repose {
@@ -69,25 +68,6 @@ SweepFolder load_sweep_folder(const std::string& dir, const std::string& flag) {
     throw InputError(file.string() +
                      ": not a sweep definition (needs scenario, set, vary, "
                      "replicates and first_seed)");
-  }
-  return f;
-}
-
-SweepJobFigures read_sweep_job(const SweepJob& job) {
-  SweepJobFigures f;
-  const fs::path file = fs::path(job.folder) / "result.json";
-  if (!fs::exists(file)) return f;
-  const nlohmann::json r = read_json(file.string());
-  f.finished = true;
-  if (r.contains("angle") && r["angle"].contains("mean") && r["angle"]["mean"].is_number())
-    f.angle = r["angle"]["mean"].get<double>();
-  try {
-    const BellCurve bell = bell_from_result_json(r, file.string());
-    f.image_angle = bell.angle_deg;
-    f.bell_a = bell.a;
-    f.bell_c = bell.c;
-  } catch (const InputError&) {
-    // A run without silhouettes has no bell: the figures stay NaN.
   }
   return f;
 }

@@ -31,14 +31,4 @@ struct SweepFolder {
 // cannot read, or (without one) a name that does not resolve from the current directory.
 SweepFolder load_sweep_folder(const std::string& dir, const std::string& flag);
 
-// A finished job's figures (NaN where absent); finished is false without a result.json.
-struct SweepJobFigures {
-  bool finished = false;
-  double angle = NAN;                 // degrees, the headline
-  double image_angle = NAN;           // degrees, the silhouettes'
-  double bell_a = NAN, bell_c = NAN;  // mm, the bell averaged over the views
-};
-
-SweepJobFigures read_sweep_job(const SweepJob& job);
-
 }  // namespace repose

@@ -3,7 +3,6 @@
 
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <thread>
 
@@ -11,29 +10,13 @@
 #include "io/json_file.hpp"
 #include "io/number_text.hpp"
 #include "io/run_folder.hpp"
+#include "study/job_figures.hpp"
 #include "study/parallel_runs.hpp"
 #include "study/replicates.hpp"
 
 namespace repose {
 namespace fs = std::filesystem;
 namespace {
-
-nlohmann::json read_result(const SweepJob& j) {
-  std::ifstream in(fs::path(j.folder) / "result.json");
-  return nlohmann::json::parse(in, nullptr, false);
-}
-
-// The mean over the views of one bell parameter ("a" or "c", mm).
-double bell_mean(const nlohmann::json& result, const char* parameter) {
-  double sum = 0;
-  int n = 0;
-  if (!result.contains("image") || !result["image"].contains("gaussian")) return NAN;
-  for (const auto& [view, bell] : result["image"]["gaussian"].items()) {
-    const double v = json_number_at(bell, {parameter});
-    if (std::isfinite(v)) sum += v, ++n;
-  }
-  return n > 0 ? sum / n : NAN;
-}
 
 // The case's varied values, each followed by a comma: the first columns of both tables.
 std::string case_columns(const SweepCase& c) {
@@ -159,23 +142,20 @@ std::vector<AngleStatistic> write_sweep_tables(const std::string& dir,
   for (std::size_t k = 0; k < jobs.size(); ++k) {
     const SweepJob& job = jobs[k];
     std::string row = case_columns(cases[job.case_index]) + std::to_string(job.seed);
-    if (job_finished(job)) {
-      const nlohmann::json r = read_result(job);
-      const double angle = json_number_at(r, {"angle", "mean"});
-      const double image = json_number_at(r, {"image", "angle", "mean"});
+    const JobFigures f = read_job_figures(job.folder);
+    if (f.finished) {
       row += ",ok";
-      add(row, angle);
-      for (const char* d : {"+x", "-x", "+y", "-y"})
-        add(row, json_number_at(r, {"angle", "directions", d}));
-      add(row, image);
-      add(row, bell_mean(r, "a"));
-      add(row, bell_mean(r, "c"));
-      add(row, json_number_at(r, {"pile", "height"}));
-      add(row, json_number_at(r, {"pile", "base_radius"}));
-      add(row, json_number_at(r, {"wall_seconds"}));
+      add(row, f.angle);
+      for (double d : f.directions) add(row, d);
+      add(row, f.image_angle);
+      add(row, f.bell_a);
+      add(row, f.bell_c);
+      add(row, f.height);
+      add(row, f.base_radius);
+      add(row, f.wall_seconds);
       row += ",";
-      angles[job.case_index].push_back(angle);
-      images[job.case_index].push_back(image);
+      angles[job.case_index].push_back(f.angle);
+      images[job.case_index].push_back(f.image_angle);
     } else {
       const std::string& e = k < job_errors.size() ? job_errors[k] : std::string();
       row += e.empty() ? ",missing" : ",failed";
