@@ -34,38 +34,6 @@ from pathlib import Path
 import repose
 
 
-def parse_value(text: str):
-    """A --set value as the command line reads it: a number, true/false, a quoted or bare string."""
-    low = text.strip()
-    if low in ("true", "false"):
-        return low == "true"
-    for kind in (int, float):
-        try:
-            return kind(low)
-        except ValueError:
-            pass
-    if len(low) >= 2 and low[0] == low[-1] and low[0] in "\"'":
-        return low[1:-1]
-    return low
-
-
-def key_value(text: str) -> tuple[str, object]:
-    key, sep, value = text.partition("=")
-    if not sep or not key:
-        raise argparse.ArgumentTypeError(f"expected KEY=VALUE, got {text!r}")
-    return key.strip(), parse_value(value)
-
-
-def bounds(text: str) -> tuple[float, float]:
-    parts = text.split(":")
-    if len(parts) != 2:
-        raise argparse.ArgumentTypeError(f"expected MIN:MAX, got {text!r}")
-    try:
-        return float(parts[0]), float(parts[1])
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected two numbers MIN:MAX, got {text!r}")
-
-
 class LogPrinter:
     """A progress callback: the calibration's log on stderr, a line as each run finishes."""
 
@@ -93,14 +61,14 @@ def main(argv=None) -> int:
                              "(default 60; at least 11 + --replicates)")
     parser.add_argument("--replicates", type=int, default=10,
                         help="fresh runs verifying the chosen pair (default 10, at least 2)")
-    parser.add_argument("--mu-s", type=bounds, default=(0.1, 0.6), metavar="MIN:MAX",
+    parser.add_argument("--mu-s", default="0.1:0.6", metavar="MIN:MAX",
                         help="the box's mu_s (default 0.1:0.6)")
-    parser.add_argument("--mu-r", type=bounds, default=(0.05, 0.55), metavar="MIN:MAX",
+    parser.add_argument("--mu-r", default="0.05:0.55", metavar="MIN:MAX",
                         help="the box's mu_r (default 0.05:0.55)")
     parser.add_argument("--jobs", type=int, default=0,
                         help="runs at once (default 0: one per core)")
     parser.add_argument("--count", type=int, help="sample.count: grains in each pile")
-    parser.add_argument("--set", dest="sets", action="append", type=key_value, default=[],
+    parser.add_argument("--set", dest="sets", action="append", default=[],
                         metavar="KEY=VALUE",
                         help="a scenario key, as repose calibrate --set (repeatable)")
     parser.add_argument("--out", type=Path, help="the calibration's folder; resumable")
@@ -116,8 +84,8 @@ def main(argv=None) -> int:
             scenario = repose.Scenario.preset(args.group)
         if args.count is not None:
             scenario.set("sample.count", args.count)
-        for key, value in args.sets:
-            scenario.set(key, value)
+        for assignment in args.sets:
+            scenario.apply(assignment)
         pair = scenario.varied_pair
         print(f"calibrating {pair} of {scenario.name} against {args.target} deg "
               f"(sd {args.target_sd}), {args.budget} runs at most", flush=True)

@@ -39,28 +39,6 @@ import numpy as np
 import repose
 
 
-def parse_value(text: str):
-    """A --set value as the command line reads it: a number, true/false, a quoted or bare string."""
-    low = text.strip()
-    if low in ("true", "false"):
-        return low == "true"
-    for kind in (int, float):
-        try:
-            return kind(low)
-        except ValueError:
-            pass
-    if len(low) >= 2 and low[0] == low[-1] and low[0] in "\"'":
-        return low[1:-1]
-    return low
-
-
-def key_value(text: str) -> tuple[str, object]:
-    key, sep, value = text.partition("=")
-    if not sep or not key:
-        raise argparse.ArgumentTypeError(f"expected KEY=VALUE, got {text!r}")
-    return key.strip(), parse_value(value)
-
-
 def load_scenario(name: str) -> repose.Scenario:
     """A preset by name, or a TOML file by its path."""
     if name.endswith(".toml") or os.path.sep in name:
@@ -147,7 +125,7 @@ def main(argv=None) -> int:
     parser.add_argument("scenario", nargs="?", default="P-Steel",
                         help="a preset (repose presets) or a .toml file; default P-Steel")
     parser.add_argument("--count", type=int, help="sample.count: grains in the pile")
-    parser.add_argument("--set", dest="sets", action="append", type=key_value, default=[],
+    parser.add_argument("--set", dest="sets", action="append", default=[],
                         metavar="KEY=VALUE",
                         help="a scenario key, as repose run --set (repeatable)")
     parser.add_argument("--seed", type=int, help="the run's seed (default: the scenario's)")
@@ -164,8 +142,8 @@ def main(argv=None) -> int:
         sc = load_scenario(args.scenario)
         if args.count is not None:
             sc.set("sample.count", args.count)
-        for key, value in args.sets:
-            sc.set(key, value)  # refused with the key, the value and its range, as --set
+        for assignment in args.sets:
+            sc.apply(assignment)  # read and refused as the command line's --set
     except repose.InputError as e:
         print(f"error: {e}", file=sys.stderr)
         return 2

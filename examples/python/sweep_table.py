@@ -37,28 +37,6 @@ import pandas as pd
 import repose
 
 
-def parse_value(text: str):
-    """A --set value as the command line reads it: a number, true/false, a quoted or bare string."""
-    low = text.strip()
-    if low in ("true", "false"):
-        return low == "true"
-    for kind in (int, float):
-        try:
-            return kind(low)
-        except ValueError:
-            pass
-    if len(low) >= 2 and low[0] == low[-1] and low[0] in "\"'":
-        return low[1:-1]
-    return low
-
-
-def key_value(text: str) -> tuple[str, object]:
-    key, sep, value = text.partition("=")
-    if not sep or not key:
-        raise argparse.ArgumentTypeError(f"expected KEY=VALUE, got {text!r}")
-    return key.strip(), parse_value(value)
-
-
 def value_range(text: str) -> tuple[float, float, float]:
     """FROM:TO:STEP, as repose sweep --mu-s reads it."""
     parts = text.split(":")
@@ -119,7 +97,7 @@ def main(argv=None) -> int:
     parser.add_argument("--jobs", type=int, default=0,
                         help="runs at once (default 0: one per core)")
     parser.add_argument("--count", type=int, help="sample.count: grains in each pile")
-    parser.add_argument("--set", dest="sets", action="append", type=key_value, default=[],
+    parser.add_argument("--set", dest="sets", action="append", default=[],
                         metavar="KEY=VALUE",
                         help="a scenario key, as repose sweep --set (repeatable)")
     parser.add_argument("--out", type=Path,
@@ -137,8 +115,8 @@ def main(argv=None) -> int:
         sc = load_scenario(args.scenario)
         if args.count is not None:
             sc.set("sample.count", args.count)
-        for key, value in args.sets:
-            sc.set(key, value)
+        for assignment in args.sets:
+            sc.apply(assignment)
         # The varied pair: the pile's material against the base, e.g. "pairs.pellet-steel".
         pair = sc.varied_pair
         print(f"sweeping {pair}.mu_s over {colon(args.mu_s)} and {pair}.mu_r over "

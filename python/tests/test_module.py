@@ -144,6 +144,18 @@ def test_a_bad_key_value_or_file_raises_the_command_lines_message(cli, workdir):
     with pytest.raises(repose.InputError):
         sc.set("sample.count", -3)
     assert sc.overrides == [] and sc.get("sample.count") == 2000
+    # --set text applied as the command line reads it, and refused with its message.
+    applied = repose.Scenario.preset("P-Steel").apply("sample.count=300").apply(
+        "contact.rolling='epsd'")
+    assert applied.get("sample.count") == 300 and applied.get("contact.rolling") == "epsd"
+    assert applied.to_dict() == repose.Scenario.preset("P-Steel").set("sample.count", 300).set(
+        "contact.rolling", "epsd").to_dict()
+    for text in ["sample.count", "sample.count=-1"]:
+        p = run_cli(cli, "run", "P-Steel", "--set", text, expect=2)
+        with pytest.raises(repose.InputError) as e:
+            sc.apply(text)
+        assert str(e.value) == cli_message(p)
+    assert sc.overrides == []
     # A calibration's pair and rule refused as on the command line, nothing created.
     for options, kwargs in [(["--pair", "pellet-coke"], {"pair": "pellet-coke"}),
                             (["--lab-lift-speed", "0"], {"lab_lift_speed": 0.0})]:

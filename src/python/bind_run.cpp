@@ -252,8 +252,7 @@ void bind_run(py::module_& m) {
         spec.threads = threads;
         spec.checkpoint_every = checkpoint_every;
         JobCall call(progress);
-        spec.progress = call.reporter();
-        spec.stop = call.stop();
+        call.attach(spec);
         RunJobResult r = call([&] { return run_job(spec); });
         return run_result(
             run_data(std::move(r.pile), std::move(r.result), std::move(r.warnings), r.folder));
@@ -270,8 +269,7 @@ void bind_run(py::module_& m) {
         spec.out = py::str(out).cast<std::string>();
         spec.threads = threads;
         JobCall call(progress);
-        spec.progress = call.reporter();
-        spec.stop = call.stop();
+        call.attach(spec);
         RunJobResult r = call([&] { return resume_run_job(spec); });
         return run_result(
             run_data(std::move(r.pile), std::move(r.result), std::move(r.warnings), r.folder));
@@ -328,8 +326,7 @@ void bind_run(py::module_& m) {
         spec.jobs = jobs;
         spec.out = optional_path(out);
         JobCall call(progress);
-        spec.progress = call.reporter();
-        spec.stop = call.stop();
+        call.attach(spec);
         ReplicatesJobResult r = call([&] { return replicates_job(spec); });
         py::list runs;
         for (RunOutcome& o : r.outcomes) {

@@ -59,6 +59,19 @@ std::string value_text(const py::handle& v, const std::string& key) {
                    std::string(py::str(v.get_type().attr("__name__"))));
 }
 
+// One more override, as `--set` text: kept when the scenario still parses, else dropped and
+// the error raised.
+PyScenario& apply_override(PyScenario& s, const std::string& assignment) {
+  s.overrides.push_back(assignment);
+  try {
+    s.parse();
+  } catch (...) {
+    s.overrides.pop_back();
+    throw;
+  }
+  return s;
+}
+
 // The value of a dotted key in the scenario's JSON form.
 py::object get_key(const PyScenario& s, const std::string& key) {
   const nlohmann::json j = scenario_to_json(s.parsed);
@@ -107,18 +120,15 @@ void bind_scenario(py::module_& m) {
       .def(
           "set",
           [](PyScenario& s, const std::string& key, const py::object& value) -> PyScenario& {
-            s.overrides.push_back(key + "=" + value_text(value, key));
-            try {
-              s.parse();
-            } catch (...) {
-              s.overrides.pop_back();
-              throw;
-            }
-            return s;
+            return apply_override(s, key + "=" + value_text(value, key));
           },
           py::arg("key"), py::arg("value"), py::return_value_policy::reference_internal,
           "Sets a dotted key (e.g. 'pairs.pellet-steel.mu_s') as `--set key=value` does; returns "
           "the scenario.")
+      .def("apply", &apply_override, py::arg("assignment"),
+           py::return_value_policy::reference_internal,
+           "Applies one `--set` option as its text, 'key=value' (e.g. from a script's own "
+           "command line), read as the command line reads it; returns the scenario.")
       .def("get", &get_key, py::arg("key"), "The value of a dotted key.")
       .def(
           "check",

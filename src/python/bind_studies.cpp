@@ -89,8 +89,7 @@ void bind_studies(py::module_& m) {
         spec.shard = sweep_shard(shard);
         spec.checkpoint_every = checkpoint_every;
         JobCall call(progress);
-        spec.progress = call.reporter();
-        spec.stop = call.stop();
+        call.attach(spec);
         return sweep_dict(call([&] { return sweep_job(spec); }));
       },
       py::arg("scenario"), py::kw_only(), py::arg("vary") = py::none(),
@@ -150,8 +149,7 @@ void bind_studies(py::module_& m) {
         spec.jobs = jobs;
         spec.out = optional_path(out);
         JobCall call(progress);
-        spec.progress = call.reporter();
-        spec.stop = call.stop();
+        call.attach(spec);
         const CalibrateJobResult r = call([&] { return calibrate_job(spec); });
         py::dict d;
         d["folder"] = r.folder;
@@ -193,8 +191,7 @@ void bind_studies(py::module_& m) {
         spec.options.jobs = jobs;
         spec.out = optional_path(out);
         JobCall call(progress);
-        spec.progress = call.reporter();
-        spec.stop = call.stop();
+        call.attach(spec);
         const SpeedStudyJobResult r = call([&] { return speed_study_job(spec); });
         py::dict d;
         d["folder"] = r.folder;
@@ -227,8 +224,7 @@ void bind_studies(py::module_& m) {
         spec.overrides = overrides;
         spec.jobs = jobs;
         JobCall call(progress);
-        spec.progress = call.reporter();
-        spec.stop = call.stop();
+        call.attach(spec);
         const StudyJobResult r = call([&] { return study_job(spec); });
         py::dict d;
         d["folder"] = r.folder;

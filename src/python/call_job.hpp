@@ -50,6 +50,14 @@ class JobCall {
     };
   }
 
+  // Wires a job's spec to this call: its progress to the callback, its stop to Ctrl-C and to
+  // a callback that returns False. Every job wants both.
+  template <class Spec>
+  void attach(Spec& spec) {
+    spec.progress = reporter();
+    spec.stop = stop();
+  }
+
   // Runs job() (which must not touch Python objects) and returns its result.
   template <class Job>
   auto operator()(Job&& job) -> decltype(job()) {
