@@ -277,19 +277,17 @@ CalibrationPlan plan_calibration(const CalibrateSpec& a) {
           " without --target-sd: the lab mean is taken as exact (sd 0), so the region of "
           "consistent pairs is as narrow as the seeds' scatter allows; give --target-sd (the "
           "standard deviation over the lab's repeats) and --target-repeats (how many)");
-    {
-      const std::optional<double> lab_speed =
-          a.lab_lift_speed ? a.lab_lift_speed
-                           : (group ? std::optional<double>(study::kLiftSpeed) : std::nullopt);
-      if (lab_speed && std::abs(r.base.protocol.lift_speed - *lab_speed) > 1e-9 * *lab_speed)
-        plan.warnings.push_back(
-            r.base.name + ": the scenario lifts at " + text(r.base.protocol.lift_speed) +
-            " m/s (protocol.lift_speed), the lab angle was measured at " + text(*lab_speed) +
-            " m/s" + (a.lab_lift_speed ? " (--lab-lift-speed)" : " (the study's)") +
-            ": the angle depends on the lift speed, so the pair found is not the lab's; give "
-            "--set protocol.lift_speed=" +
-            text(*lab_speed));
-    }
+    const std::optional<double> lab_speed =
+        a.lab_lift_speed ? a.lab_lift_speed
+                         : (group ? std::optional<double>(study::kLiftSpeed) : std::nullopt);
+    if (lab_speed && std::abs(r.base.protocol.lift_speed - *lab_speed) > 1e-9 * *lab_speed)
+      plan.warnings.push_back(
+          r.base.name + ": the scenario lifts at " + text(r.base.protocol.lift_speed) +
+          " m/s (protocol.lift_speed), the lab angle was measured at " + text(*lab_speed) + " m/s" +
+          (a.lab_lift_speed ? " (--lab-lift-speed)" : " (the study's)") +
+          ": the angle depends on the lift speed, so the pair found is not the lab's; give "
+          "--set protocol.lift_speed=" +
+          text(*lab_speed));
     r.settings.lab_bell = bell;
     r.settings.rule_a = a.rule_a.value_or(group != nullptr);
     r.record.varied_pair = r.settings.pair;

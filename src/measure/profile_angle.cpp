@@ -280,8 +280,10 @@ std::vector<std::size_t> stray_particles(const PileSample& s, double axis_x, dou
   return {};
 }
 
-PileSample without_strays(const PileSample& s, double axis_x, double axis_y) {
-  const std::vector<std::size_t> stray = stray_particles(s, axis_x, axis_y);
+namespace {
+
+// The sample without the particles `stray` indexes.
+PileSample without(const PileSample& s, const std::vector<std::size_t>& stray) {
   if (stray.empty()) return s;
   std::vector<bool> out(s.centre.size(), false);
   for (std::size_t i : stray) out[i] = true;
@@ -294,12 +296,18 @@ PileSample without_strays(const PileSample& s, double axis_x, double axis_y) {
   return pile;
 }
 
+}  // namespace
+
+PileSample without_strays(const PileSample& s, double axis_x, double axis_y) {
+  return without(s, stray_particles(s, axis_x, axis_y));
+}
+
 PileMeasurement measure_pile(const PileSample& s, const ProfileOptions& o) {
   check_options(o);
   check_sample(s);
   const std::vector<std::size_t> stray = stray_particles(s, o.axis_x, o.axis_y);
   if (stray.empty()) return measure_particles(s, o);
-  const PileSample pile = without_strays(s, o.axis_x, o.axis_y);
+  const PileSample pile = without(s, stray);
   auto r_of = [&](const Vec3& c) { return std::hypot(c.x - o.axis_x, c.y - o.axis_y); };
   double nearest = INFINITY, reach = 0;
   for (std::size_t i : stray) nearest = std::min(nearest, r_of(s.centre[i]));

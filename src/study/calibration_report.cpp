@@ -55,9 +55,9 @@ std::string verification_text(const json& v) {
 // The band's numbers: each coefficient's range and width at a fixed other, the direction,
 // the ends, and the bounding box beside them.
 std::string band_table(const json& b, const json& extent) {
-  auto span = [&](const char* k) {
+  auto span = [&](const char* k, const char* label) {
     const json& c = b[k];
-    return "| " + std::string(k[3] == 's' ? "μs" : "μr") + " | " + fixed(c["range"][0], 3) + "–" +
+    return "| " + std::string(label) + " | " + fixed(c["range"][0], 3) + "–" +
            fixed(c["range"][1], 3) + " | " + fixed(json(100 * c.value("box_fraction", 0.0)), 0) +
            " % | " + fixed(c["width_at_fixed_other"], 3) + " | " +
            (c.value("determined", false) ? "yes" : "no") + " | " + fixed(extent[k][0], 3) + "–" +
@@ -66,7 +66,7 @@ std::string band_table(const json& b, const json& extent) {
   std::string t =
       "| | 5–95 % of the band | of the box | width at a fixed other | determined | all points |\n"
       "|---|---|---|---|---|---|\n" +
-      span("mu_s") + span("mu_r");
+      span("mu_s", "μs") + span("mu_r", "μr");
   t += "\nAlong the band (its principal direction in box widths): from (μs " +
        fixed(b["ends"][0][0], 3) + ", μr " + fixed(b["ends"][0][1], 3) + ") to (μs " +
        fixed(b["ends"][1][0], 3) + ", μr " + fixed(b["ends"][1][1], 3) + "), dμr/dμs " +

@@ -58,7 +58,6 @@ Verification verification_of(const std::vector<SweepJob>& jobs, double mu_s, dou
   Verification v;
   v.mu_s = mu_s;
   v.mu_r = mu_r;
-  std::vector<double> angles;
   BellCurve bell;
   int bells = 0;
   for (const SweepJob& j : jobs) {
@@ -67,13 +66,17 @@ Verification verification_of(const std::vector<SweepJob>& jobs, double mu_s, dou
       ++v.failed;
       continue;
     }
-    angles.push_back(f.angle);
     v.seeds.push_back(j.seed);
+    v.data.angle.push_back({mu_s, mu_r, f.angle});
+    if (std::isfinite(f.bell_a)) v.data.bell_a.push_back({mu_s, mu_r, f.bell_a});
+    if (std::isfinite(f.bell_c)) v.data.bell_c.push_back({mu_s, mu_r, f.bell_c});
     if (std::isfinite(f.bell_a) && std::isfinite(f.bell_c)) {
       bell.a += f.bell_a, bell.c += f.bell_c, bell.angle_deg += f.image_angle;
       ++bells;
     }
   }
+  std::vector<double> angles;
+  for (const Observation& o : v.data.angle) angles.push_back(o.value);
   v.angle = angle_statistic(angles);
   if (bells > 0) {
     bell.a /= bells, bell.c /= bells, bell.angle_deg /= bells;
@@ -83,13 +86,6 @@ Verification verification_of(const std::vector<SweepJob>& jobs, double mu_s, dou
   }
   v.within_tolerance = v.angle.n >= 2 && v.angle.ci95_low >= target.angle - target.tolerance &&
                        v.angle.ci95_high <= target.angle + target.tolerance;
-  for (const SweepJob& j : jobs) {
-    const JobFigures f = read_job_figures(j.folder);
-    if (!f.finished || !std::isfinite(f.angle)) continue;
-    v.data.angle.push_back({mu_s, mu_r, f.angle});
-    if (std::isfinite(f.bell_a)) v.data.bell_a.push_back({mu_s, mu_r, f.bell_a});
-    if (std::isfinite(f.bell_c)) v.data.bell_c.push_back({mu_s, mu_r, f.bell_c});
-  }
   return v;
 }
 
