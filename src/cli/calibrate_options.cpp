@@ -11,6 +11,13 @@ void add_calibrate_options(CLI::App* c, CalibrateArgs& a) {
   c->add_flag("--all", a.all, "calibrate all seven groups of the study (lab angles built in)");
   c->add_option("--groups", a.groups, "with --all: only these groups, e.g. P-P,P-Steel")
       ->delimiter(',');
+  c->add_flag("--consistent", a.consistent,
+              "with --all: one set of pairs with which every group reproduces its lab angle, "
+              "each group run with the others' calibrated pairs, iterated");
+  c->add_option("--passes", a.passes,
+                "with --consistent: at most this many passes, in [2, 20], the group-by-group "
+                "one included (default " +
+                    std::to_string(kDefaultConsistentPasses) + ")");
   c->add_option("--target", a.target,
                 "the lab angle in degrees, in (0, 90) (default: the group's)");
   c->add_option("--target-sd", a.target_sd,
@@ -63,6 +70,8 @@ CalibrateSpec calibrate_spec(const CalibrateArgs& a) {
   c.scenario = a.scenario;
   c.all = a.all;
   c.groups = a.groups;
+  c.consistent = a.consistent;
+  if (!a.passes.empty()) c.passes = static_cast<int>(option_whole("--passes", a.passes, 2, 20));
   if (!a.target.empty()) c.target = option_number("--target", a.target, "an angle in degrees");
   if (!a.target_sd.empty())
     c.target_sd = option_number("--target-sd", a.target_sd, "a standard deviation in degrees");

@@ -16,6 +16,8 @@ namespace repose::cli {
 struct CalibrateArgs {
   std::string scenario;  // a group (preset) or a scenario .toml
   bool all = false;
+  bool consistent = false;
+  std::string passes;
   std::vector<std::string> groups;  // with --all: only these of the seven (default: all)
   std::string target, target_sd, target_repeats, tolerance = "1.0";
   std::string from, budget, batch;

@@ -80,6 +80,28 @@ void print_calibration_result(const CalibrateJobResult& r, std::size_t printed_w
   for (std::size_t k = printed_warnings; k < r.warnings.size(); ++k)
     std::printf("warning: %s\n", r.warnings[k].c_str());
   for (const GroupCalibration& g : r.groups) print_group(g);
+  if (r.calibration.contains("consistent")) {
+    const nlohmann::json& c = r.calibration["consistent"];
+    std::printf("consistent set after %d passes (%s), %d simulations:\n", c["passes"].get<int>(),
+                c["stopped"].get<std::string>().c_str(), c["simulations"].get<int>());
+    for (const auto& row : c["set"]) {
+      std::printf("  %-14s %-8s mu_s %.3f mu_r %.3f", row["pair"].get<std::string>().c_str(),
+                  row["group"].get<std::string>().c_str(), row["mu_s"].get<double>(),
+                  row["mu_r"].get<double>());
+      if (row.contains("group_by_group"))
+        std::printf(" (group by group %.3f, %.3f)", row["group_by_group"]["mu_s"].get<double>(),
+                    row["group_by_group"]["mu_r"].get<double>());
+      if (row.contains("verification"))
+        std::printf(": %.2f deg [%.2f, %.2f] against %.2f%s",
+                    row["verification"]["mean"].get<double>(),
+                    row["verification"]["ci95"][0].get<double>(),
+                    row["verification"]["ci95"][1].get<double>(),
+                    row["verification"]["target"].get<double>(),
+                    row["verification"]["within_tolerance"].get<bool>() ? "" : " (NOT within)");
+      std::printf("\n");
+    }
+    std::printf("wrote %s/set.toml and scenarios/<group>.toml\n", r.folder.c_str());
+  }
   std::printf("wrote %s/calibration.json and report.md (%.0f s)\n", r.folder.c_str(),
               r.wall_seconds);
 }

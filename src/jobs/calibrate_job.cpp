@@ -156,6 +156,24 @@ void check_box(const FrictionBox& box) {
   check("--mu-r", box.mu_r_low, box.mu_r_high);
 }
 
+// The set as a table to paste (set.toml), each group's scenario with it (scenarios/<group>.toml,
+// for `repose run`), and each group's first-pass calibration (<group>/group-by-group.json).
+void write_consistent_set(const std::string& out, const ConsistentCalibration& c) {
+  write_file_atomically((fs::path(out) / "set.toml").string(), pair_set_toml(c));
+  fs::create_directories(fs::path(out) / "scenarios");
+  for (std::size_t k = 0; k < c.groups.size(); ++k) {
+    const GroupCalibration& g = c.groups[k];
+    const Scenario s = with_pair_set(g.request.base, c.set, {});
+    write_file_atomically(
+        (fs::path(out) / "scenarios" / (g.request.record.group + ".toml")).string(),
+        "# " + g.request.record.group + " with the consistent set of pairs (set.toml)\n" +
+            toml_text_of_tables(scenario_to_json(s), "the consistent set"));
+    fs::create_directories(g.request.dir);
+    write_file_atomically((fs::path(g.request.dir) / "group-by-group.json").string(),
+                          c.group_by_group[k].json.dump(2) + "\n");
+  }
+}
+
 }  // namespace
 
 CalibrationPlan plan_calibration(const CalibrateSpec& a) {
@@ -166,6 +184,16 @@ CalibrationPlan plan_calibration(const CalibrateSpec& a) {
     throw InputError("calibrate: give a GROUP_OR_SCENARIO, --from SWEEP_DIR or --all");
   if (a.all && a.target)
     throw InputError("--target: with --all each group has its lab angle; not both");
+  if (a.consistent && !a.all)
+    throw InputError(
+        "--consistent: one set of pairs for several groups; give --all (and --groups "
+        "to choose among them)");
+  if (!a.consistent && a.passes)
+    throw InputError("--passes: the passes of a consistent calibration; give --consistent");
+  if (a.passes && (*a.passes < 2 || *a.passes > 20))
+    throw InputError("--passes " + std::to_string(*a.passes) +
+                     ": allowed whole numbers in [2, 20] (the first pass is the group-by-group "
+                     "calibration)");
   if (a.all && !a.pair.empty())
     throw InputError("--pair: with --all each group calibrates its own pair; not both");
   if (!a.from.empty() && a.budget)
@@ -326,6 +354,14 @@ CalibrationPlan plan_calibration(const CalibrateSpec& a) {
       plan.requests.front().settings.pair != varied_pair_prefix(plan.requests.front().base))
     plan.definition["pair"] = plan.requests.front().settings.pair;
   if (a.rule_a) plan.definition["rule_a"] = *a.rule_a;
+  if (a.consistent) {
+    if (plan.requests.size() < 2)
+      throw InputError("--consistent: one set of pairs for several groups; --groups names " +
+                       std::to_string(plan.requests.size()) + " (give two or more)");
+    plan.passes = a.passes.value_or(kDefaultConsistentPasses);
+    plan.definition["consistent"] = true;
+    plan.definition["passes"] = plan.passes;
+  }
   if (a.lab_lift_speed) plan.definition["lab_lift_speed"] = *a.lab_lift_speed;
   return plan;
 }
@@ -336,22 +372,37 @@ CalibrateJobResult calibrate_job(const CalibrateSpec& spec) {
   // A larger budget or more verification replicates go on from every run the folder has.
   const StudyFolderClaim claim =
       claim_study_folder(plan.out, "calibrate.json", plan.definition, "calibration", "--out",
-                         {"budget", "replicates"});
+                         {"budget", "replicates", "passes"});
   for (const std::string& f : claim.grown)
     plan.warnings.push_back("--out " + plan.out + ": the calibration goes on with its '" + f +
                             "' raised to " + plan.definition[f].dump() + ", from the runs it has");
+  // The design replays the budgets and replicates the folder ran with before, each to its end.
+  for (const nlohmann::json& earlier : claim.grown_from)
+    for (GroupCalibrationRequest& r : plan.requests)
+      r.settings.earlier_stages.push_back(
+          {earlier.value("budget", r.settings.budget),
+           earlier.value("replicates", r.settings.verification_replicates)});
   if (spec.on_start) spec.on_start(plan);
   CalibrateJobResult r;
   r.folder = plan.out;
   r.warnings = plan.warnings;
   Progress p;
   p.job = "calibrate";
-  r.groups = calibrate_groups(plan.requests, [&](const std::string& line) {
+  const CalibrationProgress lines = [&](const std::string& line) {
     if (!spec.progress) return;
     p.message = line;
     spec.progress(p);
-  });
+  };
+  if (plan.passes > 0) {
+    ConsistentSettings settings;
+    settings.max_passes = plan.passes;
+    r.consistent = calibrate_consistently(plan.requests, settings, lines);
+    r.groups = r.consistent->groups;
+  } else {
+    r.groups = calibrate_groups(plan.requests, lines);
+  }
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (r.consistent) write_consistent_set(plan.out, *r.consistent);
   for (const GroupCalibration& g : r.groups) {
     fs::create_directories(g.request.dir);
     write_file_atomically((fs::path(g.request.dir) / "calibration.json").string(),
@@ -362,6 +413,7 @@ CalibrateJobResult calibrate_job(const CalibrateSpec& spec) {
   }
   if (spec.all) {
     r.calibration = groups_json(r.groups, r.wall_seconds);
+    if (r.consistent) r.calibration["consistent"] = consistent_json(*r.consistent);
     write_file_atomically((fs::path(plan.out) / "calibration.json").string(),
                           r.calibration.dump(2) + "\n");
     write_calibration_table(plan.out, r.calibration, plan.out + "/calibration.json");

@@ -17,6 +17,7 @@
 #include "jobs/photo_job.hpp"
 #include "jobs/progress.hpp"
 #include "pile/stop_token.hpp"
+#include "study/consistent_calibration.hpp"
 #include "study/group_calibration.hpp"
 
 namespace repose {
@@ -30,7 +31,11 @@ struct CalibrateSpec {
   std::string scenario;  // a group (preset) or a scenario .toml; "" with all or from
   // The scenario's text when it is neither (a scenario built in memory); `scenario` names it.
   std::optional<ScenarioSource> source;
-  bool all = false;                   // the study's seven groups (lab angles built in)
+  bool all = false;  // the study's seven groups (lab angles built in)
+  // With all: one set of pairs that every group reproduces its lab angle with
+  // (consistent_calibration.hpp), iterated over at most `passes` passes, [2, 20].
+  bool consistent = false;
+  std::optional<int> passes;          // unset: kDefaultConsistentPasses
   std::vector<std::string> groups;    // with all: only these
   std::optional<double> target;       // degrees in (0, 90); unset: the group's lab angle
   std::optional<double> target_sd;    // degrees in [0, 90); unset: the group's
@@ -62,6 +67,7 @@ struct CalibrationPlan {
   nlohmann::json definition;  // calibrate.json
   std::vector<GroupCalibrationRequest> requests;
   std::vector<std::string> warnings;  // of the sweep folders read
+  int passes = 0;                     // of a consistent calibration; 0: not one
 };
 
 // Throws InputError for every bad input; creates nothing.
@@ -70,7 +76,8 @@ CalibrationPlan plan_calibration(const CalibrateSpec& spec);
 struct CalibrateJobResult {
   std::string folder;
   std::vector<GroupCalibration> groups;
-  nlohmann::json calibration;  // calibration.json (with all: of every group)
+  std::optional<ConsistentCalibration> consistent;  // with spec.consistent
+  nlohmann::json calibration;                       // calibration.json (with all: of every group)
   double wall_seconds = 0;
   std::vector<std::string> warnings;  // the sweep folders' and the plots'
 };

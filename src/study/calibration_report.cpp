@@ -397,6 +397,57 @@ std::vector<PlotOutcome> write_calibration_report(const std::string& dir, const 
   return plots;
 }
 
+namespace {
+
+// The consistent set: its pairs against the group-by-group answer, each group's verification
+// under the whole set, and what every pass did.
+std::string consistent_section(const json& c) {
+  std::string md =
+      "## One consistent set\n\nEvery group run with every other group's pair at its value "
+      "below; the first pass is the group-by-group calibration above each group's own other "
+      "pairs at its scenario's values. " +
+      std::to_string(c.value("passes", 0)) + " passes; " + c.value("stopped", std::string()) +
+      "; " + std::to_string(c.value("simulations", 0)) +
+      " simulations. The set as TOML: set.toml; each group's scenario with it: "
+      "scenarios/<group>.toml.\n\n| pair | group | μs | μr | group by group μs, μr | moved μs, "
+      "μr | verified under the set (°) | lab (°) | within tolerance |\n"
+      "|---|---|---|---|---|---|---|---|---|\n";
+  for (const json& row : c.value("set", json::array())) {
+    md += "| " + row.value("pair", std::string()) + " | " + row.value("group", std::string()) +
+          " | " + fixed(row["mu_s"], 3) + " | " + fixed(row["mu_r"], 3) + " | ";
+    if (row.contains("group_by_group") && row["group_by_group"].contains("mu_s"))
+      md += fixed(row["group_by_group"]["mu_s"], 3) + ", " +
+            fixed(row["group_by_group"]["mu_r"], 3) + " | " + fixed(row["moved"]["mu_s"], 3) +
+            ", " + fixed(row["moved"]["mu_r"], 3) + " | ";
+    else
+      md += "– | – | ";
+    if (row.contains("verification")) {
+      const json& v = row["verification"];
+      md += fixed(v["mean"], 2) + " [" + fixed(v["ci95"][0], 2) + ", " + fixed(v["ci95"][1], 2) +
+            "] (n = " + std::to_string(v.value("n", 0)) + ") | " + fixed(v["target"], 2) + " | " +
+            (v.value("within_tolerance", false) ? "yes" : "no") + " |\n";
+    } else {
+      md += "– | – | – |\n";
+    }
+  }
+  md +=
+      "\n| pass | group | what | μs | μr | angle (°) | shift (°) | runs |\n"
+      "|---|---|---|---|---|---|---|---|\n";
+  for (const json& s : c.value("steps", json::array())) {
+    const json& a = s["angle"];
+    md += "| " + std::to_string(s.value("pass", 0)) + " | " + s.value("group", std::string()) +
+          " | " + s.value("action", std::string()) + " | " + fixed(s["mu_s"], 3) + " | " +
+          fixed(s["mu_r"], 3) + " | " +
+          (a.is_object() ? fixed(a["mean"], 2) + " [" + fixed(a["ci95"][0], 2) + ", " +
+                               fixed(a["ci95"][1], 2) + "]"
+                         : std::string("–")) +
+          " | " + fixed(s["shift"], 2) + " | " + std::to_string(s.value("simulations", 0)) + " |\n";
+  }
+  return md + "\n";
+}
+
+}  // namespace
+
 void write_calibration_table(const std::string& dir, const json& all, const std::string& file) {
   const json& groups = need(all, "groups", file);
   std::string md =
@@ -410,6 +461,7 @@ void write_calibration_table(const std::string& dir, const json& all, const std:
       "\nRules: (a) μs > μr; (b) a particle-particle pair's coefficients exceed the same "
       "material's particle-steel ones; (c) the bell within the lab contour's band (with a lab "
       "contour only).\n\n";
+  if (all.contains("consistent")) md += consistent_section(all["consistent"]);
   for (const auto& g : groups) {
     const std::string name = g.value("group", std::string("?"));
     md += "## " + name + "\n\n![" + name + "](" + name + "/surface.png)\n\nSee [" + name +

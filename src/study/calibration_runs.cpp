@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <map>
 
 #include "dem/errors.hpp"
 #include "io/number_text.hpp"
@@ -171,16 +172,15 @@ int minimum_adaptive_budget(int verification_replicates) {
 }
 
 CalibrationOutcome calibrate_adaptively(const Scenario& base, const CalibrationSettings& settings,
-                                        const std::string& dir,
-                                        const CalibrationProgress& progress) {
+                                        const std::string& dir, const CalibrationProgress& progress,
+                                        const DesignPrior& prior) {
   const FrictionBox& box = settings.box;
   const int n = kSurfaceGrid;  // the lattice of the design is the surface's grid
   auto mu_s_at = [&](int i) { return box.mu_s_low + (box.mu_s_high - box.mu_s_low) * i / (n - 1); };
   auto mu_r_at = [&](int j) { return box.mu_r_low + (box.mu_r_high - box.mu_r_low) * j / (n - 1); };
   std::vector<SweepCase> cases;
-  std::vector<int> case_lattice;          // i * n + j of each case
-  std::vector<std::uint64_t> next_seed;   // per case, the design's next seed
-  std::vector<std::uint64_t> next_check;  // per case, the verification's next seed
+  std::vector<int> case_lattice;         // i * n + j of each case
+  std::vector<std::uint64_t> next_seed;  // per case, the design's next seed
   std::vector<SweepJob> jobs;
   auto case_of = [&](int i, int j) {
     const auto at = std::find(case_lattice.begin(), case_lattice.end(), i * n + j);
@@ -188,132 +188,166 @@ CalibrationOutcome calibrate_adaptively(const Scenario& base, const CalibrationS
     cases.push_back(friction_case(base, settings.pair, mu_s_at(i), mu_r_at(j)));
     case_lattice.push_back(i * n + j);
     next_seed.push_back(kDesignFirstSeed);
-    next_check.push_back(settings.verification_first_seed);
     return cases.size() - 1;
   };
+  // A job joins the batch; the calibration's jobs hold it once (a verification with more
+  // replicates at a verified point runs its earlier seeds again, found finished).
   auto add_job = [&](std::size_t c, std::uint64_t seed, std::vector<SweepJob>& batch) {
     batch.push_back({c, seed, sweep_job_folder(dir, cases[c], seed)});
-    jobs.push_back(batch.back());
+    if (std::none_of(jobs.begin(), jobs.end(),
+                     [&](const SweepJob& j) { return j.case_index == c && j.seed == seed; }))
+      jobs.push_back(batch.back());
   };
   const int batch_size = settings.design_batch;
+  auto lattice_of = [&](double mu_s, double mu_r) {
+    const int i = static_cast<int>(
+        std::lround((mu_s - box.mu_s_low) / (box.mu_s_high - box.mu_s_low) * (n - 1)));
+    const int j = static_cast<int>(
+        std::lround((mu_r - box.mu_r_low) / (box.mu_r_high - box.mu_r_low) * (n - 1)));
+    return i * n + j;
+  };
+  // Every observation the fits see: the prior's and this design's runs.
+  auto all_data = [&] {
+    return merged_data(prior.data, calibration_data(cases, jobs, settings.pair));
+  };
 
   // The first design: a 3 x 3 grid at 0.1, 0.5 and 0.9 of the box, the centre run three times.
   std::vector<SweepJob> batch;
-  for (int i : {4, 20, 36})
-    for (int j : {4, 20, 36}) {
-      const std::size_t c = case_of(i, j);
-      for (int r = 0; r < (i == 20 && j == 20 ? 3 : 1); ++r) add_job(c, next_seed[c]++, batch);
-    }
-  run_jobs(cases, batch, settings, progress, "design", {0, settings.budget});
-  if (points_with_results(calibration_data(cases, jobs, settings.pair)) < 4)
-    throw SimulationError(
-        "calibration: fewer than 4 of the first design's 9 points have a "
-        "result (" +
-        dir + "/cases); the same command again retries them");
+  if (points_with_results(prior.data) < 4) {
+    for (int i : {4, 20, 36})
+      for (int j : {4, 20, 36}) {
+        const std::size_t c = case_of(i, j);
+        for (int r = 0; r < (i == 20 && j == 20 ? 3 : 1); ++r) add_job(c, next_seed[c]++, batch);
+      }
+    run_jobs(cases, batch, settings, progress, "design",
+             {0, settings.earlier_stages.empty() ? settings.budget
+                                                 : settings.earlier_stages.front().budget});
+    if (points_with_results(all_data()) < 4)
+      throw SimulationError(
+          "calibration: fewer than 4 of the first design's 9 points have a "
+          "result (" +
+          dir + "/cases); the same command again retries them");
+  }
 
   CalibrationOutcome o;
-  std::vector<int> verified;  // lattice points already verified
-  const int replicates = settings.verification_replicates;
+  std::map<int, int> verified;  // lattice point -> the replicates it was verified with
+  for (const auto& [mu_s, mu_r] : prior.verified)
+    verified[lattice_of(mu_s, mu_r)] = settings.verification_replicates;
   auto used = [&] { return static_cast<int>(jobs.size()); };
   auto runs_text = [](int n) { return std::to_string(n) + (n == 1 ? " run" : " runs"); };
-  int empty_rounds = 0;  // rounds in a row whose region held no grid point
-  while (true) {
-    const CalibrationData data = calibration_data(cases, jobs, settings.pair);
-    o.analysis =
-        analyse_calibration(data, box, settings.target, settings.lab_bell, settings.rule_a);
-    const int left = settings.budget - static_cast<int>(jobs.size());
-    const Candidate* choice = o.analysis.choice();
-    if (choice) {
-      const int i = static_cast<int>(
-          std::lround((choice->mu_s - box.mu_s_low) / (box.mu_s_high - box.mu_s_low) * (n - 1)));
-      const int j = static_cast<int>(
-          std::lround((choice->mu_r - box.mu_r_low) / (box.mu_r_high - box.mu_r_low) * (n - 1)));
-      const bool new_point =
-          std::find(verified.begin(), verified.end(), i * n + j) == verified.end();
-      const bool sure = choice->angle.sd <= 0.25 * settings.target.tolerance;
-      const bool last_chance = left < settings.verification_replicates + batch_size;
-      if (left >= settings.verification_replicates && new_point && (sure || last_chance)) {
-        const std::size_t c = case_of(i, j);
-        std::vector<SweepJob> check;
-        const int before = used();
-        for (int r = 0; r < replicates; ++r) add_job(c, next_check[c]++, check);
-        run_jobs(cases, check, settings, progress, "verification", {before, settings.budget});
-        verified.push_back(i * n + j);
-        o.verification = verification_of(check, mu_s_at(i), mu_r_at(j), settings.target);
-        if (progress) {
-          char line[200];
-          std::snprintf(line, sizeof line,
-                        "  verified mu_s %.4f mu_r %.4f: %.2f +- %.2f deg (95 %%) against %.2f: %s",
-                        mu_s_at(i), mu_r_at(j), o.verification->angle.mean,
-                        o.verification->angle.ci95_high - o.verification->angle.mean,
-                        settings.target.angle,
-                        o.verification->within_tolerance ? "within the tolerance" : "not yet");
-          progress(line);
+  // A folder that grew runs the budgets and replicates it had first, each to its end, so
+  // that the runs it holds are again the design's, then goes on with the new ones.
+  std::vector<DesignStage> stages = settings.earlier_stages;
+  stages.push_back({settings.budget, settings.verification_replicates});
+  for (const DesignStage& stage : stages) {
+    const int budget = stage.budget, replicates = stage.replicates;
+    int empty_rounds = 0;  // rounds in a row whose region held no grid point
+    while (true) {
+      const CalibrationData data = all_data();
+      o.analysis =
+          analyse_calibration(data, box, settings.target, settings.lab_bell, settings.rule_a);
+      const int left = budget - used();
+      const Candidate* choice = o.analysis.choice();
+      if (choice) {
+        const int point = lattice_of(choice->mu_s, choice->mu_r);
+        const int i = point / n, j = point % n;
+        const auto held = verified.find(point);
+        // A verification that holds with as many replicates as asked for ends a later stage
+        // before it runs anything.
+        if (held != verified.end() && held->second >= replicates && o.verification &&
+            o.verification->within_tolerance &&
+            same_pair(o.verification->mu_s, o.verification->mu_r, choice->mu_s, choice->mu_r))
+          break;
+        const bool new_point = held == verified.end() || held->second < replicates;
+        const bool sure = choice->angle.sd <= 0.25 * settings.target.tolerance;
+        const bool last_chance = left < replicates + batch_size;
+        // A point verified before with fewer replicates needs only the ones it lacks.
+        const int lacking = replicates - (held == verified.end() ? 0 : held->second);
+        if (left >= lacking && new_point && (sure || last_chance)) {
+          const std::size_t c = case_of(i, j);
+          std::vector<SweepJob> check;
+          const int before = used();
+          for (int r = 0; r < replicates; ++r)
+            add_job(c, settings.verification_first_seed + static_cast<std::uint64_t>(r), check);
+          run_jobs(cases, check, settings, progress, "verification", {before, budget});
+          verified[point] = replicates;
+          o.verification = verification_of(check, mu_s_at(i), mu_r_at(j), settings.target);
+          if (progress) {
+            char line[200];
+            std::snprintf(
+                line, sizeof line,
+                "  verified mu_s %.4f mu_r %.4f: %.2f +- %.2f deg (95 %%) against %.2f: %s",
+                mu_s_at(i), mu_r_at(j), o.verification->angle.mean,
+                o.verification->angle.ci95_high - o.verification->angle.mean, settings.target.angle,
+                o.verification->within_tolerance ? "within the tolerance" : "not yet");
+            progress(line);
+          }
+          // Without room left for a design run and another verification the choice stays the
+          // verified pair: an unverified choice is not what this returns.
+          const bool room_for_another = left - 2 * replicates >= 1;
+          if (o.verification->within_tolerance)
+            o.ended = "the verification came within the tolerance after " + runs_text(used()) +
+                      " of the budget of " + std::to_string(budget);
+          else if (last_chance || !room_for_another)
+            o.ended = "the budget left after this verification (" + runs_text(budget - used()) +
+                      ") holds no design run beside another verification of " +
+                      runs_text(replicates);
+          if (!o.ended.empty()) break;
+          continue;
         }
-        // Without room left for a design run and another verification the choice stays the
-        // verified pair: an unverified choice is not what this returns.
-        const bool room_for_another = left - 2 * replicates >= 1;
-        if (o.verification->within_tolerance)
-          o.ended = "the verification came within the tolerance after " + runs_text(used()) +
-                    " of the budget of " + std::to_string(settings.budget);
-        else if (last_chance || !room_for_another)
-          o.ended = "the budget left after this verification (" +
-                    runs_text(settings.budget - used()) +
-                    ") holds no design run beside another verification of " + runs_text(replicates);
-        if (!o.ended.empty()) break;
-        continue;
       }
-    }
-    // A target no pair of the box reaches, kEmptyRegionRounds rounds running: the box's angles, not
-    // the surface's uncertainty, keep it out, and more runs would only sharpen the answer "no".
-    empty_rounds = o.analysis.region.empty() ? empty_rounds + 1 : 0;
-    if (empty_rounds >= kEmptyRegionRounds) {
-      double low = INFINITY, high = -INFINITY;
-      for (const GaussianProcessPrediction& p : o.analysis.surface.at)
-        low = std::min(low, p.mean), high = std::max(high, p.mean);
-      char line[200];
-      std::snprintf(line, sizeof line,
-                    "no pair of the box is consistent with the target after %d rounds: the "
-                    "box's angles are %.2f-%.2f deg, the target %.2f +- %.2f deg",
-                    kEmptyRegionRounds, low, high, settings.target.angle,
-                    settings.target.tolerance);
-      o.ended = line;
-      break;
-    }
-    // Room for design runs that still leaves a verification in the budget.
-    const int room = std::min(batch_size, left - replicates);
-    if (room < 1) {
-      o.ended = "the budget left (" + runs_text(left) + ") holds no design run beside a " +
-                "verification of " + runs_text(replicates);
-      break;
-    }
-    // The next batch: where the band is least certain, 1.96 sd - |mean - target| largest,
-    // picks at least 4 lattice steps apart.
-    std::vector<std::pair<double, int>> score;
-    for (int i = 0; i < n; ++i)
-      for (int j = 0; j < n; ++j) {
-        const GaussianProcessPrediction& p = o.analysis.surface(i, j);
-        score.push_back({1.96 * p.sd - std::abs(p.mean - settings.target.angle), i * n + j});
+      // A target no pair of the box reaches, kEmptyRegionRounds rounds running: the box's angles,
+      // not the surface's uncertainty, keep it out, and more runs would only sharpen the answer
+      // "no".
+      empty_rounds = o.analysis.region.empty() ? empty_rounds + 1 : 0;
+      if (empty_rounds >= kEmptyRegionRounds) {
+        double low = INFINITY, high = -INFINITY;
+        for (const GaussianProcessPrediction& p : o.analysis.surface.at)
+          low = std::min(low, p.mean), high = std::max(high, p.mean);
+        char line[200];
+        std::snprintf(line, sizeof line,
+                      "no pair of the box is consistent with the target after %d rounds: the "
+                      "box's angles are %.2f-%.2f deg, the target %.2f +- %.2f deg",
+                      kEmptyRegionRounds, low, high, settings.target.angle,
+                      settings.target.tolerance);
+        o.ended = line;
+        break;
       }
-    std::sort(score.begin(), score.end(), [](const auto& a, const auto& b) {
-      return a.first != b.first ? a.first > b.first : a.second < b.second;
-    });
-    batch.clear();
-    const int before_batch = used();
-    std::vector<int> picked;
-    for (const auto& [value, point] : score) {
-      if (static_cast<int>(picked.size()) >= room) break;
-      bool near = false;
-      for (int q : picked)
-        near = near || (std::abs(q / n - point / n) < 4 && std::abs(q % n - point % n) < 4);
-      if (near) continue;
-      picked.push_back(point);
-      const std::size_t c = case_of(point / n, point % n);
-      add_job(c, next_seed[c]++, batch);
+      // Room for design runs that still leaves a verification in the budget.
+      const int room = std::min(batch_size, left - replicates);
+      if (room < 1) {
+        o.ended = "the budget left (" + runs_text(left) + ") holds no design run beside a " +
+                  "verification of " + runs_text(replicates);
+        break;
+      }
+      // The next batch: where the band is least certain, 1.96 sd - |mean - target| largest,
+      // picks at least 4 lattice steps apart.
+      std::vector<std::pair<double, int>> score;
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j) {
+          const GaussianProcessPrediction& p = o.analysis.surface(i, j);
+          score.push_back({1.96 * p.sd - std::abs(p.mean - settings.target.angle), i * n + j});
+        }
+      std::sort(score.begin(), score.end(), [](const auto& a, const auto& b) {
+        return a.first != b.first ? a.first > b.first : a.second < b.second;
+      });
+      batch.clear();
+      const int before_batch = used();
+      std::vector<int> picked;
+      for (const auto& [value, point] : score) {
+        if (static_cast<int>(picked.size()) >= room) break;
+        bool near = false;
+        for (int q : picked)
+          near = near || (std::abs(q / n - point / n) < 4 && std::abs(q % n - point % n) < 4);
+        if (near) continue;
+        picked.push_back(point);
+        const std::size_t c = case_of(point / n, point % n);
+        add_job(c, next_seed[c]++, batch);
+      }
+      run_jobs(cases, batch, settings, progress, "design", {before_batch, budget});
     }
-    run_jobs(cases, batch, settings, progress, "design", {before_batch, settings.budget});
   }
-  o.runs = calibration_data(cases, jobs, settings.pair);
+  o.runs = all_data();
   o.simulations = used();
   if (progress) progress("  stopped: " + o.ended);
   return o;

@@ -18,6 +18,11 @@
 namespace repose {
 
 inline constexpr int kDefaultDesignBatch = 2;
+
+// A budget and verification replicates an adaptive design ran with.
+struct DesignStage {
+  int budget = 0, replicates = 0;
+};
 inline constexpr int kMaxDesignBatch = 64;
 
 struct CalibrationSettings {
@@ -37,6 +42,9 @@ struct CalibrationSettings {
   // the same command picks the same runs on any number of cores, so a calibration resumed
   // elsewhere reuses every finished run.
   int design_batch = kDefaultDesignBatch;
+  // The budgets and replicates the calibration's folder ran with before they were raised,
+  // oldest first: the design runs each to its end before it goes on with `budget`.
+  std::vector<DesignStage> earlier_stages;
 };
 
 // The scenario with the pair's (key prefix "pairs.A-B") mu_s and mu_r set, checked; id
@@ -83,14 +91,24 @@ CalibrationOutcome analyse_sweep_runs(const std::vector<SweepCase>& cases,
 // The smallest budget the adaptive design accepts: its first design and one verification.
 int minimum_adaptive_budget(int verification_replicates);
 
+// What an adaptive design knows before its first run: observations of a surface fitted
+// elsewhere (shifted onto this scenario) and the pairs already verified in it.
+struct DesignPrior {
+  CalibrationData data;
+  std::vector<std::pair<double, double>> verified;  // (mu_s, mu_r) on the design's lattice
+};
+
 // Without a sweep: a 3 x 3 design over the box (the centre three times, for the seed noise),
 // then batches of design_batch cases where 1.96 sd - |mean - target| is largest (a replicate
 // when that is a case already run), a verification once the choice's sd is below a quarter of
 // the tolerance, and again after any that misses; stops when a verification passes or the
 // budget is spent. Runs into dir/cases/<case-id>/<seed>/. Each progress line counts the run
-// against the budget and names the pair it ran.
+// against the budget and names the pair it ran. With a prior of 4 points or more the first
+// design is left out, the prior's observations join every fit and its verified pairs are not
+// verified again; the budget and the outcome's runs count the new runs only, its `runs`
+// holds the prior's too.
 CalibrationOutcome calibrate_adaptively(const Scenario& base, const CalibrationSettings& settings,
-                                        const std::string& dir,
-                                        const CalibrationProgress& progress);
+                                        const std::string& dir, const CalibrationProgress& progress,
+                                        const DesignPrior& prior = {});
 
 }  // namespace repose

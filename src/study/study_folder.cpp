@@ -36,9 +36,14 @@ StudyFolderClaim claim_study_folder(const std::string& dir, const std::string& d
   StudyFolderClaim claim;
   claim.definition = fs::path(dir) / definition_file;
   if (fs::exists(claim.definition)) {
-    const nlohmann::json held = read_json(claim.definition.string());
+    nlohmann::json held = read_json(claim.definition.string());
+    if (held.is_object() && held.contains("grown_from")) {
+      claim.grown_from = held["grown_from"];
+      held.erase("grown_from");
+    }
     // The fields that may grow, taken as the folder's when they grew; the rest must be equal.
     nlohmann::json grown = held;
+    nlohmann::json before = nlohmann::json::object();
     if (held.is_object())
       for (const std::string& f : may_grow)
         if (held.contains(f) && definition.contains(f) && held[f].is_number() &&
@@ -47,7 +52,12 @@ StudyFolderClaim claim_study_folder(const std::string& dir, const std::string& d
           claim.grown.push_back(f);
         }
     if (!claim.grown.empty() && grown == definition) {
-      write_file_atomically(claim.definition.string(), definition.dump(2) + "\n");
+      for (const std::string& f : may_grow)
+        if (held.contains(f)) before[f] = held[f];
+      claim.grown_from.push_back(before);
+      nlohmann::json written = definition;
+      written["grown_from"] = claim.grown_from;
+      write_file_atomically(claim.definition.string(), written.dump(2) + "\n");
       return claim;
     }
     claim.grown.clear();

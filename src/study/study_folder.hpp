@@ -17,6 +17,9 @@ struct StudyFolderClaim {
   bool wrote_definition = false;               // the folder was new to the study
   std::vector<std::filesystem::path> created;  // DIR and the parents it lacked, innermost first
   std::vector<std::string> grown;              // the may_grow fields given larger than held
+  // The may_grow fields' values before each time they grew, oldest first (the definition's
+  // "grown_from"): a study that replays its course needs them.
+  nlohmann::json grown_from = nlohmann::json::array();
 };
 
 // DIR/`definition_file` (e.g. "sweep.json"): written when absent, into a new or empty folder
@@ -29,7 +32,8 @@ struct StudyFolderClaim {
 //
 // Fields named in `may_grow` (numbers, e.g. a calibration's budget) may be larger than the
 // folder's: the definition is then rewritten with them and the study goes on from every run
-// it has. A smaller value is refused as any other difference.
+// it has. A smaller value is refused as any other difference. The definition file keeps the
+// values they had before in "grown_from" (left out of every comparison).
 StudyFolderClaim claim_study_folder(const std::string& dir, const std::string& definition_file,
                                     const nlohmann::json& definition, const std::string& what,
                                     const std::string& flag = "--out",

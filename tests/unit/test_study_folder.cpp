@@ -53,10 +53,24 @@ TEST_F(StudyFolder, AFieldThatMayGrowIsTakenLargerAndRefusedSmaller) {
       claim_study_folder(dir, "calibrate.json", more, "calibration", "--out", {"seeds"});
   EXPECT_EQ(grown.grown, std::vector<std::string>{"seeds"});
   EXPECT_FALSE(grown.wrote_definition);
-  EXPECT_EQ(read_json(dir + "/calibrate.json"), more);  // the folder now holds the larger one
-  // The same again: nothing grew.
-  EXPECT_TRUE(claim_study_folder(dir, "calibrate.json", more, "calibration", "--out", {"seeds"})
-                  .grown.empty());
+  // The folder now holds the larger one, and what it was before in grown_from.
+  nlohmann::json held = read_json(dir + "/calibrate.json");
+  EXPECT_EQ(held["grown_from"], nlohmann::json::parse(R"([{"seeds": 2}])"));
+  EXPECT_EQ(grown.grown_from, held["grown_from"]);
+  held.erase("grown_from");
+  EXPECT_EQ(held, more);
+  // The same again: nothing grew, and the earlier values are still told.
+  const StudyFolderClaim again =
+      claim_study_folder(dir, "calibrate.json", more, "calibration", "--out", {"seeds"});
+  EXPECT_TRUE(again.grown.empty());
+  EXPECT_EQ(again.grown_from, nlohmann::json::parse(R"([{"seeds": 2}])"));
+  // Grown twice: both earlier values, oldest first.
+  nlohmann::json most = more;
+  most["seeds"] = 7;
+  EXPECT_EQ(
+      claim_study_folder(dir, "calibrate.json", most, "calibration", "--out", {"seeds"}).grown_from,
+      nlohmann::json::parse(R"([{"seeds": 2}, {"seeds": 5}])"));
+  more = most;
   // Smaller, or grown together with another difference, or not named as growing: refused.
   nlohmann::json fewer = definition_;
   expect_input_error(
@@ -72,7 +86,9 @@ TEST_F(StudyFolder, AFieldThatMayGrowIsTakenLargerAndRefusedSmaller) {
   both["seeds"] = 9;
   expect_input_error([&] { claim_study_folder(dir, "calibrate.json", both, "calibration"); },
                      {"differs in 'seeds'"});
-  EXPECT_EQ(read_json(dir + "/calibrate.json"), more);  // left as it was
+  held = read_json(dir + "/calibrate.json");  // left as it was
+  held.erase("grown_from");
+  EXPECT_EQ(held, more);
 }
 
 TEST_F(StudyFolder, ADifferentDefinitionIsRefusedNamingTheField) {
