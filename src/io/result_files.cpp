@@ -30,7 +30,8 @@ nlohmann::json result_to_json(const PileResult& r, int threads) {
                            {"wall_seconds", p.wall_seconds},
                            {"steps", p.steps},
                            {"particles", p.particles},
-                           {"at_rest", p.at_rest}});
+                           {"at_rest", p.at_rest},
+                           {"reused", p.reused}});
   j["warnings"] = r.warnings;  // the measurement's warnings are among them
   j["version"] = "0.1.0";
   return j;

@@ -131,7 +131,7 @@ void measure_final_pile(const Scenario& s, const World& w, int first_sample, dou
 // The phases of the test in order; a checkpoint names the one it was taken in.
 enum Stage : int { kBaseSpread, kBaseSettle, kSettle, kLift, kFinal, kStages };
 constexpr const char* kStageNames[kStages] = {"base spread", "base", "settle", "lift", "final"};
-constexpr int kStateVersion = 1;
+constexpr int kStateVersion = 2;
 
 void write_place(StateWriter& out, int stage, const World& w) {
   out.tag("repose pile state");
@@ -169,6 +169,7 @@ void phase_fields(Stream& io, P& p) {
   io.value(p.steps);
   io.value(p.particles);
   io.value(p.at_rest);
+  io.value(p.reused);
 }
 
 template <class Stream, class R>
@@ -246,6 +247,7 @@ class PileTest {
     r_.wall_seconds = wall_seconds();
     double pstep = 0, pwall = 0;
     for (const auto& ph : r_.phases) {
+      if (ph.reused) continue;  // its steps ran in another run
       pstep += static_cast<double>(ph.steps) * ph.particles;
       pwall += ph.wall_seconds;
     }
@@ -321,14 +323,43 @@ class PileTest {
   }
 
   void build_base() {
-    if (before(kBaseSpread)) r_.base_particles = insert_base_particles(s_, w_, base_radius_, rng_);
+    // A base another run spread from this scenario without its friction and this seed.
+    const bool share = o_.base_spreads && before(kBaseSpread);
+    const std::optional<SpreadBase> spread =
+        share ? o_.base_spreads->find(o_.base_spread_key) : std::nullopt;
+    if (before(kBaseSpread) && !spread)
+      r_.base_particles = insert_base_particles(s_, w_, base_radius_, rng_);
     if (!runs(kBaseSettle)) return;  // the saved world holds the glued base
     const int ring = add_base_ring(s_, w_, base_radius_);
     const ContactOptions with_friction = w_.settings().contact;
     const double spread_time = 0.6 * s_.protocol.base_settle_time;
-    if (runs(kBaseSpread)) {
+    if (spread) {
       w_.set_contact_options(spreading_contact(with_friction));
-      phase(kBaseSpread, spread_time, false);
+      StateReader in(spread->world);
+      w_.load_state(in);
+      std::istringstream random(spread->random);
+      random >> rng_;
+      w_.set_contact_options(with_friction);
+      r_.base_particles = spread->base_particles;
+      PhaseReport rep;
+      rep.name = kStageNames[kBaseSpread];
+      rep.simulated_seconds = spread->simulated_seconds;
+      rep.steps = spread->steps;
+      rep.particles = spread->particles;
+      rep.reused = true;
+      r_.phases.push_back(rep);
+    } else if (runs(kBaseSpread)) {
+      w_.set_contact_options(spreading_contact(with_friction));
+      const PhaseReport rep = phase(kBaseSpread, spread_time, false);
+      if (share) {
+        StateWriter out;
+        w_.save_state(out);
+        std::ostringstream random;
+        random << rng_;
+        o_.base_spreads->keep(o_.base_spread_key,
+                              {out.take(), random.str(), r_.base_particles, rep.simulated_seconds,
+                               rep.steps, rep.particles});
+      }
       w_.set_contact_options(with_friction);
     }
     const PhaseReport rep =

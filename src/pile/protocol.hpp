@@ -16,6 +16,7 @@
 #include "dem/world.hpp"
 #include "measure/image/run_silhouettes.hpp"
 #include "measure/profile_angle.hpp"
+#include "pile/base_spread_cache.hpp"
 #include "pile/scenario.hpp"
 #include "pile/stop_token.hpp"
 
@@ -28,6 +29,7 @@ struct PhaseReport {
   long steps = 0;
   int particles = 0;     // in the world during the phase (base included)
   bool at_rest = false;  // ended on the rest criterion (false: on its time or distance)
+  bool reused = false;   // taken from another run's identical phase (no steps run here)
 };
 
 struct ProgressInfo {
@@ -60,6 +62,10 @@ struct RunOptions {
   // Read after every batch of steps: a request ends the run (after its checkpoint, if it
   // keeps one) with Interrupted. None: the run is never stopped.
   const StopToken* stop = nullptr;
+  // Spread bases shared with other runs of scenarios that differ at most in friction
+  // (base_spread_cache.hpp), under `base_spread_key`: the scenario without its friction.
+  BaseSpreadCache* base_spreads = nullptr;
+  std::string base_spread_key;
 };
 
 // Where a checkpoint's state was taken, for messages. Throws StateError for bytes that are

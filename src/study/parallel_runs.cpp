@@ -16,6 +16,20 @@
 namespace repose {
 namespace {
 
+// The scenario as a base's spreading sees it (base_spread_cache.hpp): its friction left out.
+std::string base_spread_key(const Scenario& s) {
+  if (s.base.kind != "particles") return "";
+  Scenario frictionless = s;
+  for (PairSpec& p : frictionless.pairs) p.coefficients.mu_s = p.coefficients.mu_r = 0;
+  return scenario_to_json(frictionless).dump();
+}
+
+// Runs whose scenarios differ only in friction share their bases' spreading.
+void share_base_spreads(RunOptions& o, const Scenario& s) {
+  o.base_spread_key = base_spread_key(s);
+  if (!o.base_spread_key.empty()) o.base_spreads = &shared_base_spreads();
+}
+
 // The state in `path` if it is a checkpoint of this build and scenario, else "".
 std::string usable_state(const std::string& path, const std::string& scenario_json) {
   if (!std::filesystem::exists(path)) return "";
@@ -39,6 +53,7 @@ PileResult run_with_checkpoints(const Scenario& s, const std::string& path, doub
   CheckpointSchedule checkpoints(std::move(file), path);
   RunOptions o;
   o.stop = stop;
+  share_base_spreads(o, s);
   o.checkpoint_due = [&] { return checkpoints.due(); };
   o.write_checkpoint = [&](const std::string& state) { checkpoints.write(state); };
   if (resume.empty()) return simulate_pile(s, o);
@@ -76,6 +91,7 @@ std::vector<RunOutcome> run_in_parallel(
       try {
         RunOptions one_thread;
         one_thread.stop = stop;
+        share_base_spreads(one_thread, scenarios[k]);
         o.result = checkpoints
                        ? run_with_checkpoints(scenarios[k], checkpoints->paths[k],
                                               checkpoints->interval_seconds, stop, o.resumed)

@@ -1,7 +1,9 @@
 // Checkpoints of a small test on a particle base: a run resumed from a checkpoint taken in
 // any of its five phases, on one thread or two, ends with the uninterrupted run's final
 // state and figures to the last bit; taking checkpoints changes nothing; a stop request
-// writes a last checkpoint and throws Interrupted; a state that does not fit is refused.
+// writes a last checkpoint and throws Interrupted; a state that does not fit is refused. A
+// base spread by a run of other friction, taken from the spread-base cache, ends as the run's
+// own spreading would have.
 #include <gtest/gtest.h>
 
 #include <csignal>
@@ -10,8 +12,11 @@
 
 #include "dem/errors.hpp"
 #include "io/scenario_toml.hpp"
+#include "pile/base_spread_cache.hpp"
 #include "pile/protocol.hpp"
+#include "pile/scenario_keys.hpp"
 #include "pile/stop_token.hpp"
+#include "study/parallel_runs.hpp"
 
 namespace repose {
 namespace {
@@ -133,6 +138,42 @@ TEST(Checkpoint, AStateThatDoesNotFitTheScenarioIsRefused) {
   o.resume_state = &cut;
   EXPECT_THROW(simulate_pile(s, o), StateError);
   EXPECT_THROW(checkpoint_place("not a state"), StateError);
+}
+
+TEST(Checkpoint, ABaseSpreadByARunOfOtherFrictionEndsBitForBitAsItsOwnSpreading) {
+  const Scenario a = small_test_on_a_base();
+  Scenario b = a;  // other friction of the base's own pair and of the sample's
+  set_scenario_number(b, "pairs.pellet-pellet.mu_s", 0.3);
+  set_scenario_number(b, "pairs.pellet-pellet.mu_r", 0.1);
+  const PileResult plain_a = simulate_pile(a);
+  const PileResult plain_b = simulate_pile(b);
+  BaseSpreadCache cache;
+  RunOptions o;
+  o.base_spreads = &cache;
+  o.base_spread_key = "the scenario without friction";
+  const PileResult first = simulate_pile(a, o);
+  EXPECT_EQ(cache.size(), 1u);
+  EXPECT_FALSE(first.phases.front().reused);
+  expect_same_run(plain_a, first);  // keeping its base changes nothing
+  const PileResult second = simulate_pile(b, o);
+  EXPECT_TRUE(second.phases.front().reused);
+  EXPECT_EQ(second.phases.front().steps, plain_b.phases.front().steps);
+  expect_same_run(plain_b, second);
+}
+
+TEST(Checkpoint, RunsInParallelShareASpreadBaseOnlyWhereOnlyFrictionDiffers) {
+  Scenario a = small_test_on_a_base();
+  set_scenario_number(a, "base.radius", 0.0502);  // a scenario no other test runs
+  Scenario b = a;
+  set_scenario_number(b, "pairs.pellet-pellet.mu_s", 0.3);
+  Scenario c = b;
+  c.seed = 7;  // another seed spreads another base
+  const std::vector<RunOutcome> runs = run_in_parallel({a, b, c}, 1);
+  ASSERT_TRUE(runs[0].ok && runs[1].ok && runs[2].ok);
+  EXPECT_FALSE(runs[0].result.phases.front().reused);
+  EXPECT_TRUE(runs[1].result.phases.front().reused);
+  EXPECT_FALSE(runs[2].result.phases.front().reused);
+  expect_same_run(simulate_pile(b), runs[1].result);
 }
 
 }  // namespace
