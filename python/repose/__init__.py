@@ -194,7 +194,8 @@ class CalibrationResult:
 
 
 def calibrate(scenario: Scenario | str | None = None, *, all: bool = False,
-              groups: Optional[Iterable[str]] = None, target: Optional[float] = None,
+              groups: Optional[Iterable[str]] = None, consistent: bool = False,
+              passes: Optional[int] = None, target: Optional[float] = None,
               target_sd: Optional[float] = None, target_repeats: Optional[int] = None,
               tolerance: float = 1.0, pair: str = "", rule_a: Optional[bool] = None,
               lab_lift_speed: Optional[float] = None,
@@ -208,11 +209,13 @@ def calibrate(scenario: Scenario | str | None = None, *, all: bool = False,
     runs, ``batch`` per round), verified with ``replicates`` fresh seeds. ``pair`` ("A-B")
     chooses the calibrated pair (default: the sample against the base); ``rule_a`` applies
     the study's rule (a), mu_s > mu_r (default: for the study's groups only);
-    ``lab_lift_speed`` (m/s) is the speed the lab angle was measured at."""
+    ``lab_lift_speed`` (m/s) is the speed the lab angle was measured at. With ``all``,
+    ``consistent`` calibrates one set of pairs with which every group reproduces its lab angle
+    (at most ``passes`` passes); the set is ``calibration["consistent"]``."""
     if isinstance(scenario, os.PathLike):
         scenario = os.fspath(scenario)
     d = _core.calibrate(scenario, all=all, groups=list(groups) if groups else None,
-                        target=target, target_sd=target_sd, target_repeats=target_repeats,
+                        consistent=consistent, passes=passes, target=target, target_sd=target_sd, target_repeats=target_repeats,
                         tolerance=tolerance, pair=pair, rule_a=rule_a,
                         lab_lift_speed=lab_lift_speed, from_sweep=from_sweep,
                         budget=budget, batch=batch,
@@ -233,8 +236,8 @@ def speed_study(scenario: Scenario | str, *, speeds: str | Sequence[float] = "0.
 
 def study(*, progress: ProgressCallback = None, **options) -> dict:
     """The whole study (``repose study``): options as its flags (out, groups, mu_s, mu_r,
-    replicates, speeds, seeds, speed_study, tolerance, verification_replicates, overrides,
-    jobs)."""
+    replicates, speeds, seeds, speed_study, tolerance, verification_replicates, consistent,
+    overrides, jobs)."""
     return _core.study(progress=progress, **options)
 
 

@@ -234,6 +234,16 @@ def test_a_sweep_and_a_calibration_equal_the_command_lines_folders(cli, workdir)
     assert c.chosen is None or 0.3 <= c.chosen["mu_s"] <= 0.4
 
 
+def test_a_consistent_calibration_is_refused_as_the_command_line_refuses_it(workdir):
+    with pytest.raises(repose.InputError, match="give two or more"):
+        repose.calibrate(all=True, groups=["P-P"], consistent=True, out="c1")
+    with pytest.raises(repose.InputError, match=r"--passes 1: allowed whole numbers in \[2, 20\]"):
+        repose.calibrate(all=True, consistent=True, passes=1, out="c2")
+    with pytest.raises(repose.InputError, match="give --all"):
+        repose.calibrate("P-Steel", target=17, consistent=True, out="c3")
+    assert not any((workdir / name).exists() for name in ("c1", "c2", "c3"))
+
+
 # --- progress, stopping, the GIL ------------------------------------------------------------
 
 

@@ -28,6 +28,7 @@ struct StudyArgs {
   std::string speeds = study::kSpeedStudySpeeds;
   int seeds = 3;
   bool no_speed_study = false;
+  bool consistent = false;
   std::string tolerance = "1.0", verification_replicates = "10";
   std::vector<std::string> overrides;
   int jobs = 0;
@@ -44,6 +45,7 @@ void run_study_command(const StudyArgs& a) {
   spec.speeds = a.speeds;
   spec.seeds = a.seeds;
   spec.speed_study = !a.no_speed_study;
+  spec.consistent = a.consistent;
   spec.tolerance = option_number("--tolerance", a.tolerance, "degrees");
   spec.verification_replicates = static_cast<int>(
       option_whole("--verification-replicates", a.verification_replicates, 2, 1000));
@@ -83,6 +85,9 @@ void register_study(CLI::App& app) {
       ->capture_default_str();
   c->add_option("--seeds", a->seeds, "seeds per speed")->capture_default_str();
   c->add_flag("--no-speed-study", a->no_speed_study, "leave out the lifting-speed study");
+  c->add_flag("--consistent", a->consistent,
+              "calibrate one set of pairs with which every group reproduces its lab angle "
+              "(calibrate --all --consistent), from the sweeps");
   c->add_option("--tolerance", a->tolerance, "degrees, > 0")->capture_default_str();
   c->add_option("--verification-replicates", a->verification_replicates,
                 "fresh replicates of each group's verification, in [2, 1000]")

@@ -34,6 +34,7 @@ CalibrateSpec calibrate_spec(const StudySpec& a, const std::string& dir) {
   c.from = (fs::path(dir) / "sweeps").string();
   c.tolerance = a.tolerance;
   c.replicates = a.verification_replicates;
+  c.consistent = a.consistent;
   c.jobs = a.jobs;
   c.out = (fs::path(dir) / "calibration").string();
   c.progress = a.progress;
@@ -112,6 +113,7 @@ std::string study_command_line(const StudySpec& a, const std::string& dir) {
     s += " --speeds " + a.speeds + " --seeds " + std::to_string(a.seeds);
   s += " --tolerance " + number(a.tolerance) + " --verification-replicates " +
        std::to_string(a.verification_replicates);
+  if (a.consistent) s += " --consistent";
   for (const std::string& o : a.overrides) s += " --set " + o;
   return s;
 }
@@ -133,7 +135,10 @@ StudyJobResult study_job(StudySpec a) {
                                      {"tolerance", a.tolerance},
                                      {"verification_replicates", a.verification_replicates},
                                      {"set", a.overrides}};
-  claim_study_folder(dir, "study.json", definition, "study");
+  nlohmann::json held = definition;
+  // Recorded only when asked for: a study without it has the definition it always had.
+  if (a.consistent) held["consistent"] = true;
+  claim_study_folder(dir, "study.json", held, "study");
   StudyJobResult out;
   out.folder = dir;
   auto step = [&](const std::string& what) {
@@ -152,7 +157,8 @@ StudyJobResult study_job(StudySpec a) {
     step("lifting-speed study");
     out.speed_study = speed_study_job(speed_study_spec(a, dir));
   }
-  step("calibration of every group from its sweep");
+  step(a.consistent ? "one consistent calibration of every group, from the sweeps"
+                    : "calibration of every group from its sweep");
   out.calibration = calibrate_job(calibrate_spec(a, dir));
 
   StudyReportInput report;

@@ -28,6 +28,7 @@ struct StudySpec {
   bool speed_study = true;
   double tolerance = 1.0;            // degrees
   int verification_replicates = 10;  // of each group's verification
+  bool consistent = false;           // the calibration as one consistent set of pairs
   std::vector<std::string> overrides;
   int jobs = 0;  // runs at a time (0: one per core)
   // Every part's lines (job "sweep", "speed-study", "calibrate"), and one of job "study" as each

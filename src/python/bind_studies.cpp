@@ -106,14 +106,14 @@ void bind_studies(py::module_& m) {
 
   m.def(
       "calibrate",
-      [](const py::object& scenario, bool all, const py::object& groups,
-         const std::optional<double>& target, const std::optional<double>& target_sd,
-         const std::optional<int>& target_repeats, double tolerance, const std::string& pair,
-         const std::optional<bool>& rule_a, const std::optional<double>& lab_lift_speed,
-         const py::object& from_sweep, const std::optional<int>& budget,
-         const std::optional<int>& batch, const py::object& mu_s, const py::object& mu_r,
-         const py::object& lab, int replicates, int jobs, const py::object& out,
-         const py::object& progress) {
+      [](const py::object& scenario, bool all, const py::object& groups, bool consistent,
+         const std::optional<int>& passes, const std::optional<double>& target,
+         const std::optional<double>& target_sd, const std::optional<int>& target_repeats,
+         double tolerance, const std::string& pair, const std::optional<bool>& rule_a,
+         const std::optional<double>& lab_lift_speed, const py::object& from_sweep,
+         const std::optional<int>& budget, const std::optional<int>& batch, const py::object& mu_s,
+         const py::object& mu_r, const py::object& lab, int replicates, int jobs,
+         const py::object& out, const py::object& progress) {
         CalibrateSpec spec;
         if (py::isinstance<PyScenario>(scenario)) {
           const PyScenario& s = scenario.cast<const PyScenario&>();
@@ -125,6 +125,8 @@ void bind_studies(py::module_& m) {
         }
         spec.all = all;
         if (!groups.is_none()) spec.groups = groups.cast<std::vector<std::string>>();
+        spec.consistent = consistent;
+        spec.passes = passes;
         spec.target = target;
         spec.target_sd = target_sd;
         spec.target_repeats = target_repeats;
@@ -162,14 +164,15 @@ void bind_studies(py::module_& m) {
         return d;
       },
       py::arg("scenario") = py::none(), py::kw_only(), py::arg("all") = false,
-      py::arg("groups") = py::none(), py::arg("target") = py::none(),
-      py::arg("target_sd") = py::none(), py::arg("target_repeats") = py::none(),
-      py::arg("tolerance") = 1.0, py::arg("pair") = "", py::arg("rule_a") = py::none(),
-      py::arg("lab_lift_speed") = py::none(), py::arg("from_sweep") = py::none(),
-      py::arg("budget") = py::none(), py::arg("batch") = py::none(),
-      py::arg("mu_s") = py::make_tuple(0.1, 0.6), py::arg("mu_r") = py::make_tuple(0.05, 0.55),
-      py::arg("lab") = py::none(), py::arg("replicates") = kDefaultVerificationReplicates,
-      py::arg("jobs") = 0, py::arg("out") = py::none(), py::arg("progress") = py::none());
+      py::arg("groups") = py::none(), py::arg("consistent") = false, py::arg("passes") = py::none(),
+      py::arg("target") = py::none(), py::arg("target_sd") = py::none(),
+      py::arg("target_repeats") = py::none(), py::arg("tolerance") = 1.0, py::arg("pair") = "",
+      py::arg("rule_a") = py::none(), py::arg("lab_lift_speed") = py::none(),
+      py::arg("from_sweep") = py::none(), py::arg("budget") = py::none(),
+      py::arg("batch") = py::none(), py::arg("mu_s") = py::make_tuple(0.1, 0.6),
+      py::arg("mu_r") = py::make_tuple(0.05, 0.55), py::arg("lab") = py::none(),
+      py::arg("replicates") = kDefaultVerificationReplicates, py::arg("jobs") = 0,
+      py::arg("out") = py::none(), py::arg("progress") = py::none());
 
   m.def(
       "speed_study",
@@ -208,7 +211,7 @@ void bind_studies(py::module_& m) {
       "study",
       [](const py::object& out, const py::object& groups, const std::string& mu_s,
          const std::string& mu_r, int replicates, const std::string& speeds, int seeds,
-         bool speed_study, double tolerance, int verification_replicates,
+         bool speed_study, double tolerance, int verification_replicates, bool consistent,
          const std::vector<std::string>& overrides, int jobs, const py::object& progress) {
         StudySpec spec;
         spec.out = optional_path(out);
@@ -221,6 +224,7 @@ void bind_studies(py::module_& m) {
         spec.speed_study = speed_study;
         spec.tolerance = tolerance;
         spec.verification_replicates = verification_replicates;
+        spec.consistent = consistent;
         spec.overrides = overrides;
         spec.jobs = jobs;
         JobCall call(progress);
@@ -236,8 +240,9 @@ void bind_studies(py::module_& m) {
       py::arg("mu_s") = study::kSweepMuS, py::arg("mu_r") = study::kSweepMuR,
       py::arg("replicates") = 3, py::arg("speeds") = study::kSpeedStudySpeeds, py::arg("seeds") = 3,
       py::arg("speed_study") = true, py::arg("tolerance") = 1.0,
-      py::arg("verification_replicates") = 10, py::arg("overrides") = std::vector<std::string>{},
-      py::arg("jobs") = 0, py::arg("progress") = py::none());
+      py::arg("verification_replicates") = 10, py::arg("consistent") = false,
+      py::arg("overrides") = std::vector<std::string>{}, py::arg("jobs") = 0,
+      py::arg("progress") = py::none());
 }
 
 }  // namespace repose::python
