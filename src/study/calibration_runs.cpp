@@ -10,6 +10,7 @@
 #include "dem/errors.hpp"
 #include "io/number_text.hpp"
 #include "measure/image/flank_angles.hpp"
+#include "numerics/student_t.hpp"
 #include "pile/scenario_keys.hpp"
 #include "study/job_figures.hpp"
 #include "study/sweep_folder.hpp"
@@ -21,6 +22,8 @@ namespace {
 constexpr std::uint64_t kDesignFirstSeed = 1;
 // Rounds in a row with no pair consistent with the target before the design gives up.
 constexpr int kEmptyRegionRounds = 3;
+// The chance of passing at which the design verifies its choice.
+constexpr double kVerifyWhenLikely = 0.7;
 
 // Where a batch of runs stands in the calibration: the runs before it and the budget
 // (0: no budget, a verification of a sweep's choice).
@@ -88,6 +91,21 @@ Verification verification_of(const std::vector<SweepJob>& jobs, double mu_s, dou
   v.within_tolerance = v.angle.n >= 2 && v.angle.ci95_low >= target.angle - target.tolerance &&
                        v.angle.ci95_high <= target.angle + target.tolerance;
   return v;
+}
+
+// The chance that a verification of n fresh runs at a point passes: its mean (the surface's
+// prediction there, give or take the surface's sd and the noise of n runs) must lie so near
+// the target that its 95 % interval, t sigma / sqrt(n) each side, fits within the tolerance.
+double verification_pass_probability(const GaussianProcessPrediction& p, double seed_sd, int n,
+                                     const CalibrationTarget& target) {
+  if (n < 2 || !(seed_sd >= 0)) return 0;
+  const double room = target.tolerance - student_t_95(n - 1) * seed_sd / std::sqrt(n);
+  if (room <= 0) return 0;
+  const double sd = std::sqrt(p.sd * p.sd + seed_sd * seed_sd / n);
+  const double offset = p.mean - target.angle;
+  auto cdf = [](double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); };
+  if (sd <= 0) return std::abs(offset) < room ? 1.0 : 0.0;
+  return cdf((room - offset) / sd) - cdf((-room - offset) / sd);
 }
 
 int points_with_results(const CalibrationData& d) {
@@ -259,7 +277,12 @@ CalibrationOutcome calibrate_adaptively(const Scenario& base, const CalibrationS
             same_pair(o.verification->mu_s, o.verification->mu_r, choice->mu_s, choice->mu_r))
           break;
         const bool new_point = held == verified.end() || held->second < replicates;
-        const bool sure = choice->angle.sd <= 0.25 * settings.target.tolerance;
+        // Verify once a verification is likely to pass (its runs, at the choice, are also the
+        // surface's best data there when it does not), or once the surface is sure.
+        const bool sure =
+            choice->angle.sd <= 0.25 * settings.target.tolerance ||
+            verification_pass_probability(choice->angle, o.analysis.fit.seed_sd, replicates,
+                                          settings.target) >= kVerifyWhenLikely;
         const bool last_chance = left < replicates + batch_size;
         // A point verified before with fewer replicates needs only the ones it lacks.
         const int lacking = replicates - (held == verified.end() ? 0 : held->second);

@@ -55,4 +55,12 @@ set +e
 rc=$?
 set -e
 [ "$rc" -eq 2 ] && grep -qF "different study" "$dir/err" || fail "another study into the folder: exit $rc"
+# The consistent calibration from the same sweeps: the set of the two pellet pairs, each group's
+# verification under it.
+"$repose" study "${args[@]}" --no-speed-study --consistent --out "$dir/consistent" > "$dir/log"
+jq -e '.consistent.passes >= 2 and (.consistent.set | length) == 2 and
+  all(.groups[]; .verification.n == 2 and (.under | length) == 1)' \
+  "$dir/consistent/calibration/calibration.json" > /dev/null || fail "study --consistent: calibration.json"
+[ -s "$dir/consistent/calibration/set.toml" ] || fail "study --consistent: no set.toml"
+jq -e '.consistent == true' "$dir/consistent/study.json" > /dev/null || fail "study.json lacks consistent"
 echo "study: ok"
