@@ -21,6 +21,7 @@ struct SpreadBase {
   double simulated_seconds = 0;  // of the spreading phase
   long steps = 0;
   int particles = 0;
+  double max_overlap_ratio = 0;  // of the run until then
 };
 
 // Keyed by the scenario as the spreading sees it: all of it but the pairs' friction
@@ -29,7 +30,7 @@ struct SpreadBase {
 // group, one per seed).
 class BaseSpreadCache {
  public:
-  explicit BaseSpreadCache(std::size_t capacity = 64) : capacity_(capacity) {}
+  explicit BaseSpreadCache(std::size_t capacity = 32) : capacity_(capacity) {}
   std::optional<SpreadBase> find(const std::string& key) const;
   void keep(const std::string& key, SpreadBase base);
   std::size_t size() const;

@@ -324,7 +324,8 @@ class PileTest {
 
   void build_base() {
     // A base another run spread from this scenario without its friction and this seed.
-    const bool share = o_.base_spreads && before(kBaseSpread);
+    // (Not with frames: the spreading's would be missing.)
+    const bool share = o_.base_spreads && !o_.frame && before(kBaseSpread);
     const std::optional<SpreadBase> spread =
         share ? o_.base_spreads->find(o_.base_spread_key) : std::nullopt;
     if (before(kBaseSpread) && !spread)
@@ -341,6 +342,7 @@ class PileTest {
       random >> rng_;
       w_.set_contact_options(with_friction);
       r_.base_particles = spread->base_particles;
+      r_.max_overlap_ratio = std::max(r_.max_overlap_ratio, spread->max_overlap_ratio);
       PhaseReport rep;
       rep.name = kStageNames[kBaseSpread];
       rep.simulated_seconds = spread->simulated_seconds;
@@ -358,7 +360,7 @@ class PileTest {
         random << rng_;
         o_.base_spreads->keep(o_.base_spread_key,
                               {out.take(), random.str(), r_.base_particles, rep.simulated_seconds,
-                               rep.steps, rep.particles});
+                               rep.steps, rep.particles, r_.max_overlap_ratio});
       }
       w_.set_contact_options(with_friction);
     }

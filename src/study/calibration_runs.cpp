@@ -255,10 +255,24 @@ CalibrationOutcome calibrate_adaptively(const Scenario& base, const CalibrationS
   auto runs_text = [](int n) { return std::to_string(n) + (n == 1 ? " run" : " runs"); };
   // A folder that grew runs the budgets and replicates it had first, each to its end, so
   // that the runs it holds are again the design's, then goes on with the new ones.
-  std::vector<DesignStage> stages = settings.earlier_stages;
-  stages.push_back({settings.budget, settings.verification_replicates});
+  // Equal stages in a row are one (a folder whose passes alone grew).
+  std::vector<DesignStage> stages;
+  auto add_stage = [&](const DesignStage& s) {
+    if (stages.empty() || stages.back().budget != s.budget ||
+        stages.back().replicates != s.replicates)
+      stages.push_back(s);
+  };
+  for (const DesignStage& s : settings.earlier_stages) add_stage(s);
+  add_stage({settings.budget, settings.verification_replicates});
   for (const DesignStage& stage : stages) {
     const int budget = stage.budget, replicates = stage.replicates;
+    // A stage before ended with a verification that holds, with as many replicates as this
+    // one asks for: the calibration is done and this stage runs nothing.
+    if (o.verification && o.verification->within_tolerance) {
+      const auto held = verified.find(lattice_of(o.verification->mu_s, o.verification->mu_r));
+      if (held != verified.end() && held->second >= replicates) break;
+    }
+    o.ended.clear();
     int empty_rounds = 0;  // rounds in a row whose region held no grid point
     while (true) {
       const CalibrationData data = all_data();
@@ -270,12 +284,6 @@ CalibrationOutcome calibrate_adaptively(const Scenario& base, const CalibrationS
         const int point = lattice_of(choice->mu_s, choice->mu_r);
         const int i = point / n, j = point % n;
         const auto held = verified.find(point);
-        // A verification that holds with as many replicates as asked for ends a later stage
-        // before it runs anything.
-        if (held != verified.end() && held->second >= replicates && o.verification &&
-            o.verification->within_tolerance &&
-            same_pair(o.verification->mu_s, o.verification->mu_r, choice->mu_s, choice->mu_r))
-          break;
         const bool new_point = held == verified.end() || held->second < replicates;
         // Verify once a verification is likely to pass (its runs, at the choice, are also the
         // surface's best data there when it does not), or once the surface is sure.

@@ -7,6 +7,7 @@
 #include <filesystem>
 
 #include "dem/errors.hpp"
+#include "io/number_text.hpp"
 #include "io/scenario_toml.hpp"
 #include "pile/scenario_keys.hpp"
 
@@ -55,18 +56,41 @@ CalibrationData shifted(const CalibrationData& d, double by) {
   return s;
 }
 
-void add_observations(CalibrationData& to, const CalibrationData& from) {
-  to.angle.insert(to.angle.end(), from.angle.begin(), from.angle.end());
-  to.bell_a.insert(to.bell_a.end(), from.bell_a.begin(), from.bell_a.end());
-  to.bell_c.insert(to.bell_c.end(), from.bell_c.begin(), from.bell_c.end());
-}
-
 std::string pass_line(int pass, const std::string& group, const char* what, double mu_s,
                       double mu_r) {
   char line[200];
   std::snprintf(line, sizeof line, "pass %d, %s: %s mu_s %.4f mu_r %.4f", pass, group.c_str(), what,
                 mu_s, mu_r);
   return line;
+}
+
+// A group's folder for the runs under one set of its other pairs: named by the values, so
+// that runs under other values are never taken for these.
+fs::path set_folder(const std::string& group_dir, const Values& under) {
+  std::string text;
+  for (const auto& [pair, values] : under) {
+    text += pair + ' ';
+    append_number(text, values.first);
+    text += ' ';
+    append_number(text, values.second);
+    text += ';';
+  }
+  std::uint64_t h = 14695981039346656037ull;  // FNV-1a
+  for (unsigned char ch : text) h = (h ^ ch) * 1099511628211ull;
+  char name[32];
+  std::snprintf(name, sizeof name, "set-%016llx", static_cast<unsigned long long>(h));
+  return fs::path(group_dir) / name;
+}
+
+// The finished runs in a group's set folders.
+int runs_in(const std::string& group_dir) {
+  int n = 0;
+  if (!fs::exists(group_dir)) return 0;
+  for (const auto& d : fs::directory_iterator(group_dir))
+    if (d.is_directory() && d.path().filename().string().rfind("set-", 0) == 0)
+      for (const auto& f : fs::recursive_directory_iterator(d.path()))
+        if (f.path().filename() == "result.json") ++n;
+  return n;
 }
 
 ConsistentStep step_of(int pass, const std::string& group, const char* action) {
@@ -173,7 +197,7 @@ ConsistentCalibration calibrate_consistently(const std::vector<GroupCalibrationR
   };
   auto all_hold = [&] {
     for (std::size_t k = 0; k < n; ++k)
-      if (out.groups[k].outcome.analysis.choice() && !holds(k)) return false;
+      if (!holds(k)) return false;  // a group without a choice does not hold either
     return true;
   };
   auto set_choice = [&](std::size_t k) {
@@ -206,39 +230,42 @@ ConsistentCalibration calibrate_consistently(const std::vector<GroupCalibrationR
       const double mu_s = c->mu_s, mu_r = c->mu_r;
       const double predicted = c->angle.mean;
       const Scenario scenario = with_pair_set(requests[k].base, out.set, own[k]);
-      const fs::path dir = fs::path(g.request.dir) / ("pass-" + std::to_string(pass));
+      const Values now = other_pairs(requests[k], own[k], out.set, true);
+      const fs::path dir = set_folder(g.request.dir, now);
       CalibrationSettings s = g.request.settings;
       s.earlier_stages.clear();
-      if (progress) progress(pass_line(pass, g.request.record.group, "verifying", mu_s, mu_r));
-      const Verification v =
-          run_verification(scenario, mu_s, mu_r, s, (dir / "verification").string(), progress);
-      if (progress) {
-        char line[240];
-        std::snprintf(line, sizeof line,
-                      "pass %d, %s: %.2f +- %.2f deg (95 %%) under the set against %.2f: %s", pass,
-                      g.request.record.group.c_str(), v.angle.mean,
-                      v.angle.ci95_high - v.angle.mean, s.target.angle,
-                      v.within_tolerance ? "holds" : "misses, choosing again");
-        progress(line);
-      }
       ConsistentStep step = step_of(pass, g.request.record.group, "verified");
-      step.simulations = s.verification_replicates;
-      under[k] = other_pairs(requests[k], own[k], out.set, true);
-      step.under = under[k];
-      // The group's runs on this pass's scale: shifted by what the set moved the angle at
-      // the choice (the surface's prediction there against the fresh replicates' mean).
-      const double prediction =
-          g.outcome.runs.angle.size() >= 4
-              ? ResponseSurface(g.outcome.runs.angle, s.box, "angle", kAngleNoisePrior)
-                    .predict(mu_s, mu_r)
-                    .mean
-              : predicted;
-      step.shift = v.angle.mean - prediction;
-      CalibrationData runs = shifted(g.outcome.runs, step.shift);
-      add_observations(runs, v.data);
-      g.outcome.simulations += s.verification_replicates;
-      g.outcome.verification = v;
-      if (v.within_tolerance) {
+      step.under = now;
+      // A verification of the choice under this very set (it missed) is not run again: its
+      // runs are already on this set's scale and in the group's data.
+      CalibrationData runs = g.outcome.runs;
+      if (!verified_under_set(k)) {
+        if (progress) progress(pass_line(pass, g.request.record.group, "verifying", mu_s, mu_r));
+        const Verification v =
+            run_verification(scenario, mu_s, mu_r, s, (dir / "verification").string(), progress);
+        if (progress) {
+          char line[240];
+          std::snprintf(line, sizeof line,
+                        "pass %d, %s: %.2f +- %.2f deg (95 %%) under the set against %.2f: %s",
+                        pass, g.request.record.group.c_str(), v.angle.mean,
+                        v.angle.ci95_high - v.angle.mean, s.target.angle,
+                        v.within_tolerance ? "holds" : "misses, choosing again");
+          progress(line);
+        }
+        step.simulations = s.verification_replicates;
+        under[k] = now;
+        // The group's runs on this set's scale: shifted by what the set moved the angle at
+        // the choice (the surface's prediction there against the fresh replicates' mean).
+        const double prediction =
+            runs.angle.size() >= 4 ? ResponseSurface(runs.angle, s.box, "angle", kAngleNoisePrior)
+                                         .predict(mu_s, mu_r)
+                                         .mean
+                                   : predicted;
+        step.shift = v.angle.mean - prediction;
+        runs = merged_data(shifted(runs, step.shift), v.data);
+        g.outcome.verification = v;
+      }
+      if (g.outcome.verification->within_tolerance) {
         g.outcome.runs = runs;
         refit_surface(g.outcome.analysis, runs);
       } else {
@@ -249,17 +276,20 @@ ConsistentCalibration calibrate_consistently(const std::vector<GroupCalibrationR
         g.outcome.analysis = o.analysis;
         g.outcome.runs = o.runs;
         g.outcome.ended = o.ended;
-        g.outcome.simulations += o.simulations;
         step.simulations += o.simulations;
+        // The design's verification, else the one of the old choice stays.
         if (o.verification) g.outcome.verification = o.verification;
-        if (!o.analysis.choice())
-          g.outcome.warnings.push_back("pass " + std::to_string(pass) +
-                                       ": no candidate under the set; its pair stays at " +
-                                       pass_line(pass, "", "", mu_s, mu_r));
+        if (!o.analysis.choice()) {
+          char line[160];
+          std::snprintf(line, sizeof line,
+                        "pass %d: no candidate under the set; the set keeps mu_s %.4f, mu_r %.4f",
+                        pass, mu_s, mu_r);
+          g.outcome.warnings.push_back(line);
+        }
         moved = set_choice(k) || moved;
       }
-      if (const Candidate* now = g.outcome.analysis.choice())
-        step.mu_s = now->mu_s, step.mu_r = now->mu_r;
+      if (const Candidate* chosen = g.outcome.analysis.choice())
+        step.mu_s = chosen->mu_s, step.mu_r = chosen->mu_r;
       step.angle = g.outcome.verification->angle;
       step.within_tolerance = g.outcome.verification->within_tolerance;
       out.steps.push_back(step);
@@ -274,6 +304,9 @@ ConsistentCalibration calibrate_consistently(const std::vector<GroupCalibrationR
         if (requests[k].record.group == rule.steel) st = k;
       }
       if (p == n || st == n) continue;
+      // The check of the pass before is against choices that may have moved since.
+      for (std::size_t k : {p, st})
+        for (Candidate& cand : out.groups[k].outcome.analysis.candidates) cand.rule_b.reset();
       const bool passed = apply_particle_steel_rule(out.groups[p].outcome.analysis,
                                                     out.groups[st].outcome.analysis);
       out.groups[p].rule_b = out.groups[st].rule_b = passed;
@@ -307,11 +340,12 @@ ConsistentCalibration calibrate_consistently(const std::vector<GroupCalibrationR
       progress(pass_line(out.passes, g.request.record.group, "final check of", c->mu_s, c->mu_r));
     const Scenario scenario = with_pair_set(requests[k].base, out.set, own[k]);
     CalibrationSettings s = g.request.settings;
-    const Verification v = run_verification(
-        scenario, c->mu_s, c->mu_r, s, (fs::path(g.request.dir) / "final-set").string(), progress);
+    const Values now = other_pairs(requests[k], own[k], out.set, true);
+    const Verification v =
+        run_verification(scenario, c->mu_s, c->mu_r, s,
+                         (set_folder(g.request.dir, now) / "verification").string(), progress);
     g.outcome.verification = v;
-    g.outcome.simulations += s.verification_replicates;
-    under[k] = other_pairs(requests[k], own[k], out.set, true);
+    under[k] = now;
     ConsistentStep step = step_of(out.passes, g.request.record.group, "final check");
     step.mu_s = c->mu_s, step.mu_r = c->mu_r;
     step.angle = v.angle;
@@ -331,12 +365,14 @@ ConsistentCalibration calibrate_consistently(const std::vector<GroupCalibrationR
       g.outcome.warnings.push_back(
           "under the set, the verification's 95 % interval is not "
           "within the tolerance");
+    // Every run of the later passes once: those in the group's set folders.
+    g.outcome.simulations = out.group_by_group[k].outcome.simulations + runs_in(g.request.dir);
+    out.simulations += g.outcome.simulations;
     g.json = calibration_to_json(g.outcome, g.request.record);
     if (g.rule_b) g.json["rule_b"] = {{"partner", g.rule_b_partner}, {"passed", *g.rule_b}};
     g.json["under"] = nlohmann::json::object();
     for (const auto& [pair, values] : under[k])
       g.json["under"][pair] = {values.first, values.second};
-    out.simulations += g.outcome.simulations;
   }
   return out;
 }

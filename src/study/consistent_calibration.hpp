@@ -50,9 +50,9 @@ using PairSet = std::map<MaterialPair, SetEntry>;
 struct ConsistentStep {
   int pass = 0;
   std::string group;
-  // "calibrated" (the first pass), "kept" (its verification still holds under the set),
-  // "verified" (again, under the set, and it holds), "chose again" (it missed),
-  // "moved by rule b", "final check" (verified under the final set).
+  // "calibrated" (the first pass), "verified" (again, under the set, and it holds), "chose
+  // again" (it missed), "moved by rule b", "final check" (verified under the final set). A
+  // group whose verification under the set holds has no step in a pass.
   std::string action;
   double mu_s = 0, mu_r = 0;            // its choice after the step
   std::optional<AngleStatistic> angle;  // the step's verification
@@ -84,8 +84,8 @@ Scenario with_pair_set(const Scenario& s, const PairSet& set, const MaterialPair
 // other groups' pairs the group's test touches (fewest first); otherwise as given.
 std::vector<std::size_t> dependence_order(const std::vector<GroupCalibrationRequest>& requests);
 
-// Needs two requests or more; each group's passes go into its dir/pass-<n>/, the final check
-// into dir/final-set/.
+// Needs two requests or more; each group's runs under a set of its other pairs go into its
+// dir/set-<digest of their values>/ (verification/ and cases/), the final check's too.
 ConsistentCalibration calibrate_consistently(const std::vector<GroupCalibrationRequest>& requests,
                                              const ConsistentSettings& settings,
                                              const CalibrationProgress& progress);

@@ -159,6 +159,7 @@ TEST(Checkpoint, ABaseSpreadByARunOfOtherFrictionEndsBitForBitAsItsOwnSpreading)
   EXPECT_TRUE(second.phases.front().reused);
   EXPECT_EQ(second.phases.front().steps, plain_b.phases.front().steps);
   expect_same_run(plain_b, second);
+  EXPECT_EQ(second.max_overlap_ratio, plain_b.max_overlap_ratio);
 }
 
 TEST(Checkpoint, RunsInParallelShareASpreadBaseOnlyWhereOnlyFrictionDiffers) {
