@@ -163,6 +163,8 @@ ConsistentCalibration calibrate_consistently(const std::vector<GroupCalibrationR
   if (progress) progress("pass 1: each group with the other pairs at its scenario's values");
   out.groups = calibrate_groups(requests, progress);
   out.group_by_group = out.groups;
+  // The first pass's warnings stay in its record; the final state gathers its own.
+  for (GroupCalibration& g : out.groups) g.outcome.warnings.clear();
   out.passes = 1;
   for (std::size_t k = 0; k < n; ++k) {
     seconds[k] = out.groups[k].request.record.wall_seconds;
@@ -356,6 +358,9 @@ ConsistentCalibration calibrate_consistently(const std::vector<GroupCalibrationR
     seconds[k] += since(start);
   }
   out.all_within = all_hold();
+  if (out.all_within && out.stopped.rfind("the last pass", 0) == 0)
+    out.stopped = "after the last pass (" + std::to_string(out.passes) +
+                  "), every group's verification under the final set holds";
   for (std::size_t k = 0; k < n; ++k) {
     GroupCalibration& g = out.groups[k];
     g.request.record.wall_seconds = seconds[k];
