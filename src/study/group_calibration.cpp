@@ -7,6 +7,19 @@
 namespace repose {
 namespace fs = std::filesystem;
 
+namespace {
+
+// The finished runs (their result.json) anywhere under dir.
+int finished_runs_under(const std::string& dir) {
+  int n = 0;
+  if (!fs::exists(dir)) return 0;
+  for (const auto& f : fs::recursive_directory_iterator(dir))
+    if (f.path().filename() == "result.json") ++n;
+  return n;
+}
+
+}  // namespace
+
 const std::vector<RuleBPair>& rule_b_pairs() {
   static const std::vector<RuleBPair> pairs = {
       {"pellet", "P-P", "P-Steel"}, {"sinter", "S-S", "S-Steel"}, {"coke", "C-C", "C-Steel"}};
@@ -69,9 +82,11 @@ std::vector<GroupCalibration> calibrate_groups(const std::vector<GroupCalibratio
                           : "the adaptive design ended without a verified choice") +
             ": its verification adds " +
             std::to_string(g.request.settings.verification_replicates) + " runs beyond the budget");
+      // Counted by the runs it adds: a pair the design verified before is found on disk.
+      const int before = finished_runs_under(dir);
       g.outcome.verification =
           run_verification(g.request.base, c->mu_s, c->mu_r, g.request.settings, dir, progress);
-      g.outcome.simulations += g.request.settings.verification_replicates;
+      g.outcome.simulations += finished_runs_under(dir) - before;
       g.outcome.runs = merged_data(g.outcome.runs, g.outcome.verification->data);
     }
     // The verification's runs join the surface (the candidates stay as chosen).
