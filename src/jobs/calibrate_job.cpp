@@ -82,11 +82,8 @@ std::string calibrated_pair(const Scenario& base, const std::string& given) {
   if (given.empty()) return varied_pair_prefix(base);
   // The sample touches itself, the base (a plate or a glued layer) and the container.
   const std::string& sample = base.sample.material;
-  auto present = [&](const std::string& m) {
-    return m == sample || m == base.base.material || m == base.container.material;
-  };
   auto touches = [&](const PairSpec& p) {
-    return (p.a == sample && present(p.b)) || (p.b == sample && present(p.a));
+    return (p.a == sample && base.in_test(p.b)) || (p.b == sample && base.in_test(p.a));
   };
   std::vector<std::string> touching;
   for (const PairSpec& p : base.pairs)

@@ -237,6 +237,10 @@ const Material* Scenario::find_material(const std::string& n) const {
   return nullptr;
 }
 
+bool Scenario::in_test(const std::string& m) const {
+  return m == sample.material || m == base.material || m == container.material;
+}
+
 const PairSpec* Scenario::find_pair(const std::string& x, const std::string& y) const {
   for (const auto& p : pairs)
     if ((p.a == x && p.b == y) || (p.a == y && p.b == x)) return &p;

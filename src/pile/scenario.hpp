@@ -134,6 +134,8 @@ struct Scenario {
 
   const Material* find_material(const std::string& name) const;
   const PairSpec* find_pair(const std::string& a, const std::string& b) const;  // either order
+  // The sample, the base or the container is of this material: its pairs can touch.
+  bool in_test(const std::string& material) const;
   // The engine's table of the scenario's materials and pairs.
   MaterialTable material_table() const;
 };

@@ -46,6 +46,11 @@ std::string pairs_file(const json& points) {
   return s;
 }
 
+// "25.12 [24.60, 25.64]": a statistic's mean and its 95 % interval.
+std::string interval_text(const json& v) {
+  return fixed(v["mean"], 2) + " [" + fixed(v["ci95"][0], 2) + ", " + fixed(v["ci95"][1], 2) + "]";
+}
+
 std::string verification_text(const json& v) {
   if (!v.is_object()) return "none";
   return fixed(v["mean"], 2) + "° [" + fixed(v["ci95"][0], 2) + ", " + fixed(v["ci95"][1], 2) +
@@ -423,9 +428,9 @@ std::string consistent_section(const json& c) {
       md += "– | – | ";
     if (row.contains("verification")) {
       const json& v = row["verification"];
-      md += fixed(v["mean"], 2) + " [" + fixed(v["ci95"][0], 2) + ", " + fixed(v["ci95"][1], 2) +
-            "] (n = " + std::to_string(v.value("n", 0)) + ") | " + fixed(v["target"], 2) + " | " +
-            (v.value("within_tolerance", false) ? "yes" : "no") + " |\n";
+      md += interval_text(v) + " (n = " + std::to_string(v.value("n", 0)) + ") | " +
+            fixed(v["target"], 2) + " | " + (v.value("within_tolerance", false) ? "yes" : "no") +
+            " |\n";
     } else {
       md += "– | – | – |\n";
     }
@@ -437,10 +442,7 @@ std::string consistent_section(const json& c) {
     const json& a = s["angle"];
     md += "| " + std::to_string(s.value("pass", 0)) + " | " + s.value("group", std::string()) +
           " | " + s.value("action", std::string()) + " | " + fixed(s["mu_s"], 3) + " | " +
-          fixed(s["mu_r"], 3) + " | " +
-          (a.is_object() ? fixed(a["mean"], 2) + " [" + fixed(a["ci95"][0], 2) + ", " +
-                               fixed(a["ci95"][1], 2) + "]"
-                         : std::string("–")) +
+          fixed(s["mu_r"], 3) + " | " + (a.is_object() ? interval_text(a) : std::string("–")) +
           " | " + fixed(s["shift"], 2) + " | " + std::to_string(s.value("simulations", 0)) + " |\n";
   }
   return md + "\n";

@@ -10,7 +10,6 @@
 #include "dem/errors.hpp"
 #include "io/number_text.hpp"
 #include "measure/image/flank_angles.hpp"
-#include "numerics/student_t.hpp"
 #include "pile/scenario_keys.hpp"
 #include "study/job_figures.hpp"
 #include "study/sweep_folder.hpp"
@@ -91,21 +90,6 @@ Verification verification_of(const std::vector<SweepJob>& jobs, double mu_s, dou
   v.within_tolerance = v.angle.n >= 2 && v.angle.ci95_low >= target.angle - target.tolerance &&
                        v.angle.ci95_high <= target.angle + target.tolerance;
   return v;
-}
-
-// The chance that a verification of n fresh runs at a point passes: its mean (the surface's
-// prediction there, give or take the surface's sd and the noise of n runs) must lie so near
-// the target that its 95 % interval, t sigma / sqrt(n) each side, fits within the tolerance.
-double verification_pass_probability(const GaussianProcessPrediction& p, double seed_sd, int n,
-                                     const CalibrationTarget& target) {
-  if (n < 2 || !(seed_sd >= 0)) return 0;
-  const double room = target.tolerance - student_t_95(n - 1) * seed_sd / std::sqrt(n);
-  if (room <= 0) return 0;
-  const double sd = std::sqrt(p.sd * p.sd + seed_sd * seed_sd / n);
-  const double offset = p.mean - target.angle;
-  auto cdf = [](double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); };
-  if (sd <= 0) return std::abs(offset) < room ? 1.0 : 0.0;
-  return cdf((room - offset) / sd) - cdf((-room - offset) / sd);
 }
 
 int points_with_results(const CalibrationData& d) {

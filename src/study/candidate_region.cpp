@@ -3,6 +3,8 @@
 
 #include <cmath>
 
+#include "numerics/student_t.hpp"
+
 namespace repose {
 namespace {
 
@@ -24,6 +26,17 @@ double probability_within(const GaussianProcessPrediction& p, const CalibrationT
   const double offset = p.mean - t.angle, sd = total_sd(p, t);
   if (sd <= 0) return std::abs(offset) <= t.tolerance ? 1.0 : 0.0;
   return normal_cdf((t.tolerance - offset) / sd) - normal_cdf((-t.tolerance - offset) / sd);
+}
+
+double verification_pass_probability(const GaussianProcessPrediction& p, double seed_sd, int n,
+                                     const CalibrationTarget& t) {
+  if (n < 2 || !(seed_sd >= 0)) return 0;
+  const double room = t.tolerance - student_t_95(n - 1) * seed_sd / std::sqrt(n);
+  if (room <= 0) return 0;
+  const double offset = p.mean - t.angle;
+  const double sd = std::sqrt(p.sd * p.sd + seed_sd * seed_sd / n);
+  if (sd <= 0) return std::abs(offset) < room ? 1.0 : 0.0;
+  return normal_cdf((room - offset) / sd) - normal_cdf((-room - offset) / sd);
 }
 
 bool consistent_with_target(const GaussianProcessPrediction& p, const CalibrationTarget& t) {

@@ -24,6 +24,13 @@ struct CalibrationTarget {
 // uncertainty^2).
 double probability_within(const GaussianProcessPrediction& p, const CalibrationTarget& t);
 
+// The chance that a verification of n fresh runs at a point passes: its mean (the surface's
+// prediction there, give or take the surface's sd and the noise of n runs of sd seed_sd)
+// must lie so near the target that its 95 % interval, t seed_sd / sqrt(n) each side, fits
+// within the tolerance. 0 when that interval alone is wider than the tolerance.
+double verification_pass_probability(const GaussianProcessPrediction& p, double seed_sd, int n,
+                                     const CalibrationTarget& t);
+
 // A pair is a candidate when the 95 % interval of f - T, (mean - angle) -+ 1.96 sqrt(sd^2 +
 // uncertainty^2), meets [-tolerance, tolerance]: it cannot be ruled out that the pair
 // reproduces the lab within the tolerance. The region widens as either uncertainty grows.

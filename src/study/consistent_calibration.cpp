@@ -10,6 +10,7 @@
 #include "io/number_text.hpp"
 #include "io/scenario_toml.hpp"
 #include "pile/scenario_keys.hpp"
+#include "study/job_figures.hpp"
 
 namespace repose {
 namespace fs = std::filesystem;
@@ -88,8 +89,7 @@ int runs_in(const std::string& group_dir) {
   if (!fs::exists(group_dir)) return 0;
   for (const auto& d : fs::directory_iterator(group_dir))
     if (d.is_directory() && d.path().filename().string().rfind("set-", 0) == 0)
-      for (const auto& f : fs::recursive_directory_iterator(d.path()))
-        if (f.path().filename() == "result.json") ++n;
+      n += finished_jobs_under(d.path().string());
   return n;
 }
 
@@ -104,12 +104,9 @@ ConsistentStep step_of(int pass, const std::string& group, const char* action) {
 }  // namespace
 
 std::vector<MaterialPair> pairs_in_test(const Scenario& s) {
-  auto present = [&](const std::string& m) {
-    return m == s.sample.material || m == s.base.material || m == s.container.material;
-  };
   std::vector<MaterialPair> pairs;
   for (const PairSpec& p : s.pairs)
-    if (present(p.a) && present(p.b)) pairs.push_back(sorted_pair(p.a, p.b));
+    if (s.in_test(p.a) && s.in_test(p.b)) pairs.push_back(sorted_pair(p.a, p.b));
   return pairs;
 }
 

@@ -4,21 +4,10 @@
 #include <chrono>
 #include <filesystem>
 
+#include "study/job_figures.hpp"
+
 namespace repose {
 namespace fs = std::filesystem;
-
-namespace {
-
-// The finished runs (their result.json) anywhere under dir.
-int finished_runs_under(const std::string& dir) {
-  int n = 0;
-  if (!fs::exists(dir)) return 0;
-  for (const auto& f : fs::recursive_directory_iterator(dir))
-    if (f.path().filename() == "result.json") ++n;
-  return n;
-}
-
-}  // namespace
 
 const std::vector<RuleBPair>& rule_b_pairs() {
   static const std::vector<RuleBPair> pairs = {
@@ -83,10 +72,10 @@ std::vector<GroupCalibration> calibrate_groups(const std::vector<GroupCalibratio
             ": its verification adds " +
             std::to_string(g.request.settings.verification_replicates) + " runs beyond the budget");
       // Counted by the runs it adds: a pair the design verified before is found on disk.
-      const int before = finished_runs_under(dir);
+      const int before = finished_jobs_under(dir);
       g.outcome.verification =
           run_verification(g.request.base, c->mu_s, c->mu_r, g.request.settings, dir, progress);
-      g.outcome.simulations += finished_runs_under(dir) - before;
+      g.outcome.simulations += finished_jobs_under(dir) - before;
       g.outcome.runs = merged_data(g.outcome.runs, g.outcome.verification->data);
     }
     // The verification's runs join the surface (the candidates stay as chosen).

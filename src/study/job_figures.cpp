@@ -24,6 +24,14 @@ double bell_mean(const nlohmann::json& result, const char* parameter) {
 
 }  // namespace
 
+int finished_jobs_under(const std::string& dir) {
+  if (!std::filesystem::exists(dir)) return 0;
+  int n = 0;
+  for (const auto& f : std::filesystem::recursive_directory_iterator(dir))
+    if (f.path().filename() == "result.json") ++n;
+  return n;
+}
+
 JobFigures read_job_figures(const std::string& folder) {
   JobFigures f;
   const std::filesystem::path file = std::filesystem::path(folder) / "result.json";

@@ -29,4 +29,7 @@ inline constexpr const char* kJobDirections[4] = {"+x", "-x", "+y", "-y"};
 // InputError naming the file when it is not JSON.
 JobFigures read_job_figures(const std::string& folder);
 
+// The finished jobs (folders holding a result.json) anywhere under dir; 0 when it is absent.
+int finished_jobs_under(const std::string& dir);
+
 }  // namespace repose

@@ -35,6 +35,21 @@ CalibrationData sample(double (*f)(double, double), double noise_sd, unsigned se
   return d;
 }
 
+TEST(CandidateRegion, AVerificationPassesWhenItsIntervalCanFitWithinTheTolerance) {
+  const CalibrationTarget t{20.0, 0.0, 10, 1.0};
+  // Ten runs of sd 0.65: the interval is t(9) 0.65 / sqrt(10) = 0.465 each side, so the
+  // mean must land within 0.535 of the target; it scatters by 0.65 / sqrt(10) = 0.206 about
+  // a surface known exactly there: 2 Phi(0.535 / 0.206) - 1.
+  EXPECT_NEAR(verification_pass_probability({20.0, 0.0}, 0.65, 10, t), 0.9908, 1e-3);
+  // The surface's own uncertainty and an offset lower the chance; so does a noisier seed.
+  const double sure = verification_pass_probability({20.0, 0.0}, 0.65, 10, t);
+  EXPECT_LT(verification_pass_probability({20.0, 0.4}, 0.65, 10, t), sure);
+  EXPECT_LT(verification_pass_probability({20.6, 0.0}, 0.65, 10, t), 0.5);
+  // An interval wider than the tolerance never fits; one replicate has no interval.
+  EXPECT_EQ(verification_pass_probability({20.0, 0.0}, 1.5, 10, t), 0.0);
+  EXPECT_EQ(verification_pass_probability({20.0, 0.0}, 0.65, 1, t), 0.0);
+}
+
 TEST(CandidateRegion, ProbabilityAndConsistencyFollowTheNormalLaw) {
   CalibrationTarget t{20.0, 0.0, 10, 1.0};
   EXPECT_DOUBLE_EQ(probability_within({20.0, 0.0}, t), 1.0);
