@@ -8,6 +8,7 @@
 # whatever --jobs is; a larger budget into the same folder goes on from its runs.
 # Usage: calibrate.sh REPOSE SOURCE_DIR
 set -euo pipefail
+source "$(dirname "$0")/expect_refused.sh"
 repose=$1
 src=$2
 dir=$(mktemp -d)
@@ -21,15 +22,7 @@ fail() { echo "$1"; [ -f "$dir/log" ] && cat "$dir/log"; exit 1; }
 "$repose" sweep P-Steel --mu-s 0.2:0.5:0.3 "${tiny[@]}" --jobs 2 --quiet --out "$dir/one-key" > /dev/null
 
 expect_refused() {  # NAME FRAGMENT ARGS...
-  local name=$1 fragment=$2
-  shift 2
-  set +e
-  "$repose" calibrate "$@" --out "$dir/bad" > /dev/null 2> "$dir/err"
-  local rc=$?
-  set -e
-  [ "$rc" -eq 2 ] || { echo "$name: exit $rc, expected 2"; cat "$dir/err"; exit 1; }
-  grep -qF -- "$fragment" "$dir/err" || { echo "$name: message lacks '$fragment'"; cat "$dir/err"; exit 1; }
-  [ ! -e "$dir/bad" ] || { echo "$name: left a folder"; exit 1; }
+  expect_refused_run "$1" "$2" "$repose" calibrate "${@:3}"
 }
 expect_refused target-high "--target" P-Steel --target 95 --from "$dir/sweep"
 expect_refused target-zero "--target" P-Steel --target 0 --from "$dir/sweep"

@@ -5,6 +5,7 @@
 # same command again runs nothing and gives the same answer.
 # Usage: calibrate_consistent.sh REPOSE
 set -euo pipefail
+source "$(dirname "$0")/expect_refused.sh"
 repose=$1
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
@@ -15,15 +16,7 @@ args=(--all --groups P-P,P-Steel --consistent --passes 3 --budget 14 --replicate
 fail() { echo "$1"; [ -f "$dir/log" ] && tail -40 "$dir/log"; exit 1; }
 
 expect_refused() {  # NAME FRAGMENT ARGS...
-  local name=$1 fragment=$2
-  shift 2
-  set +e
-  "$repose" calibrate "$@" --out "$dir/bad" > /dev/null 2> "$dir/err"
-  local rc=$?
-  set -e
-  [ "$rc" -eq 2 ] || { echo "$name: exit $rc, expected 2"; cat "$dir/err"; exit 1; }
-  grep -qF -- "$fragment" "$dir/err" || { echo "$name: message lacks '$fragment'"; cat "$dir/err"; exit 1; }
-  [ ! -e "$dir/bad" ] || { echo "$name: left a folder"; exit 1; }
+  expect_refused_run "$1" "$2" "$repose" calibrate "${@:3}"
 }
 expect_refused one-scenario "--consistent: one set of pairs for several groups; give --all" \
   P-Steel --consistent --target 17

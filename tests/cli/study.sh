@@ -5,6 +5,7 @@
 # again runs nothing; another study into the folder is refused.
 # Usage: study.sh REPOSE
 set -euo pipefail
+source "$(dirname "$0")/expect_refused.sh"
 repose=$1
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
@@ -15,15 +16,7 @@ args=(--groups P-P,P-Steel --mu-s 0.2:0.8:0.6 --mu-r 0.1:0.5:0.4 --replicates 2 
 fail() { echo "$1"; [ -f "$dir/log" ] && cat "$dir/log"; exit 1; }
 
 expect_refused() {  # NAME FRAGMENT ARGS...
-  local name=$1 fragment=$2
-  shift 2
-  set +e
-  "$repose" study "${small[@]}" "$@" --out "$dir/bad" > /dev/null 2> "$dir/err"
-  local rc=$?
-  set -e
-  [ "$rc" -eq 2 ] || { echo "$name: exit $rc, expected 2"; cat "$dir/err"; exit 1; }
-  grep -qF -- "$fragment" "$dir/err" || { echo "$name: message lacks '$fragment'"; cat "$dir/err"; exit 1; }
-  [ ! -e "$dir/bad" ] || { echo "$name: left a folder"; exit 1; }
+  expect_refused_run "$1" "$2" "$repose" study "${small[@]}" "${@:3}"
 }
 expect_refused group "--groups P-X" --groups P-X
 expect_refused range "reversed" --mu-s 0.5:0.2:0.1

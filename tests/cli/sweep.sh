@@ -4,6 +4,7 @@
 # sweep-mean.csv and its plots; the same command again runs nothing more; another definition
 # into the same folder is refused.
 set -euo pipefail
+source "$(dirname "$0")/expect_refused.sh"
 repose=$1
 dir=$(mktemp -d)
 trap 'rm -rf "$dir"' EXIT
@@ -11,15 +12,7 @@ tiny=(--set sample.count=150 --set container.inner_diameter=0.08 --set protocol.
   --set output.vtk=false --jobs 2 --quiet)
 
 expect_refused() {  # NAME FRAGMENT ARGS...
-  local name=$1 fragment=$2
-  shift 2
-  set +e
-  "$repose" sweep P-Steel "$@" "${tiny[@]}" --out "$dir/bad" > /dev/null 2> "$dir/err"
-  local rc=$?
-  set -e
-  [ "$rc" -eq 2 ] || { echo "$name: exit $rc, expected 2"; cat "$dir/err"; exit 1; }
-  grep -qF -- "$fragment" "$dir/err" || { echo "$name: message lacks '$fragment'"; cat "$dir/err"; exit 1; }
-  [ ! -e "$dir/bad" ] || { echo "$name: left a folder"; exit 1; }
+  expect_refused_run "$1" "$2" "$repose" sweep P-Steel "${@:3}" "${tiny[@]}"
 }
 expect_refused unknown-key "unknown scenario key 'pairs.pellet-steel.mu_z'" \
   --vary pairs.pellet-steel.mu_z=0.1:0.2:0.1
