@@ -142,10 +142,14 @@ bool apply_particle_steel_rule(CalibrationAnalysis& particle, CalibrationAnalysi
   auto exceeds = [](const Candidate& p, const Candidate& s) {
     return p.mu_s > s.mu_s && p.mu_r > s.mu_r;
   };
+  const bool kept = particle.chosen >= 0 && steel.chosen >= 0 &&
+                    particle.candidates[particle.chosen].passes() &&
+                    steel.candidates[steel.chosen].passes() &&
+                    exceeds(particle.candidates[particle.chosen], steel.candidates[steel.chosen]);
   int best_p = -1, best_s = -1;
   const int np = static_cast<int>(particle.candidates.size());
   const int ns = static_cast<int>(steel.candidates.size());
-  for (int i = 0; i < np; ++i) {
+  for (int i = 0; i < np && !kept; ++i) {
     if (!particle.candidates[i].passes()) continue;
     for (int j = 0; j < ns; ++j)
       if (steel.candidates[j].passes() && exceeds(particle.candidates[i], steel.candidates[j]) &&
@@ -161,7 +165,16 @@ bool apply_particle_steel_rule(CalibrationAnalysis& particle, CalibrationAnalysi
   const Candidate p = particle.candidates[particle.chosen], s = steel.candidates[steel.chosen];
   for (Candidate& c : particle.candidates) c.rule_b = exceeds(c, s);
   for (Candidate& c : steel.candidates) c.rule_b = exceeds(p, c);
-  return found;
+  return kept || found;
+}
+
+bool choose_below_particle_pair(CalibrationAnalysis& steel, const FrictionPoint& particle) {
+  for (Candidate& c : steel.candidates) c.rule_b = c.mu_s < particle.mu_s && c.mu_r < particle.mu_r;
+  steel.chosen = first_passing(steel.candidates);
+  if (steel.chosen >= 0) return true;
+  for (Candidate& c : steel.candidates) c.rule_b.reset();
+  steel.chosen = first_passing(steel.candidates);
+  return false;
 }
 
 }  // namespace repose

@@ -77,10 +77,18 @@ void refit_surface(CalibrationAnalysis& analysis, const CalibrationData& data);
 CalibrationData merged_data(const CalibrationData& a, const CalibrationData& b);
 
 // Rule (b) for a pile material: its particle-particle group and its particle-steel group.
-// Chooses in both the pair of passing candidates with the smallest sum of ranks whose
-// particle-particle mu_s and mu_r both exceed the particle-steel ones, and records rule (b)
-// on every candidate against the other group's choice. Returns false when no pair passes
-// (each group then keeps its own best, marked failed).
+// Choices that already satisfy it stay (both may be verified); otherwise chooses in both the
+// pair of passing candidates with the smallest sum of ranks whose particle-particle mu_s and
+// mu_r both exceed the particle-steel ones. Records rule (b) on every candidate against the
+// other group's choice. Returns false when no pair passes (each group then keeps its own
+// best, marked failed).
 bool apply_particle_steel_rule(CalibrationAnalysis& particle, CalibrationAnalysis& steel);
+
+// Rule (b) while a particle-steel group is chosen, its particle-particle pair already found:
+// every candidate is marked by whether it lies below `particle` in mu_s and mu_r, and the
+// choice is the best that passes. When none does, the marks are cleared and the choice is
+// the best without the rule (rule (b) across the two groups then decides). Returns whether
+// a candidate below was found.
+bool choose_below_particle_pair(CalibrationAnalysis& steel, const FrictionPoint& particle);
 
 }  // namespace repose

@@ -92,6 +92,14 @@ Verification verification_of(const std::vector<SweepJob>& jobs, double mu_s, dou
   return v;
 }
 
+std::string second_stage_line(double seed_sd, int replicates) {
+  char line[160];
+  std::snprintf(line, sizeof line,
+                "  the seed scatter at the pair (%.2f deg) asks for %d replicates in all", seed_sd,
+                replicates);
+  return line;
+}
+
 int points_with_results(const CalibrationData& d) {
   std::vector<std::pair<double, double>> points;
   for (const Observation& o : d.angle)
@@ -135,18 +143,34 @@ CalibrationData calibration_data(const std::vector<SweepCase>& cases,
   return d;
 }
 
+int verification_replicates_after(const Verification& first_stage,
+                                  const CalibrationSettings& settings) {
+  const int first = settings.verification_replicates;
+  if (first_stage.angle.n < 2) return first;
+  return replicates_to_pass(first_stage.angle.seed_std, settings.target.tolerance, first,
+                            kMaxVerificationFactor * first);
+}
+
 Verification run_verification(const Scenario& base, double mu_s, double mu_r,
                               const CalibrationSettings& settings, const std::string& dir,
                               const CalibrationProgress& progress) {
   const std::vector<SweepCase> cases = {friction_case(base, settings.pair, mu_s, mu_r)};
-  const std::vector<SweepJob> jobs =
-      sweep_jobs(dir, cases, settings.verification_replicates, settings.verification_first_seed);
-  // sweep_jobs puts them in dir/cases/<id>/<seed>: a verification keeps dir/<id>/<seed>.
-  std::vector<SweepJob> placed = jobs;
-  for (SweepJob& j : placed)
-    j.folder = (fs::path(dir) / cases[0].id / std::to_string(j.seed)).string();
-  run_jobs(cases, placed, settings, progress, "verification");
-  Verification v = verification_of(placed, mu_s, mu_r, settings.target);
+  auto stage = [&](int replicates) {
+    const std::vector<SweepJob> jobs =
+        sweep_jobs(dir, cases, replicates, settings.verification_first_seed);
+    // sweep_jobs puts them in dir/cases/<id>/<seed>: a verification keeps dir/<id>/<seed>.
+    std::vector<SweepJob> placed = jobs;
+    for (SweepJob& j : placed)
+      j.folder = (fs::path(dir) / cases[0].id / std::to_string(j.seed)).string();
+    run_jobs(cases, placed, settings, progress, "verification");
+    return verification_of(placed, mu_s, mu_r, settings.target);
+  };
+  Verification v = stage(settings.verification_replicates);
+  const int all = verification_replicates_after(v, settings);
+  if (all > settings.verification_replicates) {
+    if (progress) progress(second_stage_line(v.angle.seed_std, all));
+    v = stage(all);
+  }
   if (v.angle.n == 0)
     throw SimulationError("calibration: every run of the verification of " + cases[0].id +
                           " failed (" + dir + "); the same command again retries them");
@@ -262,6 +286,8 @@ CalibrationOutcome calibrate_adaptively(const Scenario& base, const CalibrationS
       const CalibrationData data = all_data();
       o.analysis =
           analyse_calibration(data, box, settings.target, settings.lab_bell, settings.rule_a);
+      if (settings.below_particle_pair)
+        choose_below_particle_pair(o.analysis, *settings.below_particle_pair);
       const int left = budget - used();
       const Candidate* choice = o.analysis.choice();
       if (choice) {
@@ -281,12 +307,24 @@ CalibrationOutcome calibrate_adaptively(const Scenario& base, const CalibrationS
         if (left >= lacking && new_point && (sure || last_chance)) {
           const std::size_t c = case_of(i, j);
           std::vector<SweepJob> check;
-          const int before = used();
-          for (int r = 0; r < replicates; ++r)
-            add_job(c, settings.verification_first_seed + static_cast<std::uint64_t>(r), check);
-          run_jobs(cases, check, settings, progress, "verification", {before, budget});
-          verified[point] = replicates;
-          o.verification = verification_of(check, mu_s_at(i), mu_r_at(j), settings.target);
+          auto verify_with = [&](int all) {
+            const int before = used();
+            for (int r = static_cast<int>(check.size()); r < all; ++r)
+              add_job(c, settings.verification_first_seed + static_cast<std::uint64_t>(r), check);
+            run_jobs(cases, check, settings, progress, "verification", {before, budget});
+            verified[point] = all;
+            o.verification = verification_of(check, mu_s_at(i), mu_r_at(j), settings.target);
+          };
+          verify_with(replicates);
+          // The second stage, as far as the budget goes (decided by the scatter, not the mean).
+          CalibrationSettings stage_settings = settings;
+          stage_settings.verification_replicates = replicates;
+          const int all = std::min(verification_replicates_after(*o.verification, stage_settings),
+                                   replicates + (budget - used()));
+          if (all > replicates) {
+            if (progress) progress(second_stage_line(o.verification->angle.seed_std, all));
+            verify_with(all);
+          }
           if (progress) {
             char line[200];
             std::snprintf(
@@ -299,7 +337,7 @@ CalibrationOutcome calibrate_adaptively(const Scenario& base, const CalibrationS
           }
           // Without room left for a design run and another verification the choice stays the
           // verified pair: an unverified choice is not what this returns.
-          const bool room_for_another = left - 2 * replicates >= 1;
+          const bool room_for_another = budget - used() - replicates >= 1;
           if (o.verification->within_tolerance)
             o.ended = "the verification came within the tolerance after " + runs_text(used()) +
                       " of the budget of " + std::to_string(budget);

@@ -42,6 +42,9 @@ struct CalibrationSettings {
   // the same command picks the same runs on any number of cores, so a calibration resumed
   // elsewhere reuses every finished run.
   int design_batch = kDefaultDesignBatch;
+  // Rule (b) while choosing, for a particle-steel group whose particle-particle pair is
+  // already chosen: the design prefers candidates below it (choose_below_particle_pair).
+  std::optional<FrictionPoint> below_particle_pair;
   // The budgets and replicates the calibration's folder ran with before they were raised,
   // oldest first: the design runs each to its end before it goes on with `budget`.
   std::vector<DesignStage> earlier_stages;
@@ -62,13 +65,22 @@ struct Verification {
   std::optional<BellCurve> bell;     // the mean bell over them (when they have silhouettes)
   int failed = 0;
   bool within_tolerance = false;  // the mean's 95 % interval inside target -+ tolerance
-  CalibrationData data;           // its finished runs, as observations of the surface
+  int runs() const { return static_cast<int>(seeds.size()) + failed; }
+  CalibrationData data;  // its finished runs, as observations of the surface
 };
 
 using CalibrationProgress = std::function<void(const std::string&)>;
 
-// Runs the fresh replicates of (mu_s, mu_r) into dir/<case-id>/<seed>/ (those finished are
-// kept) and measures them.
+// A verification in two stages: the settings' replicates first, whose seed scatter at the
+// pair decides how many it runs in all (replicates_to_pass, at most kMaxVerificationFactor
+// times as many); the test is of them all. The second stage depends on the first's scatter
+// only, never on its mean, so the verification stays one test at 95 %.
+inline constexpr int kMaxVerificationFactor = 4;
+int verification_replicates_after(const Verification& first_stage,
+                                  const CalibrationSettings& settings);
+
+// Runs the fresh replicates of (mu_s, mu_r), in two stages, into dir/<case-id>/<seed>/ (those
+// finished are kept) and measures them.
 Verification run_verification(const Scenario& base, double mu_s, double mu_r,
                               const CalibrationSettings& settings, const std::string& dir,
                               const CalibrationProgress& progress);
@@ -100,13 +112,13 @@ struct DesignPrior {
 
 // Without a sweep: a 3 x 3 design over the box (the centre three times, for the seed noise),
 // then batches of design_batch cases where 1.96 sd - |mean - target| is largest (a replicate
-// when that is a case already run), a verification once the choice's sd is below a quarter of
-// the tolerance, and again after any that misses; stops when a verification passes or the
-// budget is spent. Runs into dir/cases/<case-id>/<seed>/. Each progress line counts the run
-// against the budget and names the pair it ran. With a prior of 4 points or more the first
-// design is left out, the prior's observations join every fit and its verified pairs are not
-// verified again; the budget and the outcome's runs count the new runs only, its `runs`
-// holds the prior's too.
+// when that is a case already run), a verification (two stages, as far as the budget goes)
+// once it is likely to pass or the choice's sd is below a quarter of the tolerance, and again
+// after any that misses; stops when a verification passes or the budget is spent. Runs into
+// dir/cases/<case-id>/<seed>/. Each progress line counts the run against the budget and names the
+// pair it ran. With a prior of 4 points or more the first design is left out, the prior's
+// observations join every fit and its verified pairs are not verified again; the budget and the
+// outcome's runs count the new runs only, its `runs` holds the prior's too.
 CalibrationOutcome calibrate_adaptively(const Scenario& base, const CalibrationSettings& settings,
                                         const std::string& dir, const CalibrationProgress& progress,
                                         const DesignPrior& prior = {});

@@ -1,6 +1,7 @@
 // The target and the candidate region (see candidate_region.hpp).
 #include "study/candidate_region.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "numerics/student_t.hpp"
@@ -37,6 +38,17 @@ double verification_pass_probability(const GaussianProcessPrediction& p, double 
   const double sd = std::sqrt(p.sd * p.sd + seed_sd * seed_sd / n);
   if (sd <= 0) return std::abs(offset) < room ? 1.0 : 0.0;
   return normal_cdf((room - offset) / sd) - normal_cdf((-room - offset) / sd);
+}
+
+int replicates_to_pass(double seed_sd, double tolerance, int minimum, int maximum) {
+  constexpr double kNinetyPercentTwoSided = 1.6449;
+  if (!(seed_sd >= 0)) return minimum;
+  int n = std::max(minimum, 2);
+  for (; n < maximum; ++n) {
+    const double se = seed_sd / std::sqrt(n);
+    if (tolerance - student_t_95(n - 1) * se >= kNinetyPercentTwoSided * se) break;
+  }
+  return std::max(n, minimum);
 }
 
 bool consistent_with_target(const GaussianProcessPrediction& p, const CalibrationTarget& t) {

@@ -31,6 +31,13 @@ double probability_within(const GaussianProcessPrediction& p, const CalibrationT
 double verification_pass_probability(const GaussianProcessPrediction& p, double seed_sd, int n,
                                      const CalibrationTarget& t);
 
+// The fresh runs a verification needs so that a pair whose true angle is the target passes
+// with a chance of 90 %: the room its 95 % interval leaves inside the tolerance, tolerance -
+// t seed_sd / sqrt(n), holds 1.645 standard errors of the mean. At least `minimum` (the
+// user's replicates; enough for the study's seed scatter of about 0.8 degrees), at most
+// `maximum`.
+int replicates_to_pass(double seed_sd, double tolerance, int minimum, int maximum);
+
 // A pair is a candidate when the 95 % interval of f - T, (mean - angle) -+ 1.96 sqrt(sd^2 +
 // uncertainty^2), meets [-tolerance, tolerance]: it cannot be ruled out that the pair
 // reproduces the lab within the tolerance. The region widens as either uncertainty grows.

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 
 #include "dem/errors.hpp"
 #include "io/number_text.hpp"
@@ -91,6 +92,16 @@ int runs_in(const std::string& group_dir) {
     if (d.is_directory() && d.path().filename().string().rfind("set-", 0) == 0)
       n += finished_jobs_under(d.path().string());
   return n;
+}
+
+// For a particle-steel group, the set's particle-particle pair of its material (rule (b)).
+std::optional<FrictionPoint> particle_pair_of(const GroupCalibrationRequest& r,
+                                              const PairSet& set) {
+  for (const RuleBPair& rule : rule_b_pairs())
+    if (r.record.group == rule.steel)
+      for (const auto& [pair, entry] : set)
+        if (entry.group == rule.particle) return FrictionPoint{entry.mu_s, entry.mu_r};
+  return std::nullopt;
 }
 
 ConsistentStep step_of(int pass, const std::string& group, const char* action) {
@@ -251,7 +262,7 @@ ConsistentCalibration calibrate_consistently(const std::vector<GroupCalibrationR
                         v.within_tolerance ? "holds" : "misses, choosing again");
           progress(line);
         }
-        step.simulations = s.verification_replicates;
+        step.simulations = v.runs();
         under[k] = now;
         // The group's runs on this set's scale: shifted by what the set moved the angle at
         // the choice (the surface's prediction there against the fresh replicates' mean).
@@ -270,6 +281,9 @@ ConsistentCalibration calibrate_consistently(const std::vector<GroupCalibrationR
       } else {
         step.action = "chose again";
         s.budget = correction_budget;
+        // Rule (b) while choosing, against the particle-particle pair of the set.
+        if (const std::optional<FrictionPoint> p = particle_pair_of(requests[k], out.set))
+          s.below_particle_pair = p;
         const CalibrationOutcome o = calibrate_adaptively(scenario, s, dir.string(), progress,
                                                           DesignPrior{runs, {{mu_s, mu_r}}});
         g.outcome.analysis = o.analysis;
@@ -349,7 +363,7 @@ ConsistentCalibration calibrate_consistently(const std::vector<GroupCalibrationR
     step.mu_s = c->mu_s, step.mu_r = c->mu_r;
     step.angle = v.angle;
     step.within_tolerance = v.within_tolerance;
-    step.simulations = s.verification_replicates;
+    step.simulations = v.runs();
     step.under = under[k];
     out.steps.push_back(step);
     seconds[k] += since(start);

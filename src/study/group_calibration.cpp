@@ -17,11 +17,29 @@ const std::vector<RuleBPair>& rule_b_pairs() {
 
 std::vector<GroupCalibration> calibrate_groups(const std::vector<GroupCalibrationRequest>& requests,
                                                const CalibrationProgress& progress) {
-  std::vector<GroupCalibration> groups;
-  std::vector<double> seconds;
-  for (const GroupCalibrationRequest& r : requests) {
+  const std::size_t n = requests.size();
+  auto index_of = [&](const char* name) {
+    for (std::size_t k = 0; k < n; ++k)
+      if (requests[k].record.group == name) return k;
+    return n;
+  };
+  // A particle-steel group runs after its particle-particle group, whose choice bounds it
+  // (rule (b) while choosing): each steel group whose partner is asked for goes last.
+  std::vector<std::size_t> order, steel_after;
+  std::vector<std::size_t> partner(n, n);
+  for (const RuleBPair& pair : rule_b_pairs()) {
+    const std::size_t p = index_of(pair.particle), st = index_of(pair.steel);
+    if (p < n && st < n) partner[st] = p;
+  }
+  for (std::size_t k = 0; k < n; ++k) (partner[k] < n ? steel_after : order).push_back(k);
+  order.insert(order.end(), steel_after.begin(), steel_after.end());
+
+  std::vector<GroupCalibration> groups(n);
+  std::vector<double> seconds(n, 0.0);
+  for (std::size_t k : order) {
+    const GroupCalibrationRequest& r = requests[k];
     const auto start = std::chrono::steady_clock::now();
-    GroupCalibration g;
+    GroupCalibration& g = groups[k];
     g.request = r;
     if (progress)
       progress(r.record.group + ": " +
@@ -33,21 +51,26 @@ std::vector<GroupCalibration> calibrate_groups(const std::vector<GroupCalibratio
     } else {
       g.request.record.mode = "adaptive";
       g.request.record.source = (fs::path(r.dir) / "cases").string();
-      g.outcome = calibrate_adaptively(r.base, r.settings, r.dir, progress);
+      CalibrationSettings settings = r.settings;
+      if (partner[k] < n)
+        if (const Candidate* c = groups[partner[k]].outcome.analysis.choice())
+          settings.below_particle_pair = FrictionPoint{c->mu_s, c->mu_r};
+      g.outcome = calibrate_adaptively(r.base, settings, r.dir, progress);
     }
-    seconds.push_back(
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-    groups.push_back(std::move(g));
+    seconds[k] = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
   auto find = [&](const char* name) -> GroupCalibration* {
-    for (GroupCalibration& g : groups)
-      if (g.request.record.group == name) return &g;
-    return nullptr;
+    const std::size_t k = index_of(name);
+    return k < n ? &groups[k] : nullptr;
   };
   for (const RuleBPair& pair : rule_b_pairs()) {
     GroupCalibration* p = find(pair.particle);
     GroupCalibration* s = find(pair.steel);
     if (!p || !s) continue;
+    // The marks the steel group's design chose by are against the particle group's choice
+    // alone: the rule across the two groups starts without them.
+    for (GroupCalibration* g : {p, s})
+      for (Candidate& c : g->outcome.analysis.candidates) c.rule_b.reset();
     const bool passed = apply_particle_steel_rule(p->outcome.analysis, s->outcome.analysis);
     p->rule_b = s->rule_b = passed;
     p->rule_b_partner = pair.steel;
@@ -65,17 +88,17 @@ std::vector<GroupCalibration> calibrate_groups(const std::vector<GroupCalibratio
         progress(g.request.record.group + ": verifying mu_s " + std::to_string(c->mu_s) +
                  ", mu_r " + std::to_string(c->mu_r) + " with " +
                  std::to_string(g.request.settings.verification_replicates) + " fresh replicates");
-      if (!g.request.sweep)
-        g.outcome.warnings.push_back(
-            std::string(v ? "rule b moved the choice off the pair the adaptive design verified"
-                          : "the adaptive design ended without a verified choice") +
-            ": its verification adds " +
-            std::to_string(g.request.settings.verification_replicates) + " runs beyond the budget");
       // Counted by the runs it adds: a pair the design verified before is found on disk.
       const int before = finished_jobs_under(dir);
       g.outcome.verification =
           run_verification(g.request.base, c->mu_s, c->mu_r, g.request.settings, dir, progress);
-      g.outcome.simulations += finished_jobs_under(dir) - before;
+      const int added = finished_jobs_under(dir) - before;
+      g.outcome.simulations += added;
+      if (!g.request.sweep)
+        g.outcome.warnings.push_back(
+            std::string(v ? "rule b moved the choice off the pair the adaptive design verified"
+                          : "the adaptive design ended without a verified choice") +
+            ": its verification adds " + std::to_string(added) + " runs beyond the budget");
       g.outcome.runs = merged_data(g.outcome.runs, g.outcome.verification->data);
     }
     // The verification's runs join the surface (the candidates stay as chosen).

@@ -51,17 +51,24 @@ done
 jq -e '.target.angle == 15 and (.target.sd | type) == "number"' "$c" > /dev/null || fail "target"
 jq -e '(.chosen.mu_s | type) == "number" and (.chosen.mu_r | type) == "number"' "$c" > /dev/null ||
   fail "chosen"
-jq -e '.verification.n == 3 and (.verification.values | length) == 3 and
-  .verification.seeds == [1001, 1002, 1003] and (.verification.sem | type) == "number" and
-  (.verification.mean | type) == "number"' "$c" > /dev/null || fail "verification"
+# Three replicates first; the tiny pile's seed scatter asks for a second stage, said in the log.
+jq -e '.verification.n >= 3 and (.verification.values | length) == .verification.n and
+  .verification.seeds == [range(1001; 1001 + .verification.n)] and
+  (.verification.sem | type) == "number" and (.verification.mean | type) == "number"' "$c" \
+  > /dev/null || fail "verification"
+replicates=$(jq .verification.n "$c")
+[ "$replicates" -gt 3 ] || fail "no second stage at a scatter of $(jq .verification.seed_std "$c") deg"
+grep -q "asks for $replicates replicates in all" "$dir/log" || fail "the second stage is not in the log"
 jq -e '(.candidates | length) > 0 and all(.candidates[]; (.rules.a | type) == "boolean" and
   (.angle | type) == "number" and (.angle_sd | type) == "number")' "$c" > /dev/null ||
   fail "candidates"
-jq -e '(.region | length) > 0 and .simulations == 11 and .wall_seconds >= 0' "$c" > /dev/null ||
+jq -e '(.region | length) > 0 and .simulations == 8 + .verification.n and .wall_seconds >= 0' \
+  "$c" > /dev/null ||
   fail "region, simulations or wall_seconds"
 # The chosen pair obeys rule a and lies in the region of consistent pairs.
 jq -e '.chosen.mu_s > .chosen.mu_r' "$c" > /dev/null || fail "the choice breaks rule a"
-[ "$(find "$dir/cal/verification" -name result.json | wc -l)" -eq 3 ] || fail "verification runs"
+[ "$(find "$dir/cal/verification" -name result.json | wc -l)" -eq "$replicates" ] ||
+  fail "verification runs"
 
 # The same command again: nothing runs, the same answer.
 cp "$c" "$dir/first.json"
@@ -109,7 +116,7 @@ jq -e '(.candidates | length) > 0 and all(.candidates[]; .rules.c == false) and
 # Adaptive: the design, its replicates and the verification stay within the budget.
 "$repose" calibrate P-Steel --target 15 --budget 17 --replicates 3 "${tiny[@]}" --jobs 2 \
   --out "$dir/adaptive" > "$dir/log"
-jq -e '.simulations <= 17 and .mode == "adaptive" and .verification.n == 3' \
+jq -e '.simulations <= 17 and .mode == "adaptive" and .verification.n >= 3' \
   "$dir/adaptive/calibration.json" > /dev/null || fail "adaptive over budget"
 runs=$(find "$dir/adaptive/cases" -name result.json | wc -l)
 [ "$runs" -eq "$(jq .simulations "$dir/adaptive/calibration.json")" ] || fail "adaptive: $runs runs on disk"
@@ -131,7 +138,7 @@ grep -q "goes on with its 'budget' raised to 21, from the runs it has" "$dir/err
 (cd "$dir/adaptive/cases" && find . -name result.json -exec md5sum {} + | sort) > "$dir/after.md5"
 [ -z "$(comm -23 "$dir/before.md5" "$dir/after.md5")" ] || fail "a run of the first call changed or went"
 grown=$(wc -l < "$dir/after.md5")
-jq -e --argjson runs "$grown" '.simulations == $runs and .simulations <= 21 and .verification.n == 4' \
+jq -e --argjson runs "$grown" '.simulations == $runs and .simulations <= 21 and .verification.n >= 4' \
   "$dir/adaptive/calibration.json" > /dev/null || fail "the grown calibration: $grown runs on disk"
 jq -e '.budget == 21 and .replicates == 4' "$dir/adaptive/calibrate.json" > /dev/null ||
   fail "calibrate.json does not hold the raised budget"

@@ -38,10 +38,10 @@ jq -e '.consistent.passes >= 2 and .consistent.passes <= 3 and (.consistent.set 
 # at the set's value.
 jq -e '(.consistent.set | map({(.pair): [.mu_s, .mu_r]}) | add) as $set |
   all(.groups[]; .chosen.mu_s == $set[.varied_pair[6:]][0] and .chosen.mu_r == $set[.varied_pair[6:]][1]
-    and .verification.n == 2 and (.under | to_entries | length) == 1
+    and .verification.n >= 2 and (.under | to_entries | length) == 1
     and all(.under | to_entries[]; .value == $set[.key]))' "$cal" > /dev/null ||
   fail "a group's choice or verification is not of the set"
-jq -e 'all(.consistent.set[]; .group_by_group.mu_s != null and .verification.n == 2)' "$cal" \
+jq -e 'all(.consistent.set[]; .group_by_group.mu_s != null and .verification.n >= 2)' "$cal" \
   > /dev/null || fail "the set lacks the group-by-group answer or the verification"
 runs=$(find "$dir/c" -name result.json | wc -l)
 [ "$runs" -eq "$(jq .consistent.simulations "$cal")" ] || fail "$runs runs on disk, not the count"

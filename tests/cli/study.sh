@@ -31,7 +31,8 @@ for f in study.json report.md sweeps/P-P/sweep-mean.csv sweeps/P-Steel/sweep-map
   [ -s "$dir/st/$f" ] || fail "study: missing $f"
 done
 jq -e '(.groups | length) == 2 and (.rule_b | length) == 1 and
-  all(.groups[]; (.chosen.mu_s | type) == "number" and .verification.n == 2 and .simulations == 10)' \
+  all(.groups[]; (.chosen.mu_s | type) == "number" and .verification.n >= 2 and
+    .simulations == 8 + .verification.n)' \
   "$dir/st/calibration/calibration.json" > /dev/null || fail "study: calibration.json"
 grep -q "| P-Steel | 17.68 |" "$dir/st/report.md" || fail "report.md lacks the P-Steel row"
 
@@ -52,7 +53,7 @@ set -e
 # verification under it.
 "$repose" study "${args[@]}" --no-speed-study --consistent --out "$dir/consistent" > "$dir/log"
 jq -e '.consistent.passes >= 2 and (.consistent.set | length) == 2 and
-  all(.groups[]; .verification.n == 2 and (.under | length) == 1)' \
+  all(.groups[]; .verification.n >= 2 and (.under | length) == 1)' \
   "$dir/consistent/calibration/calibration.json" > /dev/null || fail "study --consistent: calibration.json"
 [ -s "$dir/consistent/calibration/set.toml" ] || fail "study --consistent: no set.toml"
 jq -e '.consistent == true' "$dir/consistent/study.json" > /dev/null || fail "study.json lacks consistent"

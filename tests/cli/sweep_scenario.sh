@@ -42,7 +42,8 @@ cd "$dir"
 jq -e '.resolved_scenarios[0].contact.rolling == "edem_rvd" and
   .resolved_scenarios[0].pairs["pellet-pellet"].mu_s == 0.65' cal/calibrate.json > /dev/null ||
   fail "calibrate.json: not the sweep's scenario"
-[ "$(find cal/verification -name result.json | wc -l)" -eq 2 ] || fail "verification runs"
+[ "$(find cal/verification -name result.json | wc -l)" -eq "$(jq .verification.n cal/calibration.json)" ] ||
+  fail "verification runs"
 for r in $(find cal/verification -name result.json); do
   jq -e '.scenario.contact.rolling == "edem_rvd" and .scenario.pairs["pellet-pellet"].mu_s == 0.65 and
     .scenario.sample.count == 150' "$r" > /dev/null || fail "$r: not verified with the sweep's scenario"

@@ -50,6 +50,25 @@ TEST(CandidateRegion, AVerificationPassesWhenItsIntervalCanFitWithinTheTolerance
   EXPECT_EQ(verification_pass_probability({20.0, 0.0}, 0.65, 1, t), 0.0);
 }
 
+TEST(CandidateRegion, ReplicatesToPassGrowWithTheSeedScatter) {
+  // At the study's scatter ten runs suffice: 1 - 2.262 * 0.8 / sqrt(10) = 0.428 holds 1.645
+  // standard errors (0.416).
+  EXPECT_EQ(replicates_to_pass(0.8, 1.0, 10, 40), 10);
+  // A scatter of 1.2 deg: 20 runs leave 0.438 for 0.441, 21 leave 0.454 for 0.431.
+  EXPECT_EQ(replicates_to_pass(1.2, 1.0, 10, 40), 21);
+  // The same in tenths: only the ratio of scatter to tolerance counts.
+  EXPECT_EQ(replicates_to_pass(0.12, 0.1, 10, 40), 21);
+  // Never fewer than asked, never more than allowed; no scatter asks for nothing more.
+  EXPECT_EQ(replicates_to_pass(0.0, 1.0, 10, 40), 10);
+  EXPECT_EQ(replicates_to_pass(5.0, 1.0, 10, 40), 40);
+  EXPECT_EQ(replicates_to_pass(NAN, 1.0, 10, 40), 10);
+  // At the count it returns, a pair on the target passes with 90 % (the interval's room holds
+  // 1.645 standard errors of the mean).
+  const int n = replicates_to_pass(1.2, 1.0, 10, 40);
+  EXPECT_GE(verification_pass_probability({20.0, 0.0}, 1.2, n, {20.0, 0.0, 10, 1.0}), 0.9);
+  EXPECT_LT(verification_pass_probability({20.0, 0.0}, 1.2, n - 1, {20.0, 0.0, 10, 1.0}), 0.9);
+}
+
 TEST(CandidateRegion, ProbabilityAndConsistencyFollowTheNormalLaw) {
   CalibrationTarget t{20.0, 0.0, 10, 1.0};
   EXPECT_DOUBLE_EQ(probability_within({20.0, 0.0}, t), 1.0);
@@ -196,6 +215,42 @@ TEST(CalibrationRules, ParticleSteelRulePicksPairsWithLargerParticleCoefficients
   ASSERT_NE(p2.choice(), nullptr);  // each keeps its own best, marked failed
   EXPECT_EQ(p2.choice()->rule_b, false);
   EXPECT_FALSE(p2.choice()->passes());
+}
+
+Candidate candidate_at(double mu_s, double mu_r) {
+  Candidate c;
+  c.mu_s = mu_s;
+  c.mu_r = mu_r;
+  return c;
+}
+
+TEST(CalibrationRules, ASteelGroupChosenBelowItsParticlePairKeepsBothChoices) {
+  CalibrationAnalysis particle, steel;
+  particle.candidates = {candidate_at(0.5, 0.3), candidate_at(0.7, 0.5)};
+  particle.chosen = 0;
+  steel.candidates = {candidate_at(0.6, 0.2), candidate_at(0.55, 0.25), candidate_at(0.4, 0.2)};
+  steel.chosen = 0;
+  // Below (0.5, 0.3) in both only the third: the design's choice.
+  EXPECT_TRUE(choose_below_particle_pair(steel, {0.5, 0.3}));
+  EXPECT_EQ(steel.chosen, 2);
+  EXPECT_EQ(steel.candidates[0].rule_b, false);
+  // Across the groups the two choices already satisfy the rule and stay, though (0.7, 0.5)
+  // with (0.6, 0.2) has the smaller sum of ranks (1 against 2).
+  for (Candidate& c : steel.candidates) c.rule_b.reset();
+  EXPECT_TRUE(apply_particle_steel_rule(particle, steel));
+  EXPECT_EQ(particle.chosen, 0);
+  EXPECT_EQ(steel.chosen, 2);
+  // Choices that do not satisfy it move to the pair of the smallest sum of ranks.
+  steel.chosen = 0;
+  for (Candidate& c : steel.candidates) c.rule_b.reset();
+  EXPECT_TRUE(apply_particle_steel_rule(particle, steel));
+  EXPECT_EQ(particle.chosen, 1);
+  EXPECT_EQ(steel.chosen, 0);
+  // No candidate below: the marks go and the choice is the best without the rule.
+  for (Candidate& c : steel.candidates) c.rule_b.reset();
+  EXPECT_FALSE(choose_below_particle_pair(steel, {0.3, 0.1}));
+  EXPECT_EQ(steel.chosen, 0);
+  EXPECT_FALSE(steel.candidates[0].rule_b.has_value());
 }
 
 }  // namespace
