@@ -161,11 +161,18 @@ bool apply_particle_steel_rule(CalibrationAnalysis& particle, CalibrationAnalysi
     particle.chosen = best_p;
     steel.chosen = best_s;
   }
+  return mark_particle_steel_rule(particle, steel) && (kept || found);
+}
+
+bool mark_particle_steel_rule(CalibrationAnalysis& particle, CalibrationAnalysis& steel) {
   if (particle.chosen < 0 || steel.chosen < 0) return false;
+  auto exceeds = [](const Candidate& p, const Candidate& s) {
+    return p.mu_s > s.mu_s && p.mu_r > s.mu_r;
+  };
   const Candidate p = particle.candidates[particle.chosen], s = steel.candidates[steel.chosen];
   for (Candidate& c : particle.candidates) c.rule_b = exceeds(c, s);
   for (Candidate& c : steel.candidates) c.rule_b = exceeds(p, c);
-  return kept || found;
+  return exceeds(p, s);
 }
 
 bool choose_below_particle_pair(CalibrationAnalysis& steel, const FrictionPoint& particle) {

@@ -84,6 +84,10 @@ CalibrationData merged_data(const CalibrationData& a, const CalibrationData& b);
 // best, marked failed).
 bool apply_particle_steel_rule(CalibrationAnalysis& particle, CalibrationAnalysis& steel);
 
+// Rule (b) recorded on every candidate against the other group's choice, the choices left as
+// they are. Returns whether the two choices obey it (false when either group has none).
+bool mark_particle_steel_rule(CalibrationAnalysis& particle, CalibrationAnalysis& steel);
+
 // Rule (b) while a particle-steel group is chosen, its particle-particle pair already found:
 // every candidate is marked by whether it lies below `particle` in mu_s and mu_r, and the
 // choice is the best that passes. When none does, the marks are cleared and the choice is

@@ -154,6 +154,15 @@ std::vector<std::size_t> dependence_order(const std::vector<GroupCalibrationRequ
   return order;
 }
 
+std::vector<std::size_t> later_pass_order(const std::vector<GroupCalibrationRequest>& requests) {
+  std::vector<std::size_t> order = dependence_order(requests);
+  std::stable_partition(order.begin(), order.end(), [&](std::size_t k) {
+    const MaterialPair own = own_pair(requests[k]);
+    return own.first != own.second;
+  });
+  return order;
+}
+
 ConsistentCalibration calibrate_consistently(const std::vector<GroupCalibrationRequest>& requests,
                                              const ConsistentSettings& settings,
                                              const CalibrationProgress& progress) {
@@ -223,7 +232,7 @@ ConsistentCalibration calibrate_consistently(const std::vector<GroupCalibrationR
                                     : 2 * requests.front().settings.verification_replicates +
                                           2 * requests.front().settings.design_batch;
 
-  const std::vector<std::size_t> order = dependence_order(requests);
+  const std::vector<std::size_t> order = later_pass_order(requests);
   for (int pass = 2; pass <= settings.max_passes; ++pass) {
     if (all_hold()) {
       out.stopped = "every group's verification under the set holds";
@@ -308,8 +317,8 @@ ConsistentCalibration calibrate_consistently(const std::vector<GroupCalibrationR
       out.steps.push_back(step);
       seconds[k] += since(start);
     }
-    // Rule (b) between each material's particle-particle and particle-steel groups, on the
-    // surfaces under the set.
+    // Rule (b) between each material's particle-particle and particle-steel groups, recorded
+    // on the surfaces under the set; the steel groups' designs preferred it already.
     for (const RuleBPair& rule : rule_b_pairs()) {
       std::size_t p = n, st = n;
       for (std::size_t k = 0; k < n; ++k) {
@@ -317,21 +326,9 @@ ConsistentCalibration calibrate_consistently(const std::vector<GroupCalibrationR
         if (requests[k].record.group == rule.steel) st = k;
       }
       if (p == n || st == n) continue;
-      // The check of the pass before is against choices that may have moved since.
-      for (std::size_t k : {p, st})
-        for (Candidate& cand : out.groups[k].outcome.analysis.candidates) cand.rule_b.reset();
-      const bool passed = apply_particle_steel_rule(out.groups[p].outcome.analysis,
-                                                    out.groups[st].outcome.analysis);
+      const bool passed =
+          mark_particle_steel_rule(out.groups[p].outcome.analysis, out.groups[st].outcome.analysis);
       out.groups[p].rule_b = out.groups[st].rule_b = passed;
-      for (std::size_t k : {p, st})
-        if (set_choice(k)) {
-          moved = true;
-          const Candidate* c = out.groups[k].outcome.analysis.choice();
-          ConsistentStep step =
-              step_of(pass, out.groups[k].request.record.group, "moved by rule b");
-          step.mu_s = c->mu_s, step.mu_r = c->mu_r;
-          out.steps.push_back(step);
-        }
     }
     if (!moved) {
       out.stopped = "no pair moved in pass " + std::to_string(pass);

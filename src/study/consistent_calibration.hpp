@@ -4,15 +4,19 @@
 // The first pass is the group-by-group calibration (each group with the other pairs at its
 // scenario's values, from its sweep or adaptively, rule (b) between groups, each choice
 // verified): the study's way, the answer the set is compared with, and the surfaces the later
-// passes start from. Each later pass goes through the groups in the order of their dependence
-// (the pile materials' own pairs first, a group touching more of the set's pairs later) and
-// runs each group whose other pairs moved since its verification again with the set: the
-// verification of its choice, and when that misses, the choice again on the group's surface
-// shifted by the miss (the other pairs move a group's angle over its whole box far more than
-// they bend it) with a short adaptive design from there, verified. Rule (b) is applied after
-// every pass. The iteration stops when every group's verification under the set holds, when no
-// pair moved in a pass, or after the last pass; a group last verified under other values than
-// the final set's is then verified once more, so every reported verification is of the set.
+// passes start from. It fixes the pile materials' own pairs, on which the other groups' angles
+// depend strongly (their pile); the pile groups depend on the steel pairs only weakly (the
+// cylinder wall). So each later pass goes through the groups that depend on the pile pairs
+// first (fewest touched pairs first) and the pile groups last, and runs each group whose
+// other pairs moved since its verification again with the set: the verification of its
+// choice, and when that misses, the choice again on the group's surface shifted by the miss
+// (the other pairs move a group's angle over its whole box far more than they bend it) with a
+// short adaptive design from there, verified; a steel group prefers the candidates below its
+// material's particle pair (rule (b) while choosing). Rule (b) is recorded after every pass
+// and moves no choice: a move would undo the verifications of both groups. The iteration
+// stops when every group's verification under the set holds, when no pair moved in a pass, or
+// after the last pass; a group last verified under other values than the final set's is then
+// verified once more, so every reported verification is of the set.
 #pragma once
 
 #include <map>
@@ -51,7 +55,7 @@ struct ConsistentStep {
   int pass = 0;
   std::string group;
   // "calibrated" (the first pass), "verified" (again, under the set, and it holds), "chose
-  // again" (it missed), "moved by rule b", "final check" (verified under the final set). A
+  // again" (it missed), "final check" (verified under the final set). A
   // group whose verification under the set holds has no step in a pass.
   std::string action;
   double mu_s = 0, mu_r = 0;            // its choice after the step
@@ -83,6 +87,9 @@ Scenario with_pair_set(const Scenario& s, const PairSet& set, const MaterialPair
 // The groups' order of dependence: the pile material's own pair first, then by how many of the
 // other groups' pairs the group's test touches (fewest first); otherwise as given.
 std::vector<std::size_t> dependence_order(const std::vector<GroupCalibrationRequest>& requests);
+
+// The order of a later pass: the dependence order with the pile materials' own pairs last.
+std::vector<std::size_t> later_pass_order(const std::vector<GroupCalibrationRequest>& requests);
 
 // Needs two requests or more; each group's runs under a set of its other pairs go into its
 // dir/set-<digest of their values>/ (verification/ and cases/), the final check's too.

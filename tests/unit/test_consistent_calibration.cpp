@@ -62,6 +62,11 @@ TEST(ConsistentCalibration, PilePairsComeFirstThenTheGroupsTouchingFewestOthers)
   // P-P and C-C calibrate a material's own pair; P-Steel and C-Steel touch one other group's
   // pair, P-C four (pellet-pellet, pellet-steel, coke-coke, coke-steel).
   EXPECT_EQ(order, (std::vector<std::string>{"P-P", "C-C", "P-Steel", "C-Steel", "P-C"}));
+  // A later pass re-chooses the groups that depend on the pile pairs first, then checks the
+  // pile groups under the pairs those moved.
+  order.clear();
+  for (std::size_t k : later_pass_order(r)) order.push_back(r[k].record.group);
+  EXPECT_EQ(order, (std::vector<std::string>{"P-Steel", "C-Steel", "P-C", "P-P", "C-C"}));
 }
 
 TEST(ConsistentCalibration, TheSetAsTomlReadsBackWithTheCalibratedValues) {
