@@ -64,6 +64,7 @@ Verification verification_of(const std::vector<SweepJob>& jobs, double mu_s, dou
   BellCurve bell;
   int bells = 0;
   for (const SweepJob& j : jobs) {
+    v.folders.push_back(j.folder);
     const JobFigures f = read_job_figures(j.folder);
     if (!f.finished || !std::isfinite(f.angle)) {
       ++v.failed;
@@ -402,6 +403,7 @@ CalibrationOutcome calibrate_adaptively(const Scenario& base, const CalibrationS
   }
   o.runs = all_data();
   o.simulations = used();
+  for (const SweepJob& j : jobs) o.run_folders.push_back(j.folder);
   if (progress) progress("  stopped: " + o.ended);
   return o;
 }

@@ -64,9 +64,10 @@ struct Verification {
   std::vector<std::uint64_t> seeds;  // of the finished replicates, in the order of `values`
   std::optional<BellCurve> bell;     // the mean bell over them (when they have silhouettes)
   int failed = 0;
-  bool within_tolerance = false;  // the mean's 95 % interval inside target -+ tolerance
-  int runs() const { return static_cast<int>(seeds.size()) + failed; }
-  CalibrationData data;  // its finished runs, as observations of the surface
+  bool within_tolerance = false;     // the mean's 95 % interval inside target -+ tolerance
+  CalibrationData data;              // its finished runs, as observations of the surface
+  std::vector<std::string> folders;  // of every run it used, finished or failed
+  int runs() const { return static_cast<int>(folders.size()); }
 };
 
 using CalibrationProgress = std::function<void(const std::string&)>;
@@ -90,7 +91,8 @@ struct CalibrationOutcome {
   std::optional<Verification> verification;
   CalibrationData runs;  // every finished run, the verifications' included
   int simulations = 0;   // runs used (finished or failed), the verification's included
-  std::string ended;     // why the adaptive design stopped where it did ("" from a sweep)
+  std::vector<std::string> run_folders;  // the adaptive design's runs (none from a sweep)
+  std::string ended;  // why the adaptive design stopped where it did ("" from a sweep)
   std::vector<std::string> warnings;
 };
 

@@ -1,10 +1,9 @@
 // Calibrating groups (see group_calibration.hpp).
 #include "study/group_calibration.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
-
-#include "study/job_figures.hpp"
 
 namespace repose {
 namespace fs = std::filesystem;
@@ -88,11 +87,16 @@ std::vector<GroupCalibration> calibrate_groups(const std::vector<GroupCalibratio
         progress(g.request.record.group + ": verifying mu_s " + std::to_string(c->mu_s) +
                  ", mu_r " + std::to_string(c->mu_r) + " with " +
                  std::to_string(g.request.settings.verification_replicates) + " fresh replicates");
-      // Counted by the runs it adds: a pair the design verified before is found on disk.
-      const int before = finished_jobs_under(dir);
       g.outcome.verification =
           run_verification(g.request.base, c->mu_s, c->mu_r, g.request.settings, dir, progress);
-      const int added = finished_jobs_under(dir) - before;
+      // Counted by the runs the design did not make (a pair it verified is among them), so
+      // that the count is the same when the calibration is run again.
+      const std::vector<std::string>& design = g.outcome.run_folders;
+      int added = 0;
+      for (const std::string& f : g.outcome.verification->folders)
+        added += std::none_of(design.begin(), design.end(), [&](const std::string& d) {
+          return fs::path(d).lexically_normal() == fs::path(f).lexically_normal();
+        });
       g.outcome.simulations += added;
       if (!g.request.sweep)
         g.outcome.warnings.push_back(
