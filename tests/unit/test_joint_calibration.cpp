@@ -1,0 +1,70 @@
+// A calibration from two lab conditions on synthetic planes whose iso-angle lines cross: the
+// joint region sits around the crossing, much smaller than either band, and the choice is
+// the crossing to within a step of the candidates' grid.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "numerics/chi_square.hpp"
+#include "study/joint_calibration.hpp"
+
+namespace repose {
+namespace {
+
+// 6 x 6 points over the study's box, `reps` noisy runs each.
+CalibrationData sample(double (*f)(double, double), double noise_sd, unsigned seed, int reps) {
+  std::mt19937 random(seed);
+  std::normal_distribution<double> noise(0, noise_sd);
+  CalibrationData d;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) {
+      const double s = 0.1 + 0.1 * i, r = 0.05 + 0.1 * j;
+      for (int k = 0; k < reps; ++k) d.angle.push_back({s, r, f(s, r) + noise(random)});
+    }
+  return d;
+}
+
+// At 25 deg: 30 mu_s + 20 mu_r = 15 and 10 mu_s + 40 mu_r = 13, crossing at (0.34, 0.24).
+double lab_speed(double s, double r) {
+  return 10 + 30 * s + 20 * r;
+}
+double slow_lift(double s, double r) {
+  return 12 + 10 * s + 40 * r;
+}
+
+TEST(JointCalibration, TwoCrossingConditionsPinThePairDown) {
+  const CalibrationTarget t{25.0, 0.5, 10, 1.0};
+  const JointAnalysis a = analyse_conditions(
+      {{"", sample(lab_speed, 0.4, 1, 2), t}, {"slow", sample(slow_lift, 0.4, 2, 2), t}},
+      FrictionBox{});
+  ASSERT_EQ(a.conditions.size(), 2u);
+  ASSERT_EQ(a.region.single.size(), 2u);
+  // Each condition alone leaves a band across the box; jointly a patch around the crossing.
+  EXPECT_LT(a.region.shrink(), 1.0 / 3.0);
+  ASSERT_NE(a.choice(), nullptr);
+  EXPECT_NEAR(a.choice()->mu_s, 0.34, 0.025 + 1e-9);
+  EXPECT_NEAR(a.choice()->mu_r, 0.24, 0.025 + 1e-9);
+  // Every candidate passes the joint test; the first has the best chance that both hold.
+  for (const JointCandidate& c : a.candidates) {
+    EXPECT_LE(c.statistic, chi_square_95(2));
+    EXPECT_LE(c.probability, a.candidates.front().probability);
+    ASSERT_EQ(c.angle.size(), 2u);
+  }
+  // The lab's condition alone chooses somewhere on its own band, not necessarily there.
+  const Candidate* alone = a.conditions.front().choice();
+  ASSERT_NE(alone, nullptr);
+  EXPECT_NEAR(lab_speed(alone->mu_s, alone->mu_r), 25.0, 1.5);
+}
+
+TEST(JointCalibration, OneConditionKeepsTheSingleRegionsCandidates) {
+  const CalibrationTarget t{25.0, 0.5, 10, 1.0};
+  const JointAnalysis a =
+      analyse_conditions({{"", sample(lab_speed, 0.4, 1, 2), t}}, FrictionBox{}, false);
+  // The single analysis's candidates are the consistent points of the same grid.
+  EXPECT_EQ(a.candidates.size(), a.conditions.front().candidates.size());
+  EXPECT_EQ(a.region.points.size(), a.conditions.front().region.size());
+}
+
+}  // namespace
+}  // namespace repose
