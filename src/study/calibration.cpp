@@ -165,7 +165,12 @@ bool apply_particle_steel_rule(CalibrationAnalysis& particle, CalibrationAnalysi
 }
 
 bool mark_particle_steel_rule(CalibrationAnalysis& particle, CalibrationAnalysis& steel) {
-  if (particle.chosen < 0 || steel.chosen < 0) return false;
+  if (particle.chosen < 0 || steel.chosen < 0) {
+    // No choice to check against: no candidate keeps a mark against an older one.
+    for (CalibrationAnalysis* a : {&particle, &steel})
+      for (Candidate& c : a->candidates) c.rule_b.reset();
+    return false;
+  }
   auto exceeds = [](const Candidate& p, const Candidate& s) {
     return p.mu_s > s.mu_s && p.mu_r > s.mu_r;
   };

@@ -85,7 +85,8 @@ CalibrationData merged_data(const CalibrationData& a, const CalibrationData& b);
 bool apply_particle_steel_rule(CalibrationAnalysis& particle, CalibrationAnalysis& steel);
 
 // Rule (b) recorded on every candidate against the other group's choice, the choices left as
-// they are. Returns whether the two choices obey it (false when either group has none).
+// they are. Returns whether the two choices obey it (false, every mark cleared, when either
+// group has none).
 bool mark_particle_steel_rule(CalibrationAnalysis& particle, CalibrationAnalysis& steel);
 
 // Rule (b) while a particle-steel group is chosen, its particle-particle pair already found:

@@ -309,10 +309,13 @@ CalibrationOutcome calibrate_adaptively(const Scenario& base, const CalibrationS
           const std::size_t c = case_of(i, j);
           std::vector<SweepJob> check;
           auto verify_with = [&](int all) {
-            const int before = used();
+            const int counted = used();
             for (int r = static_cast<int>(check.size()); r < all; ++r)
               add_job(c, settings.verification_first_seed + static_cast<std::uint64_t>(r), check);
-            run_jobs(cases, check, settings, progress, "verification", {before, budget});
+            // The check's runs counted before (an earlier stage's, a smaller verification's)
+            // are found on disk, and run_jobs counts those it finds.
+            const int earlier = static_cast<int>(check.size()) - (used() - counted);
+            run_jobs(cases, check, settings, progress, "verification", {counted - earlier, budget});
             verified[point] = all;
             o.verification = verification_of(check, mu_s_at(i), mu_r_at(j), settings.target);
           };

@@ -86,7 +86,9 @@ std::vector<GroupCalibration> calibrate_groups(const std::vector<GroupCalibratio
       if (progress)
         progress(g.request.record.group + ": verifying mu_s " + std::to_string(c->mu_s) +
                  ", mu_r " + std::to_string(c->mu_r) + " with " +
-                 std::to_string(g.request.settings.verification_replicates) + " fresh replicates");
+                 std::to_string(g.request.settings.verification_replicates) +
+                 " fresh replicates first");
+      const bool design_verified = v.has_value();
       g.outcome.verification =
           run_verification(g.request.base, c->mu_s, c->mu_r, g.request.settings, dir, progress);
       // Counted by the runs the design did not make (a pair it verified is among them), so
@@ -100,8 +102,9 @@ std::vector<GroupCalibration> calibrate_groups(const std::vector<GroupCalibratio
       g.outcome.simulations += added;
       if (!g.request.sweep)
         g.outcome.warnings.push_back(
-            std::string(v ? "rule b moved the choice off the pair the adaptive design verified"
-                          : "the adaptive design ended without a verified choice") +
+            std::string(design_verified
+                            ? "rule b moved the choice off the pair the adaptive design verified"
+                            : "the adaptive design ended without a verified choice") +
             ": its verification adds " + std::to_string(added) + " runs beyond the budget");
       g.outcome.runs = merged_data(g.outcome.runs, g.outcome.verification->data);
     }

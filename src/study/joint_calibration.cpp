@@ -3,8 +3,6 @@
 
 #include <algorithm>
 
-#include "numerics/chi_square.hpp"
-
 namespace repose {
 
 JointAnalysis analyse_conditions(const std::vector<ConditionRuns>& conditions,
@@ -18,7 +16,7 @@ JointAnalysis analyse_conditions(const std::vector<ConditionRuns>& conditions,
   a.region = joint_region(surfaces);
   // The candidates' grid is every second point of the surfaces' (kSurfaceGrid = 2 x 20 + 1).
   static_assert(kSurfaceGrid == 2 * (kCandidateGrid - 1) + 1);
-  const double limit = chi_square_95(static_cast<int>(conditions.size()));
+  const double limit = joint_limit(static_cast<int>(conditions.size()));
   const SurfaceGrid& grid = a.conditions.front().surface;
   for (int i = 0; i < kCandidateGrid; ++i)
     for (int j = 0; j < kCandidateGrid; ++j) {

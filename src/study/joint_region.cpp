@@ -24,6 +24,10 @@ double beyond_tolerance(const GaussianProcessPrediction& p, const CalibrationTar
   return excess / sd;
 }
 
+double joint_limit(int conditions) {
+  return conditions == 1 ? 1.96 * 1.96 : chi_square_95(conditions);
+}
+
 double JointRegion::shrink() const {
   if (single.empty()) return NAN;
   const int smallest = *std::min_element(single.begin(), single.end());
@@ -37,7 +41,7 @@ JointRegion joint_region(const std::vector<ConditionSurface>& conditions) {
     if (c.grid->mu_s != first.mu_s || c.grid->mu_r != first.mu_r)
       throw std::invalid_argument("joint region: condition '" + c.name +
                                   "' has another grid than the first");
-  const double limit = chi_square_95(static_cast<int>(conditions.size()));
+  const double limit = joint_limit(static_cast<int>(conditions.size()));
   JointRegion r;
   r.single.assign(conditions.size(), 0);
   r.grid_points = static_cast<int>(first.mu_s.size() * first.mu_r.size());

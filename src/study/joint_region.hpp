@@ -6,8 +6,10 @@
 // For condition k with the surface's m_k and sd s_k at the pair and the target T_k (its
 // uncertainty u_k, tolerance tau_k), d_k = max(0, |m_k - T_k| - tau_k) / sqrt(s_k^2 + u_k^2)
 // is how far the predicted angle lies beyond the tolerance band, in its own standard
-// deviations. The pair is kept when sum_k d_k^2 <= chi^2(0.95, K). With one condition that is
-// d <= 1.96: the single region (consistent_with_target).
+// deviations. The pair is kept when sum_k d_k^2 <= chi^2(0.95, K) (joint_limit). With one
+// condition that is d <= 1.96: the single region (consistent_with_target). The joint test may
+// keep a pair that one condition alone rules out, so the joint region need not lie inside
+// every single one.
 #pragma once
 
 #include <string>
@@ -22,6 +24,10 @@ struct ConditionSurface {
   const SurfaceGrid* grid;   // every condition's on the same grid
   CalibrationTarget target;  // its lab angle
 };
+
+// The joint test's bound on sum_k d_k^2 for `conditions` conditions: chi^2(0.95, K), and for
+// one exactly 1.96^2, the single region's.
+double joint_limit(int conditions);
 
 // d_k of one condition at one surface point.
 double beyond_tolerance(const GaussianProcessPrediction& p, const CalibrationTarget& t);

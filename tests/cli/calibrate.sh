@@ -118,6 +118,12 @@ jq -e '(.candidates | length) > 0 and all(.candidates[]; .rules.c == false) and
   --out "$dir/adaptive" > "$dir/log"
 jq -e '.simulations <= 17 and .mode == "adaptive" and .verification.n >= 3' \
   "$dir/adaptive/calibration.json" > /dev/null || fail "adaptive over budget"
+# Each run's progress line names its place in the budget once, the last the runs used (the
+# verification's second stage included).
+places=$(grep -o "run [0-9]* of 17:" "$dir/log" | awk '{print $2}' | sort -n)
+[ -z "$(uniq -d <<< "$places")" ] || fail "adaptive: a place in the budget named twice"
+[ "$(tail -1 <<< "$places")" -eq "$(jq .simulations "$dir/adaptive/calibration.json")" ] ||
+  fail "adaptive: the progress counts to $(tail -1 <<< "$places")"
 runs=$(find "$dir/adaptive/cases" -name result.json | wc -l)
 [ "$runs" -eq "$(jq .simulations "$dir/adaptive/calibration.json")" ] || fail "adaptive: $runs runs on disk"
 # The design is the design's, not the machine's: one run at a time picks the same runs.
