@@ -41,6 +41,11 @@ void rank(std::vector<Candidate>& candidates, const CalibrationTarget& t) {
       });
 }
 
+// Rule (b) between two candidates: the particle-particle pair's coefficients both larger.
+bool exceeds(const Candidate& particle, const Candidate& steel) {
+  return particle.mu_s > steel.mu_s && particle.mu_r > steel.mu_r;
+}
+
 int first_passing(const std::vector<Candidate>& candidates) {
   for (std::size_t k = 0; k < candidates.size(); ++k)
     if (candidates[k].passes()) return static_cast<int>(k);
@@ -139,9 +144,6 @@ CalibrationData merged_data(const CalibrationData& a, const CalibrationData& b) 
 }
 
 bool apply_particle_steel_rule(CalibrationAnalysis& particle, CalibrationAnalysis& steel) {
-  auto exceeds = [](const Candidate& p, const Candidate& s) {
-    return p.mu_s > s.mu_s && p.mu_r > s.mu_r;
-  };
   const bool kept = particle.chosen >= 0 && steel.chosen >= 0 &&
                     particle.candidates[particle.chosen].passes() &&
                     steel.candidates[steel.chosen].passes() &&
@@ -171,9 +173,6 @@ bool mark_particle_steel_rule(CalibrationAnalysis& particle, CalibrationAnalysis
       for (Candidate& c : a->candidates) c.rule_b.reset();
     return false;
   }
-  auto exceeds = [](const Candidate& p, const Candidate& s) {
-    return p.mu_s > s.mu_s && p.mu_r > s.mu_r;
-  };
   const Candidate p = particle.candidates[particle.chosen], s = steel.candidates[steel.chosen];
   for (Candidate& c : particle.candidates) c.rule_b = exceeds(c, s);
   for (Candidate& c : steel.candidates) c.rule_b = exceeds(p, c);

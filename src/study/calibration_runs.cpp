@@ -144,12 +144,11 @@ CalibrationData calibration_data(const std::vector<SweepCase>& cases,
   return d;
 }
 
-int verification_replicates_after(const Verification& first_stage,
-                                  const CalibrationSettings& settings) {
-  const int first = settings.verification_replicates;
-  if (first_stage.angle.n < 2) return first;
-  return replicates_to_pass(first_stage.angle.seed_std, settings.target.tolerance, first,
-                            kMaxVerificationFactor * first);
+int verification_replicates_after(const Verification& first_stage, int replicates,
+                                  const CalibrationTarget& target) {
+  if (first_stage.angle.n < 2) return replicates;
+  return replicates_to_pass(first_stage.angle.seed_std, target.tolerance, replicates,
+                            kMaxVerificationFactor * replicates);
 }
 
 Verification run_verification(const Scenario& base, double mu_s, double mu_r,
@@ -167,7 +166,8 @@ Verification run_verification(const Scenario& base, double mu_s, double mu_r,
     return verification_of(placed, mu_s, mu_r, settings.target);
   };
   Verification v = stage(settings.verification_replicates);
-  const int all = verification_replicates_after(v, settings);
+  const int all =
+      verification_replicates_after(v, settings.verification_replicates, settings.target);
   if (all > settings.verification_replicates) {
     if (progress) progress(second_stage_line(v.angle.seed_std, all));
     v = stage(all);
@@ -321,10 +321,9 @@ CalibrationOutcome calibrate_adaptively(const Scenario& base, const CalibrationS
           };
           verify_with(replicates);
           // The second stage, as far as the budget goes (decided by the scatter, not the mean).
-          CalibrationSettings stage_settings = settings;
-          stage_settings.verification_replicates = replicates;
-          const int all = std::min(verification_replicates_after(*o.verification, stage_settings),
-                                   replicates + (budget - used()));
+          const int all =
+              std::min(verification_replicates_after(*o.verification, replicates, settings.target),
+                       replicates + (budget - used()));
           if (all > replicates) {
             if (progress) progress(second_stage_line(o.verification->angle.seed_std, all));
             verify_with(all);

@@ -72,13 +72,13 @@ struct Verification {
 
 using CalibrationProgress = std::function<void(const std::string&)>;
 
-// A verification in two stages: the settings' replicates first, whose seed scatter at the
+// A verification in two stages: `replicates` first, whose seed scatter at the
 // pair decides how many it runs in all (replicates_to_pass, at most kMaxVerificationFactor
 // times as many); the test is of them all. The second stage depends on the first's scatter
 // only, never on its mean, so the verification stays one test at 95 %.
 inline constexpr int kMaxVerificationFactor = 4;
-int verification_replicates_after(const Verification& first_stage,
-                                  const CalibrationSettings& settings);
+int verification_replicates_after(const Verification& first_stage, int replicates,
+                                  const CalibrationTarget& target);
 
 // Runs the fresh replicates of (mu_s, mu_r), in two stages, into dir/<case-id>/<seed>/ (those
 // finished are kept) and measures them.

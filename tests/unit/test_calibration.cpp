@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 
+#include "calibration_samples.hpp"
 #include "study/calibration.hpp"
 #include "study/candidate_region.hpp"
 
@@ -21,18 +21,6 @@ double curved(double s, double r) {
 }
 double curved_iso(double s, double angle) {
   return std::expm1((angle - 8 - 25 * std::sqrt(s)) / 12) / 6;
-}
-
-CalibrationData sample(double (*f)(double, double), double noise_sd, unsigned seed, int reps) {
-  std::mt19937 random(seed);
-  std::normal_distribution<double> noise(0, noise_sd);
-  CalibrationData d;
-  for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j) {
-      const double s = 0.1 + 0.1 * i, r = 0.05 + 0.1 * j;
-      for (int k = 0; k < reps; ++k) d.angle.push_back({s, r, f(s, r) + noise(random)});
-    }
-  return d;
 }
 
 TEST(CandidateRegion, AVerificationPassesWhenItsIntervalCanFitWithinTheTolerance) {

@@ -4,26 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 
+#include "calibration_samples.hpp"
 #include "numerics/chi_square.hpp"
 #include "study/joint_calibration.hpp"
 
 namespace repose {
 namespace {
-
-// 6 x 6 points over the study's box, `reps` noisy runs each.
-CalibrationData sample(double (*f)(double, double), double noise_sd, unsigned seed, int reps) {
-  std::mt19937 random(seed);
-  std::normal_distribution<double> noise(0, noise_sd);
-  CalibrationData d;
-  for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j) {
-      const double s = 0.1 + 0.1 * i, r = 0.05 + 0.1 * j;
-      for (int k = 0; k < reps; ++k) d.angle.push_back({s, r, f(s, r) + noise(random)});
-    }
-  return d;
-}
 
 // At 25 deg: 30 mu_s + 20 mu_r = 15 and 10 mu_s + 40 mu_r = 13, crossing at (0.34, 0.24).
 double lab_speed(double s, double r) {
