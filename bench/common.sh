@@ -1,5 +1,6 @@
 # Shell helpers of the benchmark scripts (sourced, not run): the help text, Debian packages
-# that are missing, waiting for an idle machine, and the settled beds the bed scripts share.
+# that are missing, the rows of a run's replicates, waiting for an idle machine, and the
+# settled beds the bed scripts share.
 
 # show_help_if_asked SCRIPT ARG: with ARG -h or --help, prints SCRIPT's header comment (from
 # its second line to `set -euo`) and exits.
@@ -22,6 +23,16 @@ install_missing() {
     echo "installing: ${missing[*]}" >&2
     apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq "${missing[@]}" >&2
   fi
+}
+
+# replicate_rows FOLDER FIELDS LABEL...: one tab-separated row per replicate of a `repose run
+# --replicates` folder: the labels, then the jq FIELDS of its result.json (".angle.mean, ...").
+replicate_rows() {
+  local folder=$1 fields=$2 f
+  shift 2
+  for f in "$folder"/replicates/*/result.json; do
+    jq -r --args "[\$ARGS.positional[], $fields] | @tsv" "$@" < "$f"
+  done
 }
 
 # Busy jiffies of the whole machine (all CPUs, steal excluded) since boot, and the tick rate.

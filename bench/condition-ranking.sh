@@ -63,10 +63,8 @@ for c in "${!conditions[@]}"; do
     "$repose" run "$group" --replicates "$seeds" --jobs 2 --set output.vtk=false "${common[@]}" \
       --set "pairs.$pair.mu_s=${p%%:*}" --set "pairs.$pair.mu_r=${p##*:}" "${sets[@]}" \
       --out "$folder" > /dev/null
-    for f in "$folder"/replicates/*/result.json; do
-      jq -r --arg c "${conditions[c]}" --arg p "$p" \
-        '[$c, $p, .scenario.seed, .angle.mean, .wall_seconds] | @tsv' "$f" >> "$out/rows.tsv"
-    done
+    replicate_rows "$folder" '.scenario.seed, .angle.mean, .wall_seconds' "${conditions[c]}" "$p" \
+      >> "$out/rows.tsv"
   done
 done
 {

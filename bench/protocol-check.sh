@@ -36,10 +36,8 @@ for g in "${groups[@]}"; do
     [[ $variant == changed ]] && extra=("${sets[@]}")
     "$repose" run "$g" --replicates "$seeds" --jobs 2 --set output.vtk=false "${extra[@]}" \
       --out "$out/$g-$variant" > /dev/null
-    for f in "$out/$g-$variant"/replicates/*/result.json; do
-      jq -r --arg g "$g" --arg v "$variant" \
-        '[$g, $v, .scenario.seed, .angle.mean, .steps, .wall_seconds] | @tsv' "$f" >> "$out/rows.tsv"
-    done
+    replicate_rows "$out/$g-$variant" '.scenario.seed, .angle.mean, .steps, .wall_seconds' \
+      "$g" "$variant" >> "$out/rows.tsv"
   done
 done
 # The means and 95 % intervals are the replicates' own (result.json of each variant).
