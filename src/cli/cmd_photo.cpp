@@ -59,7 +59,7 @@ void register_photo(CLI::App& app) {
   auto a = std::make_shared<PhotoCommandArgs>();
   CLI::App* c = app.add_subcommand(
       "photo",
-      "Angle of repose and Gaussian bell of a pile from side-view photos (PNG, JPEG, TIFF)");
+      "Angle of repose and Gaussian bell of a pile from side-view photos (PNG, JPEG, TIFF, BMP)");
   c->add_option("images", a->images, "one or more pictures of the same pile")->required();
   add_photo_options(c, a->photo);
   c->add_option("--out", a->out, "output folder (default <first image>-photo)");

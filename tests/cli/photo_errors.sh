@@ -29,7 +29,7 @@ echo "this is not a picture" > "$dir/text.png"
 head -c 300 "$src/tests/cli/data/no-pile.png" > "$dir/truncated.png"
 expect_error missing "$dir/nothing.png" photo "$dir/nothing.png" --mm-per-px 0.5
 expect_error empty "empty" photo "$dir/empty.png" --mm-per-px 0.5
-expect_error text "text.png': not an image" photo "$dir/text.png" --mm-per-px 0.5
+expect_error text "text.png': not a PNG, JPEG, TIFF or BMP picture" photo "$dir/text.png" --mm-per-px 0.5
 expect_error truncated "truncated.png" photo "$dir/truncated.png" --mm-per-px 0.5
 expect_error no-pile "no pile found" photo "$src/tests/cli/data/no-pile.png" --mm-per-px 0.5
 expect_error no-scale "a scale is needed" photo "$photo"

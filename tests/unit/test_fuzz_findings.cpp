@@ -35,6 +35,15 @@ TEST(FuzzFindings, PngChunkRunningPastTheEndIsRefusedBeforeDecoding) {
   expect_input_error([&] { read_image_file(f); }, {f, "PNG chunk", "damaged or cut short"});
 }
 
+// fuzz_photo: an 861-byte JPEG whose frame header declares 51200 x 17920 px. libjpeg filled
+// the missing data with grey, so OpenCV asked for 2.75 GB before the measurement began.
+TEST(FuzzFindings, JpegDeclaringAHugePictureIsRefusedBeforeDecoding) {
+  const std::string f = finding("photo-jpeg-declares-917-mp.jpg");
+  expect_input_error(
+      [&] { read_image_file(f); },
+      {f, "JPEG declares a picture of 51200 x 17920 px (917.5 MP)", "scale it down"});
+}
+
 TEST(FuzzFindings, PngChunkCheckPassesWholeFilesAndIgnoresOtherFormats) {
   const std::string png = std::string(REPOSE_SOURCE_DIR) + "/docs/image/silhouette-+x.png";
   EXPECT_EQ(png_chunk_problem(bytes_of(png)), "");

@@ -37,7 +37,7 @@ TEST(ImageErrors, FilesThatAreNoPicturesAreRefused) {
   const std::string empty = temp_file("empty.png", "");
   expect_input_error([&] { read_image_file(empty); }, {empty, "empty"});
   const std::string text = temp_file("text.jpg", "not a picture at all\n");
-  expect_input_error([&] { read_image_file(text); }, {text, "not an image", "PNG, JPEG or TIFF"});
+  expect_input_error([&] { read_image_file(text); }, {text, "not a PNG, JPEG, TIFF or BMP picture"});
   std::filesystem::remove(empty);
   std::filesystem::remove(text);
 }

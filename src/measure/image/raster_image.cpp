@@ -10,7 +10,7 @@
 
 #include "dem/errors.hpp"
 #include "measure/image/mat_view.hpp"
-#include "measure/image/png_chunks.hpp"
+#include "measure/image/picture_header.hpp"
 
 namespace repose {
 
@@ -52,7 +52,8 @@ RasterImage read_image_file(const std::string& path) {
                                 std::istreambuf_iterator<char>());
   if (!in.good() && !in.eof()) throw InputError("image file '" + path + "': cannot be read");
   if (bytes.empty()) throw InputError("image file '" + path + "': the file is empty");
-  if (const std::string problem = png_chunk_problem({bytes.data(), bytes.size()}); !problem.empty())
+  const std::string_view view(bytes.data(), bytes.size());
+  if (const std::string problem = picture_problem(view); !problem.empty())
     throw InputError("image file '" + path + "': " + problem);
   cv::Mat m;
   try {
@@ -65,8 +66,8 @@ RasterImage read_image_file(const std::string& path) {
     m.release();
   }
   if (m.empty())
-    throw InputError("image file '" + path +
-                     "': not an image OpenCV can decode (expected PNG, JPEG or TIFF)");
+    throw InputError("image file '" + path + "': its " + read_picture_header(view).format +
+                     " data does not decode (the file is damaged)");
   if (m.depth() != CV_8U) m.convertTo(m, CV_8U);
   return from_mat(m);
 }

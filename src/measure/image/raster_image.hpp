@@ -14,8 +14,9 @@ struct RasterImage {
   std::vector<std::uint8_t> pixels;  // width * height * channels
 };
 
-// Reads a PNG, JPEG or TIFF (anything OpenCV's imgcodecs decodes) as grey or colour.
-// Throws InputError naming the file if it cannot be read, is empty or is not an image.
+// Reads a PNG, JPEG, TIFF or BMP (through OpenCV's imgcodecs) as grey or colour. Throws
+// InputError naming the file if it cannot be read, is empty, is another format, declares a
+// picture larger than kMaxPicturePixels (picture_header.hpp) or does not decode.
 RasterImage read_image_file(const std::string& path);
 
 // The picture encoded as PNG bytes (for write_file_atomically).
