@@ -244,6 +244,16 @@ def test_a_consistent_calibration_is_refused_as_the_command_line_refuses_it(work
     assert not any((workdir / name).exists() for name in ("c1", "c2", "c3"))
 
 
+def test_lab_conditions_are_refused_as_the_command_line_refuses_them(workdir):
+    with pytest.raises(repose.InputError, match="reads one sweep per condition"):
+        repose.calibrate("P-Steel", target=17, conditions=[("19.6@protocol.lift_speed=0.1", "s")],
+                         out="c4")
+    with pytest.raises(repose.InputError, match="is not a number of degrees"):
+        repose.calibrate("P-Steel", target=17, conditions=[("@protocol.lift_speed=0.1", "s")],
+                         from_sweep="s", out="c5")
+    assert not any((workdir / name).exists() for name in ("c4", "c5"))
+
+
 # --- progress, stopping, the GIL ------------------------------------------------------------
 
 

@@ -18,11 +18,15 @@ void add_calibrate_options(CLI::App* c, CalibrateArgs& a) {
                 "with --consistent: at most this many passes, in [2, 20], the group-by-group "
                 "one included (default " +
                     std::to_string(kDefaultConsistentPasses) + ")");
-  c->add_option("--target", a.target,
-                "the lab angle in degrees, in (0, 90) (default: the group's)");
+  c->add_option("--target", a.targets,
+                "the lab angle in degrees, in (0, 90) (default: the group's); again as "
+                "ANGLE@KEY=VALUE[,KEY=VALUE] for each further lab condition, e.g. "
+                "19.6@protocol.lift_speed=0.1, each with its own --from sweep");
   c->add_option("--target-sd", a.target_sd,
-                "standard deviation of the lab's repeats in degrees (default: the group's)");
-  c->add_option("--target-repeats", a.target_repeats, "how many repeats the lab mean is of (10)");
+                "standard deviation of the lab's repeats in degrees (default: the group's); "
+                "once, or once per --target in their order");
+  c->add_option("--target-repeats", a.target_repeats,
+                "how many repeats the lab mean is of (10); once, or once per --target");
   c->add_option("--tolerance", a.tolerance, "degrees, > 0")->capture_default_str();
   c->add_option("--pair", a.pair,
                 "the pair calibrated, A-B of two materials, one the sample's (default: the "
@@ -35,7 +39,8 @@ void add_calibrate_options(CLI::App* c, CalibrateArgs& a) {
                 "for the study's groups, off for other scenarios)");
   c->add_option("--from", a.from,
                 "a sweep folder of the varied pair's mu_s and mu_r (with --all: a folder of "
-                "one sweep per group, DIR/<group>/)");
+                "one sweep per group, DIR/<group>/); with lab conditions, one per --target "
+                "in their order");
   c->add_option("--budget", a.budget,
                 "simulations for the adaptive design, verification included (default " +
                     std::to_string(kDefaultBudget) + ")");
@@ -72,14 +77,56 @@ CalibrateSpec calibrate_spec(const CalibrateArgs& a) {
   c.groups = a.groups;
   c.consistent = a.consistent;
   if (!a.passes.empty()) c.passes = static_cast<int>(option_whole("--passes", a.passes, 2, 20));
-  if (!a.target.empty()) c.target = option_number("--target", a.target, "an angle in degrees");
-  if (!a.target_sd.empty())
-    c.target_sd = option_number("--target-sd", a.target_sd, "a standard deviation in degrees");
-  if (!a.target_repeats.empty())
-    c.target_repeats =
-        static_cast<int>(option_whole("--target-repeats", a.target_repeats, 1, 100000));
+  // The angle without a condition is the scenario's as given; the others are conditions.
+  std::vector<bool> bare;
+  for (const std::string& t : a.targets) {
+    bare.push_back(t.find('@') == std::string::npos);
+    if (!bare.back()) {
+      c.conditions.push_back(t);
+    } else if (c.target) {
+      throw InputError("--target " + t +
+                       ": one angle without a condition is the scenario's as given; give each "
+                       "further one its condition, ANGLE@KEY=VALUE (e.g. "
+                       "19.6@protocol.lift_speed=0.1)");
+    } else {
+      c.target = option_number("--target", t, "an angle in degrees");
+    }
+  }
+  // Once for every angle, or once per --target in their order.
+  const auto per_target = [&](const std::vector<std::string>& given, const char* flag,
+                              const auto& parse, auto& first, auto& rest) {
+    if (given.size() == 1) {
+      first = parse(given.front());
+      return;
+    }
+    if (given.empty()) return;
+    if (given.size() != a.targets.size())
+      throw InputError(std::string(flag) + ": " + std::to_string(given.size()) + " values for " +
+                       std::to_string(a.targets.size()) +
+                       " --target; give one for all, or one per --target in their order");
+    for (std::size_t k = 0; k < given.size(); ++k)
+      if (bare[k])
+        first = parse(given[k]);
+      else
+        rest.push_back(parse(given[k]));
+  };
+  per_target(
+      a.target_sd, "--target-sd",
+      [](const std::string& t) {
+        return option_number("--target-sd", t, "a standard deviation in degrees");
+      },
+      c.target_sd, c.condition_sd);
+  per_target(
+      a.target_repeats, "--target-repeats",
+      [](const std::string& t) {
+        return static_cast<int>(option_whole("--target-repeats", t, 1, 100000));
+      },
+      c.target_repeats, c.condition_repeats);
   c.tolerance = option_number("--tolerance", a.tolerance, "degrees");
-  c.from = a.from;
+  if (!a.from.empty()) {
+    c.from = a.from.front();
+    c.condition_from.assign(a.from.begin() + 1, a.from.end());
+  }
   c.pair = a.pair;
   if (!a.lab_lift_speed.empty())
     c.lab_lift_speed = option_number("--lab-lift-speed", a.lab_lift_speed, "a speed in m/s");

@@ -19,8 +19,11 @@ struct CalibrateArgs {
   bool consistent = false;
   std::string passes;
   std::vector<std::string> groups;  // with --all: only these of the seven (default: all)
-  std::string target, target_sd, target_repeats, tolerance = "1.0";
-  std::string from, budget, batch;
+  // --target, --target-sd, --target-repeats and --from: once, or once per lab condition.
+  std::vector<std::string> targets, target_sd, target_repeats;
+  std::string tolerance = "1.0";
+  std::vector<std::string> from;
+  std::string budget, batch;
   std::string mu_s = "0.1:0.6", mu_r = "0.05:0.55";  // the adaptive design's box
   std::vector<std::string> lab;                      // photo.json, or photos
   std::vector<std::string> photos;                   // --photo: photos only

@@ -40,6 +40,22 @@ void print_group(const GroupCalibration& g) {
                 v["within_tolerance"].get<bool>() ? "within the tolerance" : "NOT within");
   std::printf("; %d simulations; region %zu of %zu grid points\n", j["simulations"].get<int>(),
               j["region"].size(), j["surface"]["mu_s"].size() * j["surface"]["mu_r"].size());
+  if (j.contains("conditions")) {
+    for (const auto& c : j["conditions"]) {
+      const std::string name = c["condition"].get<std::string>();
+      std::printf("  %-32s target %.2f deg, alone %zu grid points",
+                  name.empty() ? "as given" : name.c_str(), c["target"]["angle"].get<double>(),
+                  c["region_points"].get<std::size_t>());
+      const nlohmann::json& cv = c["verification"];
+      if (cv.is_object() && cv["mean"].is_number())
+        std::printf(", verified %.2f deg [%.2f, %.2f] (n %d%s)", cv["mean"].get<double>(),
+                    cv["ci95"][0].is_number() ? cv["ci95"][0].get<double>() : NAN,
+                    cv["ci95"][1].is_number() ? cv["ci95"][1].get<double>() : NAN,
+                    cv["n"].get<int>(), cv["within_tolerance"].get<bool>() ? "" : ", NOT within");
+      std::printf("\n");
+    }
+    std::printf("  %s\n", j["joint"]["summary"].get<std::string>().c_str());
+  }
   const nlohmann::json& band = j["identifiability"].value("band", nlohmann::json());
   if (band.is_object()) std::printf("  %s\n", band.value("words", std::string()).c_str());
   for (const auto& w : j["warnings"]) std::printf("  warning: %s\n", w.get<std::string>().c_str());

@@ -153,6 +153,110 @@ void check_box(const FrictionBox& box) {
   check("--mu-r", box.mu_r_low, box.mu_r_high);
 }
 
+// A JSON pointer of a scenario's table ("/protocol/lift_speed") as its key.
+std::string key_of_pointer(const std::string& pointer) {
+  std::string key = pointer.substr(pointer.empty() ? 0 : 1);
+  std::replace(key.begin(), key.end(), '/', '.');
+  return key;
+}
+
+// Each further lab condition with its sweep, checked against the scenario as given: the
+// same pair over the same box, and the scenario of the first sweep under the condition.
+std::vector<ConditionRequest> plan_conditions(const CalibrateSpec& a,
+                                              const GroupCalibrationRequest& first,
+                                              const std::string& out) {
+  const std::string& text0 = a.conditions.front();
+  if (a.all)
+    throw InputError("--target " + text0 +
+                     ": several lab conditions belong to one group; not with --all");
+  if (a.from.empty())
+    throw InputError("--target " + text0 +
+                     ": a calibration from several lab conditions reads one sweep per condition; "
+                     "give --from SWEEP_DIR for the scenario as given, then one --from per "
+                     "further --target, in their order");
+  if (a.condition_from.size() != a.conditions.size())
+    throw InputError("--from: " + std::to_string(1 + a.condition_from.size()) +
+                     (a.condition_from.empty() ? " sweep folder" : " sweep folders") + " for " +
+                     std::to_string(1 + a.conditions.size()) +
+                     " lab angles; give one per angle, in the order of --target (the scenario "
+                     "as given first)");
+  if (!a.lab.empty())
+    throw InputError(
+        "--lab: a lab contour with several lab conditions is not read; give their "
+        "angles alone");
+  if (!a.condition_sd.empty() && a.condition_sd.size() != a.conditions.size())
+    throw InputError("--target-sd: give one for every lab angle, or one for all");
+  if (!a.condition_repeats.empty() && a.condition_repeats.size() != a.conditions.size())
+    throw InputError("--target-repeats: give one for every lab angle, or one for all");
+  std::vector<ConditionRequest> list;
+  const FrictionBox& box = first.settings.box;
+  for (std::size_t k = 0; k < a.conditions.size(); ++k) {
+    const std::string& text_k = a.conditions[k];
+    ConditionRequest q;
+    q.condition = parse_lab_condition(text_k, "--target");
+    if (q.condition.overrides.empty())
+      throw InputError("--target " + text_k +
+                       ": one angle is the scenario's as given; give each further one its "
+                       "condition, ANGLE@KEY=VALUE (e.g. 19.6@protocol.lift_speed=0.1)");
+    for (const ConditionRequest& earlier : list)
+      if (earlier.condition.name() == q.condition.name())
+        throw InputError("--target " + text_k + ": the condition '" + q.condition.name() +
+                         "' is given twice");
+    q.base = scenario_under(first.base, q.condition, "--target");
+    const std::string& dir = a.condition_from[k];
+    q.sweep = load_sweep_folder(dir, "--from");
+    std::string pair;
+    const FrictionBox b = box_of_sweep(q.sweep, "--from", a.pair, pair);
+    if (pair != first.settings.pair)
+      throw InputError("--from " + dir + ": a sweep of " + pair + ", the first of " +
+                       first.settings.pair + "; every condition's sweep varies the same pair");
+    if (b.mu_s_low != box.mu_s_low || b.mu_s_high != box.mu_s_high || b.mu_r_low != box.mu_r_low ||
+        b.mu_r_high != box.mu_r_high)
+      throw InputError("--from " + dir + ": its box (mu_s " + text(b.mu_s_low) + ":" +
+                       text(b.mu_s_high) + ", mu_r " + text(b.mu_r_low) + ":" + text(b.mu_r_high) +
+                       ") is not the first sweep's (mu_s " + text(box.mu_s_low) + ":" +
+                       text(box.mu_s_high) + ", mu_r " + text(box.mu_r_low) + ":" +
+                       text(box.mu_r_high) + "); the joint region needs one grid");
+    check_sweep_finished(q.sweep, "--from", pair);
+    // The varied pair set alike on both sides: the sweeps' own values of it do not count.
+    const nlohmann::json expected =
+        scenario_to_json(friction_case(q.base, pair, box.mu_s_low, box.mu_r_low).scenario);
+    const nlohmann::json swept =
+        scenario_to_json(friction_case(q.sweep.base, pair, box.mu_s_low, box.mu_r_low).scenario);
+    const nlohmann::json difference = nlohmann::json::diff(expected, swept);
+    if (!difference.empty()) {
+      const std::string pointer = difference.front().value("path", std::string());
+      const nlohmann::json::json_pointer at(pointer);
+      throw InputError("--from " + dir + ": its scenario is not the first sweep's under '" +
+                       q.condition.name() + "': they differ at " + key_of_pointer(pointer) + " (" +
+                       (expected.contains(at) ? expected.at(at).dump() : "none") +
+                       " under the condition, " +
+                       (swept.contains(at) ? swept.at(at).dump() : "none") + " in the sweep)");
+    }
+    q.target = first.settings.target;
+    q.target.angle = q.condition.angle;
+    if (!a.condition_sd.empty()) {
+      q.target.sd = a.condition_sd[k];
+      if (!(q.target.sd >= 0 && q.target.sd < 90))
+        throw InputError("--target-sd " + text(q.target.sd) +
+                         ": outside the allowed range [0, 90) degrees");
+    }
+    if (!a.condition_repeats.empty()) {
+      q.target.repeats = a.condition_repeats[k];
+      if (q.target.repeats < 1 || q.target.repeats > 100000)
+        throw InputError("--target-repeats " + std::to_string(q.target.repeats) +
+                         ": allowed whole numbers in [1, 100000]");
+    }
+    q.verification_dir =
+        (fs::path(out) / ("condition-" + std::to_string(k + 1)) / "verification").string();
+    q.verification_first_seed =
+        std::max<std::uint64_t>(1001, q.sweep.definition.value("first_seed", std::uint64_t{1}) +
+                                          q.sweep.definition.value("replicates", std::uint64_t{1}));
+    list.push_back(std::move(q));
+  }
+  return list;
+}
+
 // The set as a table to paste (set.toml), each group's scenario with it (scenarios/<group>.toml,
 // for `repose run`), and each group's first-pass calibration (<group>/group-by-group.json).
 void write_consistent_set(const std::string& out, const ConsistentCalibration& c) {
@@ -181,6 +285,12 @@ CalibrationPlan plan_calibration(const CalibrateSpec& a) {
     throw InputError("calibrate: give a GROUP_OR_SCENARIO, --from SWEEP_DIR or --all");
   if (a.all && a.target)
     throw InputError("--target: with --all each group has its lab angle; not both");
+  // A condition's text is checked before any folder is read; its keys once the scenario is.
+  for (const std::string& t : a.conditions) (void)parse_lab_condition(t, "--target");
+  if (!a.condition_from.empty() && a.conditions.empty())
+    throw InputError("--from: " + std::to_string(1 + a.condition_from.size()) +
+                     " sweep folders; several are read with as many lab angles, one per lab "
+                     "condition (--target ANGLE@KEY=VALUE), in their order");
   if (a.consistent && !a.all)
     throw InputError(
         "--consistent: one set of pairs for several groups; give --all (and --groups "
@@ -360,6 +470,18 @@ CalibrationPlan plan_calibration(const CalibrateSpec& a) {
     plan.definition["passes"] = plan.passes;
   }
   if (a.lab_lift_speed) plan.definition["lab_lift_speed"] = *a.lab_lift_speed;
+  if (!a.conditions.empty()) {
+    plan.conditions = plan_conditions(a, plan.requests.front(), plan.out);
+    nlohmann::json list = nlohmann::json::array();
+    for (std::size_t k = 0; k < plan.conditions.size(); ++k)
+      list.push_back(
+          {{"target", a.conditions[k]},
+           {"from", a.condition_from[k]},
+           {"sd", k < a.condition_sd.size() ? nlohmann::json(a.condition_sd[k]) : nlohmann::json()},
+           {"repeats", k < a.condition_repeats.size() ? nlohmann::json(a.condition_repeats[k])
+                                                      : nlohmann::json()}});
+    plan.definition["conditions"] = list;
+  }
   return plan;
 }
 
@@ -395,6 +517,8 @@ CalibrateJobResult calibrate_job(const CalibrateSpec& spec) {
     settings.max_passes = plan.passes;
     r.consistent = calibrate_consistently(plan.requests, settings, lines);
     r.groups = r.consistent->groups;
+  } else if (!plan.conditions.empty()) {
+    r.groups = {calibrate_conditions(plan.requests.front(), plan.conditions, lines)};
   } else {
     r.groups = calibrate_groups(plan.requests, lines);
   }

@@ -17,6 +17,7 @@
 #include "jobs/photo_job.hpp"
 #include "jobs/progress.hpp"
 #include "pile/stop_token.hpp"
+#include "study/condition_calibration.hpp"
 #include "study/consistent_calibration.hpp"
 #include "study/group_calibration.hpp"
 
@@ -41,6 +42,15 @@ struct CalibrateSpec {
   std::optional<double> target_sd;    // degrees in [0, 90); unset: the group's
   std::optional<int> target_repeats;  // [1, 100000]; unset: 10
   double tolerance = 1.0;             // degrees in (0, 90)
+  // Further lab angles, each under a condition of the scenario, "19.6@protocol.lift_speed=0.1"
+  // (lab_condition.hpp): the region is then the pairs consistent with every angle jointly.
+  // Each condition has its own sweep, condition_from[k], beside `from` for the scenario as
+  // given; its sd and repeats are condition_sd[k] and condition_repeats[k] (empty: target_sd
+  // and target_repeats, or the group's, for every condition).
+  std::vector<std::string> conditions;
+  std::vector<std::string> condition_from;
+  std::vector<double> condition_sd;
+  std::vector<int> condition_repeats;
   // The lift speed the lab angle was measured at, m/s in (0, 10]; unset: the study's for its
   // groups, unknown otherwise. A scenario that lifts at another speed is warned of.
   std::optional<double> lab_lift_speed;
@@ -66,8 +76,9 @@ struct CalibrationPlan {
   std::string out;
   nlohmann::json definition;  // calibrate.json
   std::vector<GroupCalibrationRequest> requests;
-  std::vector<std::string> warnings;  // of the sweep folders read
-  int passes = 0;                     // of a consistent calibration; 0: not one
+  std::vector<std::string> warnings;         // of the sweep folders read
+  int passes = 0;                            // of a consistent calibration; 0: not one
+  std::vector<ConditionRequest> conditions;  // beyond the scenario as given (requests[0])
 };
 
 // Throws InputError for every bad input; creates nothing.

@@ -111,9 +111,10 @@ void bind_studies(py::module_& m) {
          const std::optional<double>& target_sd, const std::optional<int>& target_repeats,
          double tolerance, const std::string& pair, const std::optional<bool>& rule_a,
          const std::optional<double>& lab_lift_speed, const py::object& from_sweep,
-         const std::optional<int>& budget, const std::optional<int>& batch, const py::object& mu_s,
-         const py::object& mu_r, const py::object& lab, int replicates, int jobs,
-         const py::object& out, const py::object& progress) {
+         const py::object& conditions, const std::optional<int>& budget,
+         const std::optional<int>& batch, const py::object& mu_s, const py::object& mu_r,
+         const py::object& lab, int replicates, int jobs, const py::object& out,
+         const py::object& progress) {
         CalibrateSpec spec;
         if (py::isinstance<PyScenario>(scenario)) {
           const PyScenario& s = scenario.cast<const PyScenario&>();
@@ -135,6 +136,13 @@ void bind_studies(py::module_& m) {
         spec.rule_a = rule_a;
         spec.lab_lift_speed = lab_lift_speed;
         if (!from_sweep.is_none()) spec.from = py::str(from_sweep);
+        // Each further lab condition as (target, sweep folder): "19.6@protocol.lift_speed=0.1".
+        if (!conditions.is_none())
+          for (const auto& item : conditions) {
+            const auto pair = item.cast<std::pair<std::string, py::object>>();
+            spec.conditions.push_back(pair.first);
+            spec.condition_from.push_back(py::str(pair.second));
+          }
         spec.budget = budget;
         spec.batch = batch;
         const auto box = [](const py::object& r, const char* what) {
@@ -168,11 +176,11 @@ void bind_studies(py::module_& m) {
       py::arg("target") = py::none(), py::arg("target_sd") = py::none(),
       py::arg("target_repeats") = py::none(), py::arg("tolerance") = 1.0, py::arg("pair") = "",
       py::arg("rule_a") = py::none(), py::arg("lab_lift_speed") = py::none(),
-      py::arg("from_sweep") = py::none(), py::arg("budget") = py::none(),
-      py::arg("batch") = py::none(), py::arg("mu_s") = py::make_tuple(0.1, 0.6),
-      py::arg("mu_r") = py::make_tuple(0.05, 0.55), py::arg("lab") = py::none(),
-      py::arg("replicates") = kDefaultVerificationReplicates, py::arg("jobs") = 0,
-      py::arg("out") = py::none(), py::arg("progress") = py::none());
+      py::arg("from_sweep") = py::none(), py::arg("conditions") = py::none(),
+      py::arg("budget") = py::none(), py::arg("batch") = py::none(),
+      py::arg("mu_s") = py::make_tuple(0.1, 0.6), py::arg("mu_r") = py::make_tuple(0.05, 0.55),
+      py::arg("lab") = py::none(), py::arg("replicates") = kDefaultVerificationReplicates,
+      py::arg("jobs") = 0, py::arg("out") = py::none(), py::arg("progress") = py::none());
 
   m.def(
       "speed_study",

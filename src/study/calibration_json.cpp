@@ -11,12 +11,6 @@ namespace {
 
 using nlohmann::json;
 
-json points_json(const std::vector<FrictionPoint>& points) {
-  json a = json::array();
-  for (const FrictionPoint& p : points) a.push_back({p.mu_s, p.mu_r});
-  return a;
-}
-
 json optional_bool(const std::optional<bool>& b) {
   return b ? json(*b) : json(nullptr);
 }
@@ -42,7 +36,9 @@ json candidate_json(const Candidate& c) {
   return j;
 }
 
-json verification_json(const Verification& v, const CalibrationTarget& t) {
+}  // namespace
+
+json verification_to_json(const Verification& v, const CalibrationTarget& t) {
   json values = json::array();
   for (double x : v.angle.values) values.push_back(json_number(x));
   json j = {{"mu_s", v.mu_s},
@@ -60,6 +56,23 @@ json verification_json(const Verification& v, const CalibrationTarget& t) {
   if (v.bell) j["bell"] = {{"a_mm", v.bell->a}, {"c_mm", v.bell->c}, {"angle", v.bell->angle_deg}};
   return j;
 }
+
+json target_to_json(const CalibrationTarget& t, const std::string& source) {
+  return {{"angle", t.angle},         {"sd", t.sd},
+          {"repeats", t.repeats},     {"uncertainty", t.uncertainty()},
+          {"tolerance", t.tolerance}, {"source", source}};
+}
+
+json region_extent_json(const std::vector<FrictionPoint>& region) {
+  if (region.empty()) return nullptr;
+  const auto [smin, smax] = std::minmax_element(region.begin(), region.end(),
+                                                [](auto& x, auto& y) { return x.mu_s < y.mu_s; });
+  const auto [rmin, rmax] = std::minmax_element(region.begin(), region.end(),
+                                                [](auto& x, auto& y) { return x.mu_r < y.mu_r; });
+  return {{"mu_s", {smin->mu_s, smax->mu_s}}, {"mu_r", {rmin->mu_r, rmax->mu_r}}};
+}
+
+namespace {
 
 json band_json(const BandSummary& b, const FrictionBox& box, const std::string& pair) {
   auto span = [](const CoefficientSpan& c) {
@@ -81,6 +94,12 @@ json band_json(const BandSummary& b, const FrictionBox& box, const std::string& 
 
 }  // namespace
 
+json points_json(const std::vector<FrictionPoint>& points) {
+  json a = json::array();
+  for (const FrictionPoint& p : points) a.push_back({p.mu_s, p.mu_r});
+  return a;
+}
+
 std::string pair_name(const std::string& prefix) {
   std::string name = prefix.rfind("pairs.", 0) == 0 ? prefix.substr(6) : prefix;
   const std::size_t dash = name.find('-');
@@ -97,9 +116,7 @@ json calibration_to_json(const CalibrationOutcome& o, const CalibrationRecord& r
   j["mode"] = record.mode;
   if (record.budget > 0) j["budget"] = record.budget;
   j["source"] = record.source;
-  j["target"] = {{"angle", a.target.angle},         {"sd", a.target.sd},
-                 {"repeats", a.target.repeats},     {"uncertainty", a.target.uncertainty()},
-                 {"tolerance", a.target.tolerance}, {"source", record.target_source}};
+  j["target"] = target_to_json(a.target, record.target_source);
   if (record.lift_speed > 0) j["target"]["lift_speed"] = record.lift_speed;
   j["box"] = {{"mu_s", {a.box.mu_s_low, a.box.mu_s_high}},
               {"mu_r", {a.box.mu_r_low, a.box.mu_r_high}}};
@@ -132,18 +149,10 @@ json calibration_to_json(const CalibrationOutcome& o, const CalibrationRecord& r
               {"high", points_json(a.iso_high)}};
   j["region"] = points_json(a.region);
   // One angle cannot fix two coefficients: the region's extent says how far it leaves them.
-  json extent = nullptr;
-  if (!a.region.empty()) {
-    const auto [smin, smax] = std::minmax_element(a.region.begin(), a.region.end(),
-                                                  [](auto& x, auto& y) { return x.mu_s < y.mu_s; });
-    const auto [rmin, rmax] = std::minmax_element(a.region.begin(), a.region.end(),
-                                                  [](auto& x, auto& y) { return x.mu_r < y.mu_r; });
-    extent = {{"mu_s", {smin->mu_s, smax->mu_s}}, {"mu_r", {rmin->mu_r, rmax->mu_r}}};
-  }
   j["identifiability"] = {
       {"region_points", a.region.size()},
       {"grid_points", a.surface.at.size()},
-      {"extent", extent},
+      {"extent", region_extent_json(a.region)},
       {"band", band_json(summarise_band(a.region, a.box, kSurfaceGrid), a.box,
                          pair_name(record.varied_pair))},
       {"observables", a.lab_bell ? json({"angle", "bell a", "bell c"}) : json({"angle"})}};
@@ -161,7 +170,8 @@ json calibration_to_json(const CalibrationOutcome& o, const CalibrationRecord& r
   if (o.verification && a.choice() &&
       !same_pair(o.verification->mu_s, o.verification->mu_r, a.choice()->mu_s, a.choice()->mu_r))
     j["chosen"] = {{"mu_s", o.verification->mu_s}, {"mu_r", o.verification->mu_r}};
-  j["verification"] = o.verification ? verification_json(*o.verification, a.target) : json(nullptr);
+  j["verification"] =
+      o.verification ? verification_to_json(*o.verification, a.target) : json(nullptr);
   j["simulations"] = o.simulations;
   if (!o.ended.empty()) j["ended"] = o.ended;
   j["wall_seconds"] = record.wall_seconds;

@@ -29,4 +29,13 @@ std::string pair_name(const std::string& prefix);
 
 nlohmann::json calibration_to_json(const CalibrationOutcome& o, const CalibrationRecord& record);
 
+// The pieces of calibration.json that a calibration under several lab conditions repeats per
+// condition: a target (with where its figures come from), a verification (its difference
+// from that target), a list of pairs, and the ranges of mu_s and mu_r a region spans (null
+// when it is empty).
+nlohmann::json target_to_json(const CalibrationTarget& t, const std::string& source);
+nlohmann::json verification_to_json(const Verification& v, const CalibrationTarget& target);
+nlohmann::json points_json(const std::vector<FrictionPoint>& points);
+nlohmann::json region_extent_json(const std::vector<FrictionPoint>& region);
+
 }  // namespace repose

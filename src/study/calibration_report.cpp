@@ -205,6 +205,36 @@ std::string next_step_text(const json& c) {
   return t;
 }
 
+// Several lab conditions: each one's target, its own region and its verification, then what
+// their joint test leaves.
+std::string conditions_section(const json& c) {
+  const json& joint = c["joint"];
+  std::string md =
+      "## Lab conditions\n\nThe region is the pairs consistent with every lab angle at once: "
+      "one joint test at 95 % (the sum of each condition's squared distance beyond its "
+      "tolerance, in its own standard deviations, at most " +
+      fixed(joint["limit"], 2) +
+      "), not a chain of separate tests.\n\n| condition | lab angle | alone (grid points) | "
+      "its band | verified [95 %] (n) | within |\n|---|---|---|---|---|---|\n";
+  for (const auto& k : c["conditions"]) {
+    const std::string name = k.value("condition", std::string());
+    const json& v = k["verification"];
+    md += "| " + (name.empty() ? std::string("as given") : "`" + name + "`") + " | " +
+          fixed(k["target"]["angle"], 2) + "° ± " + fixed(k["target"]["tolerance"], 2) + "° | " +
+          std::to_string(k.value("region_points", 0)) + " | " + k.value("band", std::string()) +
+          " | " + verification_text(v) + " | " +
+          (v.is_object() ? (v.value("within_tolerance", false) ? "yes" : "no") : "–") + " |\n";
+  }
+  md += "\nJointly: " + std::to_string(joint.value("region_points", 0)) + " of the " +
+        std::to_string(joint.value("grid_points", 0)) + " grid points";
+  if (joint["extent"].is_object())
+    md += ", μs " + fixed(joint["extent"]["mu_s"][0], 3) + "–" +
+          fixed(joint["extent"]["mu_s"][1], 3) + ", μr " + fixed(joint["extent"]["mu_r"][0], 3) +
+          "–" + fixed(joint["extent"]["mu_r"][1], 3);
+  md += ". " + joint.value("summary", std::string()) + "\n\n";
+  return md;
+}
+
 }  // namespace
 
 std::string calibration_table_row(const json& g) {
@@ -252,7 +282,9 @@ std::vector<PlotOutcome> write_calibration_report(const std::string& dir, const 
     if (!text.empty()) plot += ", \\\n     '" + name + "' using 1:2 " + style;
   };
   layer("region.dat", pairs_file(region),
-        "with points pt 1 ps 0.7 lc rgb '#60000000' title 'consistent pairs (95 %)'");
+        "with points pt 1 ps 0.7 lc rgb '#60000000' title " +
+            gnuplot_quote(c.contains("conditions") ? "consistent with every condition (95 %)"
+                                                   : "consistent pairs (95 %)"));
   layer("iso-low.dat", pairs_file(iso.at("low")),
         "with points pt 7 ps 0.5 lc rgb '#404040' title " +
             gnuplot_quote(fixed(json(angle - tol), 2) + "°"));
@@ -262,6 +294,17 @@ std::vector<PlotOutcome> write_calibration_report(const std::string& dir, const 
   layer("iso-target.dat", pairs_file(iso.at("target")),
         "with points pt 7 ps 0.6 lc rgb '#000000' title " +
             gnuplot_quote("target " + fixed(json(angle), 2) + "°"));
+  // Each further lab condition's target curve over the scenario's own.
+  static const char* colours[] = {"#0060ff", "#00a050", "#ff8000", "#a000c0"};
+  std::size_t shown_conditions = 0;
+  for (const auto& k : c.value("conditions", json::array())) {
+    const std::string name = k.value("condition", std::string());
+    if (name.empty()) continue;
+    const std::size_t n = ++shown_conditions;
+    layer("iso-target-" + std::to_string(n) + ".dat", pairs_file(k["iso"]["target"]),
+          "with points pt 7 ps 0.6 lc rgb '" + std::string(colours[(n - 1) % 4]) + "' title " +
+              gnuplot_quote("target " + fixed(k["target"]["angle"], 2) + "° at " + name));
+  }
   layer("runs.dat", runs, "with points pt 6 ps 1.3 lw 1.5 lc rgb '#000000' title 'runs'");
   layer("chosen.dat",
         chosen.is_object() ? fixed(chosen["mu_s"], 6) + " " + fixed(chosen["mu_r"], 6) + "\n" : "",
@@ -344,10 +387,12 @@ std::vector<PlotOutcome> write_calibration_report(const std::string& dir, const 
   md +=
       "![surface](surface.png)\n\nThe surface's standard deviation, where the runs leave it "
       "unsure: [surface-sd.png](surface-sd.png).\n\n## Identifiability\n\n";
+  if (c.contains("conditions")) md += conditions_section(c);
   if (id.is_object() && id["extent"].is_object()) {
     md += std::to_string(id.value("region_points", 0)) + " of the " +
           std::to_string(id.value("grid_points", 0)) +
-          " grid points are consistent with the target at 95 %.";
+          (c.contains("conditions") ? " grid points are consistent with every lab angle at 95 %."
+                                    : " grid points are consistent with the target at 95 %.");
     if (id.contains("band")) md += "\n\n" + band_table(id["band"], id["extent"]);
     md += "\nThe chosen pair is one point of that band" +
           std::string(c.contains("lab_bell")
