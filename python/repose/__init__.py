@@ -200,7 +200,7 @@ def calibrate(scenario: Scenario | str | None = None, *, all: bool = False,
               tolerance: float = 1.0, pair: str = "", rule_a: Optional[bool] = None,
               lab_lift_speed: Optional[float] = None,
               from_sweep: Optional[str] = None,
-              conditions: Optional[Sequence[tuple[str, str]]] = None,
+              conditions: Optional[Sequence[str | tuple[str, str]]] = None,
               budget: Optional[int] = None, batch: Optional[int] = None,
               mu_s: Sequence[float] = (0.1, 0.6), mu_r: Sequence[float] = (0.05, 0.55),
               lab: Optional[str | Sequence[str]] = None, replicates: int = 10, jobs: int = 0,
@@ -212,8 +212,9 @@ def calibrate(scenario: Scenario | str | None = None, *, all: bool = False,
     the study's rule (a), mu_s > mu_r (default: for the study's groups only);
     ``lab_lift_speed`` (m/s) is the speed the lab angle was measured at. ``conditions`` adds
     lab angles under other conditions of the scenario, each as (target, sweep folder), e.g.
-    ("19.6@protocol.lift_speed=0.1", "sweep-slow"), beside ``from_sweep``: the region is then
-    the pairs consistent with every angle jointly. With ``all``,
+    ("19.6@protocol.lift_speed=0.1", "sweep-slow"), beside ``from_sweep``, or as the target
+    alone for an adaptive design under each condition: the region is then the pairs
+    consistent with every angle jointly. With ``all``,
     ``consistent`` calibrates one set of pairs with which every group reproduces its lab angle
     (at most ``passes`` passes); the set is ``calibration["consistent"]``."""
     if isinstance(scenario, os.PathLike):
@@ -222,8 +223,9 @@ def calibrate(scenario: Scenario | str | None = None, *, all: bool = False,
                         consistent=consistent, passes=passes, target=target, target_sd=target_sd, target_repeats=target_repeats,
                         tolerance=tolerance, pair=pair, rule_a=rule_a,
                         lab_lift_speed=lab_lift_speed, from_sweep=from_sweep,
-                        conditions=[(t, os.fspath(f)) for t, f in conditions] if conditions
-                        else None,
+                        conditions=[(c, None) if isinstance(c, str) else
+                                    (c[0], os.fspath(c[1])) for c in conditions]
+                        if conditions else None,
                         budget=budget, batch=batch,
                         mu_s=mu_s, mu_r=mu_r, lab=lab, replicates=replicates, jobs=jobs,
                         out=out, progress=progress)

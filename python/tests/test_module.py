@@ -245,13 +245,16 @@ def test_a_consistent_calibration_is_refused_as_the_command_line_refuses_it(work
 
 
 def test_lab_conditions_are_refused_as_the_command_line_refuses_them(workdir):
-    with pytest.raises(repose.InputError, match="reads one sweep per condition"):
-        repose.calibrate("P-Steel", target=17, conditions=[("19.6@protocol.lift_speed=0.1", "s")],
+    with pytest.raises(repose.InputError, match="leaves the scenario as it is"):
+        repose.calibrate("P-Steel", target=17, conditions=["19.6@protocol.lift_speed=0.4"],
                          out="c4")
+    with pytest.raises(repose.InputError, match="1 sweep folder for 2 lab angles"):
+        repose.calibrate("P-Steel", target=17, conditions=["19.6@protocol.lift_speed=0.1"],
+                         from_sweep="s", out="c6")
     with pytest.raises(repose.InputError, match="is not a number of degrees"):
         repose.calibrate("P-Steel", target=17, conditions=[("@protocol.lift_speed=0.1", "s")],
                          from_sweep="s", out="c5")
-    assert not any((workdir / name).exists() for name in ("c4", "c5"))
+    assert not any((workdir / name).exists() for name in ("c4", "c5", "c6"))
 
 
 # --- progress, stopping, the GIL ------------------------------------------------------------

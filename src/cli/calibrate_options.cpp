@@ -21,7 +21,8 @@ void add_calibrate_options(CLI::App* c, CalibrateArgs& a) {
   c->add_option("--target", a.targets,
                 "the lab angle in degrees, in (0, 90) (default: the group's); again as "
                 "ANGLE@KEY=VALUE[,KEY=VALUE] for each further lab condition, e.g. "
-                "19.6@protocol.lift_speed=0.1, each with its own --from sweep");
+                "19.6@protocol.lift_speed=0.1, each with its own --from sweep or adaptive "
+                "design");
   c->add_option("--target-sd", a.target_sd,
                 "standard deviation of the lab's repeats in degrees (default: the group's); "
                 "once, or once per --target in their order");

@@ -160,6 +160,43 @@ std::string key_of_pointer(const std::string& pointer) {
   return key;
 }
 
+// A condition's sweep, checked against the first: the same pair over the same box, and the
+// first sweep's scenario under the condition.
+SweepFolder condition_sweep(const std::string& dir, const std::string& given_pair,
+                            const GroupCalibrationRequest& first, const ConditionRequest& q) {
+  const FrictionBox& box = first.settings.box;
+  SweepFolder sweep = load_sweep_folder(dir, "--from");
+  std::string pair;
+  const FrictionBox b = box_of_sweep(sweep, "--from", given_pair, pair);
+  if (pair != first.settings.pair)
+    throw InputError("--from " + dir + ": a sweep of " + pair + ", the first of " +
+                     first.settings.pair + "; every condition's sweep varies the same pair");
+  if (b.mu_s_low != box.mu_s_low || b.mu_s_high != box.mu_s_high || b.mu_r_low != box.mu_r_low ||
+      b.mu_r_high != box.mu_r_high)
+    throw InputError("--from " + dir + ": its box (mu_s " + text(b.mu_s_low) + ":" +
+                     text(b.mu_s_high) + ", mu_r " + text(b.mu_r_low) + ":" + text(b.mu_r_high) +
+                     ") is not the first sweep's (mu_s " + text(box.mu_s_low) + ":" +
+                     text(box.mu_s_high) + ", mu_r " + text(box.mu_r_low) + ":" +
+                     text(box.mu_r_high) + "); the joint region needs one grid");
+  check_sweep_finished(sweep, "--from", pair);
+  // The varied pair set alike on both sides: the sweeps' own values of it do not count.
+  const nlohmann::json expected =
+      scenario_to_json(friction_case(q.base, pair, box.mu_s_low, box.mu_r_low).scenario);
+  const nlohmann::json swept =
+      scenario_to_json(friction_case(sweep.base, pair, box.mu_s_low, box.mu_r_low).scenario);
+  const nlohmann::json difference = nlohmann::json::diff(expected, swept);
+  if (!difference.empty()) {
+    const std::string pointer = difference.front().value("path", std::string());
+    const nlohmann::json::json_pointer at(pointer);
+    throw InputError("--from " + dir + ": its scenario is not the first sweep's under '" +
+                     q.condition.name() + "': they differ at " + key_of_pointer(pointer) + " (" +
+                     (expected.contains(at) ? expected.at(at).dump() : "none") +
+                     " under the condition, " +
+                     (swept.contains(at) ? swept.at(at).dump() : "none") + " in the sweep)");
+  }
+  return sweep;
+}
+
 // Each further lab condition with its sweep, checked against the scenario as given: the
 // same pair over the same box, and the scenario of the first sweep under the condition.
 std::vector<ConditionRequest> plan_conditions(const CalibrateSpec& a,
@@ -169,17 +206,6 @@ std::vector<ConditionRequest> plan_conditions(const CalibrateSpec& a,
   if (a.all)
     throw InputError("--target " + text0 +
                      ": several lab conditions belong to one group; not with --all");
-  if (a.from.empty())
-    throw InputError("--target " + text0 +
-                     ": a calibration from several lab conditions reads one sweep per condition; "
-                     "give --from SWEEP_DIR for the scenario as given, then one --from per "
-                     "further --target, in their order");
-  if (a.condition_from.size() != a.conditions.size())
-    throw InputError("--from: " + std::to_string(1 + a.condition_from.size()) +
-                     (a.condition_from.empty() ? " sweep folder" : " sweep folders") + " for " +
-                     std::to_string(1 + a.conditions.size()) +
-                     " lab angles; give one per angle, in the order of --target (the scenario "
-                     "as given first)");
   if (!a.lab.empty())
     throw InputError(
         "--lab: a lab contour with several lab conditions is not read; give their "
@@ -203,35 +229,17 @@ std::vector<ConditionRequest> plan_conditions(const CalibrateSpec& a,
         throw InputError("--target " + text_k + ": the condition '" + q.condition.name() +
                          "' is given twice");
     q.base = scenario_under(first.base, q.condition, "--target");
-    const std::string& dir = a.condition_from[k];
-    q.sweep = load_sweep_folder(dir, "--from");
-    std::string pair;
-    const FrictionBox b = box_of_sweep(q.sweep, "--from", a.pair, pair);
-    if (pair != first.settings.pair)
-      throw InputError("--from " + dir + ": a sweep of " + pair + ", the first of " +
-                       first.settings.pair + "; every condition's sweep varies the same pair");
-    if (b.mu_s_low != box.mu_s_low || b.mu_s_high != box.mu_s_high || b.mu_r_low != box.mu_r_low ||
-        b.mu_r_high != box.mu_r_high)
-      throw InputError("--from " + dir + ": its box (mu_s " + text(b.mu_s_low) + ":" +
-                       text(b.mu_s_high) + ", mu_r " + text(b.mu_r_low) + ":" + text(b.mu_r_high) +
-                       ") is not the first sweep's (mu_s " + text(box.mu_s_low) + ":" +
-                       text(box.mu_s_high) + ", mu_r " + text(box.mu_r_low) + ":" +
-                       text(box.mu_r_high) + "); the joint region needs one grid");
-    check_sweep_finished(q.sweep, "--from", pair);
-    // The varied pair set alike on both sides: the sweeps' own values of it do not count.
-    const nlohmann::json expected =
-        scenario_to_json(friction_case(q.base, pair, box.mu_s_low, box.mu_r_low).scenario);
-    const nlohmann::json swept =
-        scenario_to_json(friction_case(q.sweep.base, pair, box.mu_s_low, box.mu_r_low).scenario);
-    const nlohmann::json difference = nlohmann::json::diff(expected, swept);
-    if (!difference.empty()) {
-      const std::string pointer = difference.front().value("path", std::string());
-      const nlohmann::json::json_pointer at(pointer);
-      throw InputError("--from " + dir + ": its scenario is not the first sweep's under '" +
-                       q.condition.name() + "': they differ at " + key_of_pointer(pointer) + " (" +
-                       (expected.contains(at) ? expected.at(at).dump() : "none") +
-                       " under the condition, " +
-                       (swept.contains(at) ? swept.at(at).dump() : "none") + " in the sweep)");
+    q.dir = (fs::path(out) / ("condition-" + std::to_string(k + 1))).string();
+    if (a.from.empty()) {
+      // Its own adaptive design over the same box: every corner must be a scenario that runs.
+      for (double s : {box.mu_s_low, box.mu_s_high})
+        for (double m : {box.mu_r_low, box.mu_r_high})
+          friction_case(q.base, first.settings.pair, s, m);
+    } else {
+      q.sweep = condition_sweep(a.condition_from[k], a.pair, first, q);
+      q.verification_first_seed = std::max<std::uint64_t>(
+          1001, q.sweep->definition.value("first_seed", std::uint64_t{1}) +
+                    q.sweep->definition.value("replicates", std::uint64_t{1}));
     }
     q.target = first.settings.target;
     q.target.angle = q.condition.angle;
@@ -247,11 +255,6 @@ std::vector<ConditionRequest> plan_conditions(const CalibrateSpec& a,
         throw InputError("--target-repeats " + std::to_string(q.target.repeats) +
                          ": allowed whole numbers in [1, 100000]");
     }
-    q.verification_dir =
-        (fs::path(out) / ("condition-" + std::to_string(k + 1)) / "verification").string();
-    q.verification_first_seed =
-        std::max<std::uint64_t>(1001, q.sweep.definition.value("first_seed", std::uint64_t{1}) +
-                                          q.sweep.definition.value("replicates", std::uint64_t{1}));
     list.push_back(std::move(q));
   }
   return list;
@@ -287,6 +290,12 @@ CalibrationPlan plan_calibration(const CalibrateSpec& a) {
     throw InputError("--target: with --all each group has its lab angle; not both");
   // A condition's text is checked before any folder is read; its keys once the scenario is.
   for (const std::string& t : a.conditions) (void)parse_lab_condition(t, "--target");
+  if (!a.conditions.empty() && !a.from.empty() && a.condition_from.size() != a.conditions.size())
+    throw InputError("--from: " + std::to_string(1 + a.condition_from.size()) +
+                     (a.condition_from.empty() ? " sweep folder" : " sweep folders") + " for " +
+                     std::to_string(1 + a.conditions.size()) +
+                     " lab angles; give one per angle, in the order of --target (the scenario "
+                     "as given first), or none for an adaptive design under each condition");
   if (!a.condition_from.empty() && a.conditions.empty())
     throw InputError("--from: " + std::to_string(1 + a.condition_from.size()) +
                      " sweep folders; several are read with as many lab angles, one per lab "
@@ -476,7 +485,7 @@ CalibrationPlan plan_calibration(const CalibrateSpec& a) {
     for (std::size_t k = 0; k < plan.conditions.size(); ++k)
       list.push_back(
           {{"target", a.conditions[k]},
-           {"from", a.condition_from[k]},
+           {"from", k < a.condition_from.size() ? a.condition_from[k] : std::string()},
            {"sd", k < a.condition_sd.size() ? nlohmann::json(a.condition_sd[k]) : nlohmann::json()},
            {"repeats", k < a.condition_repeats.size() ? nlohmann::json(a.condition_repeats[k])
                                                       : nlohmann::json()}});

@@ -45,8 +45,9 @@ struct CalibrateSpec {
   // Further lab angles, each under a condition of the scenario, "19.6@protocol.lift_speed=0.1"
   // (lab_condition.hpp): the region is then the pairs consistent with every angle jointly.
   // Each condition has its own sweep, condition_from[k], beside `from` for the scenario as
-  // given; its sd and repeats are condition_sd[k] and condition_repeats[k] (empty: target_sd
-  // and target_repeats, or the group's, for every condition).
+  // given, or (no `from`) its own adaptive design of `budget` runs; its sd and repeats are
+  // condition_sd[k] and condition_repeats[k] (empty: target_sd and target_repeats, or the
+  // group's, for every condition).
   std::vector<std::string> conditions;
   std::vector<std::string> condition_from;
   std::vector<double> condition_sd;

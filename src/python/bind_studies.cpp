@@ -136,12 +136,13 @@ void bind_studies(py::module_& m) {
         spec.rule_a = rule_a;
         spec.lab_lift_speed = lab_lift_speed;
         if (!from_sweep.is_none()) spec.from = py::str(from_sweep);
-        // Each further lab condition as (target, sweep folder): "19.6@protocol.lift_speed=0.1".
+        // Each further lab condition as (target, sweep folder or None for its adaptive
+        // design): "19.6@protocol.lift_speed=0.1".
         if (!conditions.is_none())
           for (const auto& item : conditions) {
             const auto pair = item.cast<std::pair<std::string, py::object>>();
             spec.conditions.push_back(pair.first);
-            spec.condition_from.push_back(py::str(pair.second));
+            if (!pair.second.is_none()) spec.condition_from.push_back(py::str(pair.second));
           }
         spec.budget = budget;
         spec.batch = batch;

@@ -1,6 +1,7 @@
 // A group calibrated from several lab conditions (see condition_calibration.hpp).
 #include "study/condition_calibration.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 
@@ -10,6 +11,20 @@
 namespace repose {
 namespace {
 namespace fs = std::filesystem;
+
+// One lab condition as the calibration runs it: the scenario as given is the first.
+struct Leg {
+  std::string name;  // "" for the scenario as given
+  std::string text;  // its --target
+  const Scenario* base;
+  CalibrationSettings settings;  // its target and verification seeds
+  const SweepFolder* sweep;      // or its own adaptive design into dir
+  std::string dir;
+  std::string label() const { return name.empty() ? "the scenario as given" : name; }
+  std::string verification_dir() const {
+    return (fs::path(dir) / (sweep ? "verification" : "cases")).string();
+  }
+};
 
 // A joint candidate as the single calibration lists it: its angle is the scenario's as given,
 // its probability that of every condition at once.
@@ -23,25 +38,28 @@ Candidate as_candidate(const JointCandidate& j) {
   return c;
 }
 
-nlohmann::json condition_json(const std::string& name, const std::string& text,
-                              const CalibrationAnalysis& a, const CalibrationTarget& target,
-                              const std::string& source, const std::optional<Verification>& v,
-                              const std::string& pair) {
-  nlohmann::json j = {
-      {"condition", name},
-      {"target_text", text},
-      {"target", target_to_json(target, "user")},
-      {"source", source},
-      {"seed_sd", a.fit.seed_sd},
-      {"region_points", a.region.size()},
-      {"extent", region_extent_json(a.region)},
-      {"band", band_in_words(summarise_band(a.region, a.box, kSurfaceGrid), a.box, pair)},
-      {"iso",
-       {{"target", points_json(a.iso)},
-        {"low", points_json(a.iso_low)},
-        {"high", points_json(a.iso_high)}}},
-      {"verification", v ? verification_to_json(*v, target) : nlohmann::json(nullptr)}};
-  return j;
+nlohmann::json condition_json(const Leg& leg, const CalibrationAnalysis& a,
+                              const std::optional<Verification>& v, const std::string& source,
+                              const std::string& target_source, const std::string& pair) {
+  return {{"condition", leg.name},
+          {"target_text", leg.text},
+          {"target", target_to_json(leg.settings.target, target_source)},
+          {"source", source},
+          {"seed_sd", a.fit.seed_sd},
+          {"region_points", a.region.size()},
+          {"extent", region_extent_json(a.region)},
+          {"band", band_in_words(summarise_band(a.region, a.box, kSurfaceGrid), a.box, pair)},
+          {"iso",
+           {{"target", points_json(a.iso)},
+            {"low", points_json(a.iso_low)},
+            {"high", points_json(a.iso_high)}}},
+          {"verification", v ? verification_to_json(*v, leg.settings.target) : nlohmann::json()}};
+}
+
+bool among(const std::vector<std::string>& folders, const std::string& f) {
+  return std::any_of(folders.begin(), folders.end(), [&](const std::string& d) {
+    return fs::path(d).lexically_normal() == fs::path(f).lexically_normal();
+  });
 }
 
 }  // namespace
@@ -50,23 +68,50 @@ GroupCalibration calibrate_conditions(const GroupCalibrationRequest& request,
                                       const std::vector<ConditionRequest>& conditions,
                                       const CalibrationProgress& progress) {
   const auto start = std::chrono::steady_clock::now();
+  std::vector<Leg> legs;
+  legs.push_back({"", "", &request.base, request.settings,
+                  request.sweep ? &*request.sweep : nullptr, request.dir});
+  for (const ConditionRequest& c : conditions) {
+    Leg leg{c.condition.name(),
+            c.condition.text,
+            &c.base,
+            request.settings,
+            c.sweep ? &*c.sweep : nullptr,
+            c.dir};
+    leg.settings.target = c.target;
+    leg.settings.verification_first_seed = c.verification_first_seed;
+    legs.push_back(std::move(leg));
+  }
   GroupCalibration g;
   g.request = request;
-  g.request.record.mode = "sweep";
-  g.request.record.source = request.sweep->dir;
-  const CalibrationSettings& settings = request.settings;
+  g.request.record.mode = request.sweep ? "sweep" : "adaptive";
+  g.request.record.source =
+      request.sweep ? request.sweep->dir : (fs::path(request.dir) / "cases").string();
+  const std::string& pair = request.settings.pair;
   if (progress)
-    progress(request.record.group + ": " + std::to_string(conditions.size() + 1) +
-             " lab conditions, from the sweeps " + request.sweep->dir + " and " +
-             conditions.front().sweep.dir + (conditions.size() > 1 ? ", ..." : ""));
+    progress(request.record.group + ": " + std::to_string(legs.size()) + " lab conditions, " +
+             (request.sweep ? "each from its sweep" : "each by its own adaptive design"));
 
+  // Each condition's runs: its sweep's, or its own design's (which verifies its own choice).
   std::vector<ConditionRuns> runs;
-  runs.push_back({"", calibration_data(request.sweep->cases, request.sweep->jobs, settings.pair),
-                  settings.target});
-  for (const ConditionRequest& c : conditions)
-    runs.push_back({c.condition.name(),
-                    calibration_data(c.sweep.cases, c.sweep.jobs, settings.pair), c.target});
-  JointAnalysis joint = analyse_conditions(runs, settings.box, settings.rule_a);
+  std::vector<std::vector<std::string>> design_folders(legs.size());
+  int simulations = 0;
+  for (std::size_t k = 0; k < legs.size(); ++k) {
+    const Leg& leg = legs[k];
+    CalibrationData data;
+    if (leg.sweep) {
+      data = calibration_data(leg.sweep->cases, leg.sweep->jobs, pair);
+    } else {
+      if (progress) progress(request.record.group + ": adaptive design under " + leg.label());
+      const CalibrationOutcome design =
+          calibrate_adaptively(*leg.base, leg.settings, leg.dir, progress);
+      data = design.runs;
+      design_folders[k] = design.run_folders;
+      simulations += design.simulations;
+    }
+    runs.push_back({leg.name, std::move(data), leg.settings.target});
+  }
+  JointAnalysis joint = analyse_conditions(runs, request.settings.box, request.settings.rule_a);
 
   // The single calibration's record of the scenario as given, with the joint region and the
   // joint candidates in place of its own.
@@ -78,37 +123,31 @@ GroupCalibration calibrate_conditions(const GroupCalibrationRequest& request,
   a.chosen = joint.chosen;
   g.outcome.runs = runs.front().data;
 
-  // The verification under every condition, each from seeds after its sweep's.
-  std::vector<std::optional<Verification>> verified(runs.size());
+  // The verification under every condition; a pair a design verified already keeps its runs.
+  std::vector<std::optional<Verification>> verified(legs.size());
   if (const Candidate* c = a.choice()) {
-    for (std::size_t k = 0; k < runs.size(); ++k) {
-      CalibrationSettings s = settings;
-      s.target = runs[k].target;
-      const Scenario& base = k == 0 ? request.base : conditions[k - 1].base;
-      const std::string dir = k == 0 ? (fs::path(request.dir) / "verification").string()
-                                     : conditions[k - 1].verification_dir;
-      if (k > 0) s.verification_first_seed = conditions[k - 1].verification_first_seed;
+    const double mu_s = c->mu_s, mu_r = c->mu_r;
+    for (std::size_t k = 0; k < legs.size(); ++k) {
+      const Leg& leg = legs[k];
       if (progress)
-        progress(request.record.group + ": verifying mu_s " + std::to_string(c->mu_s) + ", mu_r " +
-                 std::to_string(c->mu_r) + " under " +
-                 (k == 0 ? std::string("the scenario as given") : runs[k].name) + " with " +
-                 std::to_string(s.verification_replicates) + " fresh replicates first");
-      verified[k] = run_verification(base, c->mu_s, c->mu_r, s, dir, progress);
-      g.outcome.simulations += verified[k]->runs();
+        progress(request.record.group + ": verifying mu_s " + std::to_string(mu_s) + ", mu_r " +
+                 std::to_string(mu_r) + " under " + leg.label() + " with " +
+                 std::to_string(leg.settings.verification_replicates) + " fresh replicates first");
+      verified[k] =
+          run_verification(*leg.base, mu_s, mu_r, leg.settings, leg.verification_dir(), progress);
+      for (const std::string& f : verified[k]->folders) simulations += !among(design_folders[k], f);
       // Its runs join that condition's surface (the candidates stay as chosen).
       refit_surface(joint.conditions[k], merged_data(runs[k].data, verified[k]->data));
       if (!verified[k]->within_tolerance)
-        g.outcome.warnings.push_back(
-            "the verification's 95 % interval under " +
-            (k == 0 ? std::string("the scenario as given") : runs[k].name) +
-            " is not within the tolerance");
+        g.outcome.warnings.push_back("the verification's 95 % interval under " + leg.label() +
+                                     " is not within the tolerance");
     }
     g.outcome.verification = verified.front();
     g.outcome.runs = merged_data(g.outcome.runs, verified.front()->data);
     // The joint region of the refitted surfaces; the candidates and the choice stay.
     std::vector<ConditionSurface> surfaces;
-    for (std::size_t k = 0; k < runs.size(); ++k)
-      surfaces.push_back({runs[k].name, &joint.conditions[k].surface, runs[k].target});
+    for (std::size_t k = 0; k < legs.size(); ++k)
+      surfaces.push_back({legs[k].name, &joint.conditions[k].surface, legs[k].settings.target});
     joint.region = joint_region(surfaces);
     std::vector<Candidate> candidates = std::move(a.candidates);
     const int chosen = a.chosen;
@@ -122,19 +161,19 @@ GroupCalibration calibrate_conditions(const GroupCalibrationRequest& request,
                                        "nothing to verify"
                                      : "no candidate passes the rules: nothing to verify");
   }
+  g.outcome.simulations = simulations;
 
   g.request.record.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   g.json = calibration_to_json(g.outcome, g.request.record);
-  const std::string pair = pair_name(settings.pair);
   nlohmann::json list = nlohmann::json::array();
   bool every = a.choice() != nullptr;
-  for (std::size_t k = 0; k < runs.size(); ++k) {
+  for (std::size_t k = 0; k < legs.size(); ++k) {
+    const Leg& leg = legs[k];
     list.push_back(condition_json(
-        runs[k].name, k == 0 ? std::string() : conditions[k - 1].condition.text,
-        joint.conditions[k], runs[k].target,
-        k == 0 ? request.sweep->dir : conditions[k - 1].sweep.dir, verified[k], pair));
-    if (k == 0) list.back()["target"]["source"] = request.record.target_source;
+        leg, joint.conditions[k], verified[k],
+        leg.sweep ? leg.sweep->dir : (fs::path(leg.dir) / "cases").string(),
+        k == 0 ? request.record.target_source : std::string("user"), pair_name(pair)));
     every = every && verified[k] && verified[k]->within_tolerance;
   }
   g.json["conditions"] = list;
@@ -142,7 +181,7 @@ GroupCalibration calibrate_conditions(const GroupCalibrationRequest& request,
                      {"grid_points", joint.region.grid_points},
                      {"single_points", joint.region.single},
                      {"shrink", joint.region.shrink()},
-                     {"limit", joint_limit(static_cast<int>(runs.size()))},
+                     {"limit", joint_limit(static_cast<int>(legs.size()))},
                      {"extent", region_extent_json(joint.region.points)},
                      {"summary", joint_region_summary(joint.region)}};
   g.json["verified_every_condition"] = every;

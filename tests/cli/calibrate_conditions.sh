@@ -4,6 +4,7 @@
 # writes each condition's target, region and verification beside the joint region; the joint
 # region is the pairs the joint test keeps, the choice is among them and is verified under
 # both conditions; the same command again runs nothing; the report and the plot show both.
+# Without sweeps each condition runs its own adaptive design within the budget.
 # Usage: calibrate_conditions.sh REPOSE
 set -euo pipefail
 source "$(dirname "$0")/expect_refused.sh"
@@ -38,8 +39,6 @@ expect_refused two-bare "one angle without a condition" --target "$fast" --targe
   "${both[@]}"
 expect_refused three-sweeps "3 sweep folders for 2 lab angles" --target "$fast" \
   --target "$slow@protocol.lift_speed=0.1" --from "$dir/fast" --from "$dir/slow" --from "$dir/slow"
-expect_refused adaptive "one sweep per condition" --target "$fast" \
-  --target "$slow@protocol.lift_speed=0.1" "${tiny[@]}"
 expect_refused wrong-sweep "differ at protocol.lift_speed" --target "$fast" \
   --target "$slow@protocol.lift_speed=0.1" --from "$dir/fast" --from "$dir/fast"
 expect_refused sd-count "--target-sd" --target "$fast" --target "$slow@protocol.lift_speed=0.1" \
@@ -103,4 +102,20 @@ set +e
 rc=$?
 set -e
 [ "$rc" -eq 2 ] || fail "another condition into the folder: exit $rc"
+# Without sweeps: an adaptive design under each condition, then the joint choice verified under
+# each; every run on disk is counted once.
+"$repose" calibrate P-Steel --target "$fast" --target "$slow@protocol.lift_speed=0.1" \
+  --budget 17 --replicates 3 "${tiny[@]}" --jobs 2 --out "$dir/adaptive" > "$dir/log"
+a=$dir/adaptive/calibration.json
+jq -e '.mode == "adaptive" and (.conditions | length) == 2 and
+  .conditions[1].source == ($dir + "/adaptive/condition-1/cases") and
+  all(.conditions[]; .verification.n >= 3 and .verification.mu_s == $c.chosen.mu_s)' \
+  --arg dir "$dir" --argjson c "$(jq '{chosen}' "$a")" "$a" > /dev/null || fail "adaptive conditions"
+on_disk=$(find "$dir/adaptive/cases" "$dir/adaptive/condition-1/cases" -name result.json | wc -l)
+[ "$on_disk" -eq "$(jq .simulations "$a")" ] || fail "adaptive: $on_disk runs on disk, $(jq .simulations "$a") counted"
+jq -e '.scenario.protocol.lift_speed == 0.1' \
+  "$(find "$dir/adaptive/condition-1/cases" -name result.json | head -1)" > /dev/null ||
+  fail "the condition's design did not lift at 0.1 m/s"
+grep -q "adaptive design under protocol.lift_speed=0.1" "$dir/log" || fail "adaptive: the log"
+
 echo "calibrate_conditions: ok (targets $fast and $slow deg, joint region $(jq '.joint.region_points' "$c") of alone $(jq -c '.joint.single_points' "$c"))"
