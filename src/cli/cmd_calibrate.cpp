@@ -3,8 +3,10 @@
 // calibrate --all [--from STUDY_SWEEPS]`, and `repose calibrate --report DIR`: the (mu_s, mu_r)
 // of the varied pair that reproduce the lab angle, from a sweep or by the adaptive design,
 // verified with fresh replicates, into DIR/calibration.json, report.md and the surface plot.
-// The folder resumes like a sweep's: its runs stay, the same command again finishes it. The
-// job is jobs/calibrate_job.hpp; this prints its lines and each group's result.
+// `--target A@KEY=VALUE` again adds a lab angle under a condition (one more --from each, or
+// an adaptive design each): the pairs consistent with every angle jointly. The folder resumes like
+// a sweep's: its runs stay, the same command again finishes it. The job is jobs/calibrate_job.hpp;
+// this prints its lines and each group's result.
 #include <cstdio>
 #include <memory>
 #include <string>

@@ -197,8 +197,8 @@ SweepFolder condition_sweep(const std::string& dir, const std::string& given_pai
   return sweep;
 }
 
-// Each further lab condition with its sweep, checked against the scenario as given: the
-// same pair over the same box, and the scenario of the first sweep under the condition.
+// Each further lab condition: the scenario under it, its target, its folder, and its sweep
+// (condition_sweep) or, without sweeps, the corners of its adaptive design's box checked.
 std::vector<ConditionRequest> plan_conditions(const CalibrateSpec& a,
                                               const GroupCalibrationRequest& first,
                                               const std::string& out) {
