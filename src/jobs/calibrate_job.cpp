@@ -45,6 +45,20 @@ std::optional<BellCurve> lab_bell(const CalibrateSpec& a) {
   return bell_from_photo_json(photo_to_json(set.views, set.files), a.lab.front());
 }
 
+// A lab angle's standard deviation and repeats, as --target-sd and --target-repeats allow them.
+double checked_target_sd(double sd) {
+  if (!(sd >= 0 && sd < 90))
+    throw InputError("--target-sd " + text(sd) + ": outside the allowed range [0, 90) degrees");
+  return sd;
+}
+
+int checked_target_repeats(int repeats) {
+  if (repeats < 1 || repeats > 100000)
+    throw InputError("--target-repeats " + std::to_string(repeats) +
+                     ": allowed whole numbers in [1, 100000]");
+  return repeats;
+}
+
 CalibrationTarget target_of(const CalibrateSpec& a, const Scenario& base, const study::Group* g,
                             std::string& source) {
   CalibrationTarget t;
@@ -62,17 +76,8 @@ CalibrationTarget target_of(const CalibrateSpec& a, const Scenario& base, const 
     throw InputError("--target is needed: '" + base.name +
                      "' is not one of the study's groups (whose lab angles are built in)");
   }
-  if (a.target_sd) {
-    t.sd = *a.target_sd;
-    if (!(t.sd >= 0 && t.sd < 90))
-      throw InputError("--target-sd " + text(t.sd) + ": outside the allowed range [0, 90) degrees");
-  }
-  if (a.target_repeats) {
-    if (*a.target_repeats < 1 || *a.target_repeats > 100000)
-      throw InputError("--target-repeats " + std::to_string(*a.target_repeats) +
-                       ": allowed whole numbers in [1, 100000]");
-    t.repeats = *a.target_repeats;
-  }
+  if (a.target_sd) t.sd = checked_target_sd(*a.target_sd);
+  if (a.target_repeats) t.repeats = checked_target_repeats(*a.target_repeats);
   return t;
 }
 
@@ -243,18 +248,9 @@ std::vector<ConditionRequest> plan_conditions(const CalibrateSpec& a,
     }
     q.target = first.settings.target;
     q.target.angle = q.condition.angle;
-    if (!a.condition_sd.empty()) {
-      q.target.sd = a.condition_sd[k];
-      if (!(q.target.sd >= 0 && q.target.sd < 90))
-        throw InputError("--target-sd " + text(q.target.sd) +
-                         ": outside the allowed range [0, 90) degrees");
-    }
-    if (!a.condition_repeats.empty()) {
-      q.target.repeats = a.condition_repeats[k];
-      if (q.target.repeats < 1 || q.target.repeats > 100000)
-        throw InputError("--target-repeats " + std::to_string(q.target.repeats) +
-                         ": allowed whole numbers in [1, 100000]");
-    }
+    if (!a.condition_sd.empty()) q.target.sd = checked_target_sd(a.condition_sd[k]);
+    if (!a.condition_repeats.empty())
+      q.target.repeats = checked_target_repeats(a.condition_repeats[k]);
     list.push_back(std::move(q));
   }
   return list;

@@ -194,6 +194,16 @@ CalibrationOutcome analyse_sweep_runs(const std::vector<SweepCase>& cases,
   return o;
 }
 
+int runs_outside(const std::vector<std::string>& folders, const std::vector<std::string>& design) {
+  int outside = 0;
+  for (const std::string& f : folders)
+    outside += std::none_of(design.begin(), design.end(), [&](const std::string& d) {
+      return std::filesystem::path(d).lexically_normal() ==
+             std::filesystem::path(f).lexically_normal();
+    });
+  return outside;
+}
+
 int minimum_adaptive_budget(int verification_replicates) {
   return 11 + verification_replicates;
 }

@@ -70,6 +70,10 @@ struct Verification {
   int runs() const { return static_cast<int>(folders.size()); }
 };
 
+// How many of `folders` (a verification's runs) are not among `design` (the runs an adaptive
+// design made, a pair it verified among them): the runs a verification adds to the count.
+int runs_outside(const std::vector<std::string>& folders, const std::vector<std::string>& design);
+
 using CalibrationProgress = std::function<void(const std::string&)>;
 
 // A verification in two stages: `replicates` first, whose seed scatter at the

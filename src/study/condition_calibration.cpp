@@ -1,7 +1,6 @@
 // A group calibrated from several lab conditions (see condition_calibration.hpp).
 #include "study/condition_calibration.hpp"
 
-#include <algorithm>
 #include <chrono>
 #include <filesystem>
 
@@ -54,12 +53,6 @@ nlohmann::json condition_json(const Leg& leg, const CalibrationAnalysis& a,
             {"low", points_json(a.iso_low)},
             {"high", points_json(a.iso_high)}}},
           {"verification", v ? verification_to_json(*v, leg.settings.target) : nlohmann::json()}};
-}
-
-bool among(const std::vector<std::string>& folders, const std::string& f) {
-  return std::any_of(folders.begin(), folders.end(), [&](const std::string& d) {
-    return fs::path(d).lexically_normal() == fs::path(f).lexically_normal();
-  });
 }
 
 }  // namespace
@@ -135,7 +128,7 @@ GroupCalibration calibrate_conditions(const GroupCalibrationRequest& request,
                  std::to_string(leg.settings.verification_replicates) + " fresh replicates first");
       verified[k] =
           run_verification(*leg.base, mu_s, mu_r, leg.settings, leg.verification_dir(), progress);
-      for (const std::string& f : verified[k]->folders) simulations += !among(design_folders[k], f);
+      simulations += runs_outside(verified[k]->folders, design_folders[k]);
       // Its runs join that condition's surface (the candidates stay as chosen).
       refit_surface(joint.conditions[k], merged_data(runs[k].data, verified[k]->data));
       if (!verified[k]->within_tolerance)

@@ -93,12 +93,7 @@ std::vector<GroupCalibration> calibrate_groups(const std::vector<GroupCalibratio
           run_verification(g.request.base, c->mu_s, c->mu_r, g.request.settings, dir, progress);
       // Counted by the runs the design did not make (a pair it verified is among them), so
       // that the count is the same when the calibration is run again.
-      const std::vector<std::string>& design = g.outcome.run_folders;
-      int added = 0;
-      for (const std::string& f : g.outcome.verification->folders)
-        added += std::none_of(design.begin(), design.end(), [&](const std::string& d) {
-          return fs::path(d).lexically_normal() == fs::path(f).lexically_normal();
-        });
+      const int added = runs_outside(g.outcome.verification->folders, g.outcome.run_folders);
       g.outcome.simulations += added;
       if (!g.request.sweep)
         g.outcome.warnings.push_back(
